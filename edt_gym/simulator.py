@@ -231,8 +231,10 @@ class Simulator:
                                 for s, e in zip(self.systems, self.environments)])
         self._fixed_field = fixed_field_orbital
         self._ctrl = np.zeros((n, L.N_CONTROL))
+        self._ctrl_kind_given = False
         self._no_hist = np.zeros((n, 0, L.N_HIST))
         self._n_rec = np.zeros(n, dtype=np.int64)
+        self._step_kernel = advance_parallel if n >= PARALLEL_THRESHOLD else advance_serial
         self.reset()
 
     # ---------------------------------------------------------------- state
@@ -258,6 +260,11 @@ class Simulator:
         self._run = run
         init_run(self._states, self.params, self._run)
         self._diag = None
+        s = self.settings
+        # The argument tuple of one step, built once: step() is on the env's hot path.
+        self._step_args = (self._states, self.params, self._ctrl, self._run,
+                           self.field.epochs, self.field.g, self.field.h, self.field.nmax,
+                           s.step, s.steps_per_period, 1, False, 0, self._no_hist, self._n_rec)
 
     @property
     def states(self) -> np.ndarray:
@@ -276,30 +283,45 @@ class Simulator:
     def _advance(self, n_periods, stop_when_done, record_every, hist, n_rec):
         kernel = advance_parallel if self.n >= PARALLEL_THRESHOLD else advance_serial
         s = self.settings
-        kernel(self._states, self.params, self._ctrl, self._run, self.field.epochs,
-               self.field.g, self.field.h, self.field.nmax, s.step, s.steps_per_period,
-               n_periods, stop_when_done, record_every, hist, n_rec)
+        code = kernel(self._states, self.params, self._ctrl, self._run, self.field.epochs,
+                      self.field.g, self.field.h, self.field.nmax, s.step,
+                      s.steps_per_period, n_periods, stop_when_done, record_every, hist, n_rec)
         self._diag = None
-        bad = np.flatnonzero(self._run[:, L.R_STATUS] == L.STATUS_NONFINITE)
-        if bad.size:
-            i = int(bad[0])
-            raise FloatingPointError(
-                f"system {i} went non-finite by t = {self._run[i, L.R_TIME]:.1f} s "
-                f"({self._run[i, L.R_TIME] / SECONDS_PER_DAY:.4f} days); state "
-                f"{self._states[i].tolist()}")
+        if code:
+            self._raise_problem(code)
+
+    def _raise_problem(self, code):
+        if code < 0:
+            i = -code - 1
+            raise ValueError(f"currents[{i}] = {self._ctrl[i, L.C_CURRENT]!r} is not finite; "
+                             "valid: any finite current [A]")
+        i = code - 1
+        t = self._run[i, L.R_TIME]
+        raise FloatingPointError(
+            f"system {i} went non-finite by t = {t:.1f} s ({t / SECONDS_PER_DAY:.4f} days); "
+            f"state {self._states[i].tolist()}")
 
     def step(self, currents):
-        """Advance every system by one control period with the currents [A] held."""
-        c = np.asarray(currents, dtype=float)
-        if c.ndim == 0:
-            c = np.full(self.n, float(c))
-        if c.shape != (self.n,):
-            raise ValueError(f"currents must have shape ({self.n},), got {c.shape}")
-        if not np.all(np.isfinite(c)):
-            raise ValueError(f"currents must be finite, got {c.tolist()}")
-        self._ctrl[:, L.C_KIND] = L.KIND_GIVEN
-        self._ctrl[:, L.C_CURRENT] = c
-        self._advance(1, False, 0, self._no_hist, self._n_rec)
+        """Advance every system by one control period with the currents [A] held.
+
+        currents: a number (every system) or a sequence of N. Non-finite currents raise
+        ``ValueError`` before anything moves; a state that goes non-finite raises
+        ``FloatingPointError`` naming the system and the time.
+        """
+        if self._ctrl_kind_given is False:
+            self._ctrl[:, L.C_KIND] = L.KIND_GIVEN
+            self._ctrl_kind_given = True
+        try:
+            # A number or N of them; NaN/inf are refused by the kernel before it moves.
+            self._ctrl[:, L.C_CURRENT] = currents
+        except (ValueError, TypeError):
+            shape = np.shape(currents)
+            raise ValueError(f"currents must be a number or {self.n} numbers, got "
+                             f"{currents!r} (shape {shape})") from None
+        code = self._step_kernel(*self._step_args)
+        self._diag = None
+        if code:
+            self._raise_problem(code)
 
     def run_deorbit(self, control, max_days: float = 400.0, record_interval: float = 600.0,
                     progress: bool = True, chunk_days: float = 2.0) -> DeorbitResult:
@@ -314,6 +336,7 @@ class Simulator:
                 raise ValueError(f"control {c!r} has no control_row(); the compiled loop "
                                  "runs the direct strategies of baselines.direct")
         self._ctrl[:] = np.array([c.control_row() for c in controls], dtype=float)
+        self._ctrl_kind_given = False
         check = float(max_days)
         if not math.isfinite(check) or check <= 0:
             raise ValueError(f"max_days = {max_days!r} must be finite and > 0")

@@ -16,7 +16,10 @@ its ``pymsiscalc`` wrapper (checked in the compiled ``msis00f`` extension) calls
 
 This module reproduces exactly that code path (GTD7D -> GTD7 -> GTS7 -> GLOBE7, GLOB7S,
 DENSU, DNET, CCOR, CCOR2, SCALH, SPLINE/SPLINT/SPLINI, ZETA) for altitudes >= 72.5 km,
-and the GTD7 lower-atmosphere branch (DENSM, GLOB7S with the PMA tables) below 72.5 km.
+and the GTD7 lower-atmosphere branch (DENSM, GLOB7S with the PMA tables) below 72.5 km
+(following the Fortran: below ZMIX = 62.5 km GTS7 only computes N2, so GLOB7S sees the
+APDF of the N2 table).  The code follows D. Brodowski's C port, checked against the
+Fortran where they differ (He mixing for z <= ALTL(1), not z < ALTL(1)).
 The coefficient tables were taken from the ``PARM7``/``LOWER7``/``MAVG7`` common blocks
 (BLOCK DATA GTD7BK) of the very binary pymsis uses, printed as the shortest decimal that
 round-trips the Fortran REAL value (identical to the literals in the NRLMSISE-00 sources,
@@ -24,7 +27,16 @@ e.g. Brodowski's ``nrlmsise-00_data.c``).  The model arithmetic is done in float
 whereas the Fortran uses REAL (float32), so ~1e-6 relative agreement is the limit.
 
 Switch-dependent factors that are identically 1 with the all-ones switch vector have been
-folded away (multiplying by 1.0 is exact); nothing else is simplified.
+folded away (multiplying by 1.0 is exact); no species or term is dropped.  For speed, and
+without changing results beyond double-precision rounding:
+
+* ``cos(c*(v - P(k)))`` terms of GLOBE7/GLOB7S are expanded with the angle-difference
+  identity, using module-level cos/sin of the constant phases ``c*P(k)`` (input
+  independent) and per-call cos/sin of day, UT, local time and longitude;
+* the Legendre polynomials and local-time harmonics are computed once per call (the
+  Fortran caches them too), the DENSU spline below ZA once per (TINF, TLB) pair instead of
+  once per DENSU call, and the species-independent part of DENSU at the evaluation altitude
+  once for all species.
 
 Time convention (same instant as pymsis): pymsis converts a ``datetime64`` ``t`` to
 ``doy = (t.astype('M8[D]') - t.astype('M8[Y]')).days + 1`` (1..366, integer valued) and
@@ -474,33 +486,55 @@ def _densu_prep(w, off, tinf, tlb, s2, zlb, za, re):
 
 
 @numba.njit(cache=True)
-def _densu(alt, dlb, tinf, tlb, xm, alpha, zlb, s2, za, w, off, gsurf, re):
-    """Density profile of the thermosphere (DENSU, xm != 0); spline set from _densu_prep."""
+def _densu_profile(alt, tinf, tlb, zlb, s2, za, w, off, gsurf, re):
+    """Species-independent part of DENSU at one altitude (Bates temperature, spline
+    temperature and its integral below ZA), shared by all species evaluated at ``alt``.
+
+    Returns (below, zg2, tt, glb, tz, yi, zgdif, t1, glb2); see _densu_eval.
+    """
     z = max(za, alt)
     # geopotential altitude difference from ZLB, Bates temperature
     zg2 = _zeta(z, zlb, re)
     tt = tinf - (tinf - tlb) * math.exp(-s2 * zg2)
-    # density above za
     glb = gsurf / (1.0 + zlb / re) ** 2
-    gamma = xm * glb / (s2 * _RGAS * tinf)
-    expl = math.exp(-s2 * gamma * zg2)
-    if expl > 50.0 or tt <= 0.0:
-        expl = 50.0
-    densa = dlb * (tlb / tt) ** (1.0 + alpha + gamma) * expl
     if alt >= za:
-        return densa
-    # density below za: spline temperature profile between ZA and 72.5 km
+        return (0.0, zg2, tt, glb, 1.0, 0.0, 1.0, 1.0, 0.0)
+    # below za: spline temperature profile between ZA and 72.5 km (set-up in _densu_prep)
     zgdif = w[off + 20]
     t1 = w[off + 21]
     zg = _zeta(max(72.5, alt), za, re)
     x = zg / zgdif
     tz = 1.0 / _splint(w, off, off + 5, off + 10, 5, x)
-    glb = gsurf / (1.0 + za / re) ** 2
-    gamm = xm * glb * zgdif / _RGAS
-    expl = gamm * _splini(w, off, off + 5, off + 10, 5, x)
+    glb2 = gsurf / (1.0 + za / re) ** 2
+    yi = _splini(w, off, off + 5, off + 10, 5, x)
+    return (1.0, zg2, tt, glb, tz, yi, zgdif, t1, glb2)
+
+
+@numba.njit(cache=True)
+def _densu_eval(prof, dlb, tinf, tlb, xm, alpha, s2):
+    """Species-dependent part of DENSU (density for xm != 0) from _densu_profile."""
+    below, zg2, tt, glb, tz, yi, zgdif, t1, glb2 = prof
+    # density above za
+    gamma = xm * glb / (s2 * _RGAS * tinf)
+    expl = math.exp(-s2 * gamma * zg2)
+    if expl > 50.0 or tt <= 0.0:
+        expl = 50.0
+    densa = dlb * (tlb / tt) ** (1.0 + alpha + gamma) * expl
+    if below == 0.0:
+        return densa
+    # density below za
+    gamm = xm * glb2 * zgdif / _RGAS
+    expl = gamm * yi
     if expl > 50.0 or tz <= 0.0:
         expl = 50.0
     return densa * (t1 / tz) ** (1.0 + alpha) * math.exp(-expl)
+
+
+@numba.njit(cache=True)
+def _densu(alt, dlb, tinf, tlb, xm, alpha, zlb, s2, za, w, off, gsurf, re):
+    """Density profile of the thermosphere (DENSU, xm != 0); spline set from _densu_prep."""
+    prof = _densu_profile(alt, tinf, tlb, zlb, s2, za, w, off, gsurf, re)
+    return _densu_eval(prof, dlb, tinf, tlb, xm, alpha, s2)
 
 
 @numba.njit(cache=True)
@@ -596,8 +630,10 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
     doy).  Note that pymsis' ``f107s`` is MSIS' F107 (previous day's flux) and ``f107as``
     its 81-day average F107A.
 
-    Valid for all altitudes (the lower-atmosphere branch of GTD7 is ported as well), but
-    only 72.5-1000 km is covered by the comparison tests.
+    Valid for all altitudes (the lower-atmosphere branch of GTD7 is ported as well); the
+    tests compare with pymsis from 0 to 1000 km (max. relative difference ~4e-6, limited by
+    pymsis' float32 arithmetic).  Cost ~2.5 us per call above 300 km, ~4 us at 100-300 km.
+    Allocates two small scratch arrays per call; no other state.
     """
     w = np.empty(_NW)
     plg = np.zeros((4, 9))
@@ -692,6 +728,8 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         )
     _densu_prep(w, _W_SET_MAIN, tinf, tlb, s, zlb, za, re)
     m = _W_SET_MAIN
+    # DENSU quantities common to all species at the evaluation altitude
+    p_alt = _densu_profile(z, tinf, tlb, zlb, s, za, w, m, gsurf, re)
 
     # N2 variation factor at Zlb
     g28, apdf = _globe7(_PD[2], _CPD[2], plg, df, dfa, ap, trig)
@@ -703,14 +741,14 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
 
     # **** N2 density ****
     db28 = _PDM[2, 0] * math.exp(g28) * _PD[2, 0]
-    d_n2 = _densu(z, db28, tinf, tlb, 28.0, _ALPHA[2], zlb, s, za, w, m, gsurf, re)
+    d_n2 = _densu_eval(p_alt, db28, tinf, tlb, 28.0, _ALPHA[2], s)
     zh28 = _PDM[2, 2] * zhf
     zhm28 = _PDM[2, 3] * _PDL[1, 5]
     xmd = 28.0 - xmm
     b28 = _densu(zh28, db28, tinf, tlb, xmd, _ALPHA[2] - 1.0, zlb, s, za, w, m, gsurf, re)
     dm28 = 0.0
     if z <= _ALTL[2]:
-        dm28 = _densu(z, b28, tinf, tlb, xmm, _ALPHA[2], zlb, s, za, w, m, gsurf, re)
+        dm28 = _densu_eval(p_alt, b28, tinf, tlb, xmm, _ALPHA[2], s)
         d_n2 = _dnet(d_n2, dm28, zhm28, xmm, 28.0)
 
     d_he = 0.0
@@ -724,13 +762,13 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         # **** HE density ****
         g4, apdf = _globe7(_PD[0], _CPD[0], plg, df, dfa, ap, trig)
         db04 = _PDM[0, 0] * math.exp(g4) * _PD[0, 0]
-        d_he = _densu(z, db04, tinf, tlb, 4.0, _ALPHA[0], zlb, s, za, w, m, gsurf, re)
+        d_he = _densu_eval(p_alt, db04, tinf, tlb, 4.0, _ALPHA[0], s)
         if z <= _ALTL[0]:
             zh04 = _PDM[0, 2]
             b04 = _densu(
                 zh04, db04, tinf, tlb, 4.0 - xmm, _ALPHA[0] - 1.0, zlb, s, za, w, m, gsurf, re
             )
-            dm04 = _densu(z, b04, tinf, tlb, xmm, 0.0, zlb, s, za, w, m, gsurf, re)
+            dm04 = _densu_eval(p_alt, b04, tinf, tlb, xmm, 0.0, s)
             d_he = _dnet(d_he, dm04, zhm28, xmm, 4.0)
             rl = math.log(b28 * _PDM[0, 1] / b04)
             zc04 = _PDM[0, 4] * _PDL[1, 0]
@@ -740,13 +778,13 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         # **** O density ****
         g16, apdf = _globe7(_PD[1], _CPD[1], plg, df, dfa, ap, trig)
         db16 = _PDM[1, 0] * math.exp(g16) * _PD[1, 0]
-        d_o = _densu(z, db16, tinf, tlb, 16.0, _ALPHA[1], zlb, s, za, w, m, gsurf, re)
+        d_o = _densu_eval(p_alt, db16, tinf, tlb, 16.0, _ALPHA[1], s)
         if z <= _ALTL[1]:
             zh16 = _PDM[1, 2]
             b16 = _densu(
                 zh16, db16, tinf, tlb, 16.0 - xmm, _ALPHA[1] - 1.0, zlb, s, za, w, m, gsurf, re
             )
-            dm16 = _densu(z, b16, tinf, tlb, xmm, 0.0, zlb, s, za, w, m, gsurf, re)
+            dm16 = _densu_eval(p_alt, b16, tinf, tlb, xmm, 0.0, s)
             d_o = _dnet(d_o, dm16, zhm28, xmm, 16.0)
             rl = _PDM[1, 1] * _PDL[1, 16] * (1.0 + _PDL[0, 23] * (f107a - 150.0))
             hc16 = _PDM[1, 5] * _PDL[1, 3]
@@ -762,13 +800,13 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         # **** O2 density ****
         g32, apdf = _globe7(_PD[4], _CPD[4], plg, df, dfa, ap, trig)
         db32 = _PDM[3, 0] * math.exp(g32) * _PD[4, 0]
-        d_o2 = _densu(z, db32, tinf, tlb, 32.0, _ALPHA[3], zlb, s, za, w, m, gsurf, re)
+        d_o2 = _densu_eval(p_alt, db32, tinf, tlb, 32.0, _ALPHA[3], s)
         if z <= _ALTL[3]:
             zh32 = _PDM[3, 2]
             b32 = _densu(
                 zh32, db32, tinf, tlb, 32.0 - xmm, _ALPHA[3] - 1.0, zlb, s, za, w, m, gsurf, re
             )
-            dm32 = _densu(z, b32, tinf, tlb, xmm, 0.0, zlb, s, za, w, m, gsurf, re)
+            dm32 = _densu_eval(p_alt, b32, tinf, tlb, xmm, 0.0, s)
             d_o2 = _dnet(d_o2, dm32, zhm28, xmm, 32.0)
             rl = math.log(b28 * _PDM[3, 1] / b32)
             hc32 = _PDM[3, 5] * _PDL[1, 7]
@@ -784,13 +822,13 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         # **** AR density ****
         g40, apdf = _globe7(_PD[5], _CPD[5], plg, df, dfa, ap, trig)
         db40 = _PDM[4, 0] * math.exp(g40) * _PD[5, 0]
-        d_ar = _densu(z, db40, tinf, tlb, 40.0, _ALPHA[4], zlb, s, za, w, m, gsurf, re)
+        d_ar = _densu_eval(p_alt, db40, tinf, tlb, 40.0, _ALPHA[4], s)
         if z <= _ALTL[4]:
             zh40 = _PDM[4, 2]
             b40 = _densu(
                 zh40, db40, tinf, tlb, 40.0 - xmm, _ALPHA[4] - 1.0, zlb, s, za, w, m, gsurf, re
             )
-            dm40 = _densu(z, b40, tinf, tlb, xmm, 0.0, zlb, s, za, w, m, gsurf, re)
+            dm40 = _densu_eval(p_alt, b40, tinf, tlb, xmm, 0.0, s)
             d_ar = _dnet(d_ar, dm40, zhm28, xmm, 40.0)
             rl = math.log(b28 * _PDM[4, 1] / b40)
             hc40 = _PDM[4, 5] * _PDL[1, 9]
@@ -800,13 +838,13 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         # **** Hydrogen density ****
         g1, apdf = _globe7(_PD[6], _CPD[6], plg, df, dfa, ap, trig)
         db01 = _PDM[5, 0] * math.exp(g1) * _PD[6, 0]
-        d_h = _densu(z, db01, tinf, tlb, 1.0, _ALPHA[6], zlb, s, za, w, m, gsurf, re)
+        d_h = _densu_eval(p_alt, db01, tinf, tlb, 1.0, _ALPHA[6], s)
         if z <= _ALTL[6]:
             zh01 = _PDM[5, 2]
             b01 = _densu(
                 zh01, db01, tinf, tlb, 1.0 - xmm, _ALPHA[6] - 1.0, zlb, s, za, w, m, gsurf, re
             )
-            dm01 = _densu(z, b01, tinf, tlb, xmm, 0.0, zlb, s, za, w, m, gsurf, re)
+            dm01 = _densu_eval(p_alt, b01, tinf, tlb, xmm, 0.0, s)
             d_h = _dnet(d_h, dm01, zhm28, xmm, 1.0)
             rl = math.log(b28 * _PDM[5, 1] * abs(_PDL[1, 17]) / b01)
             hc01 = _PDM[5, 5] * _PDL[1, 11]
@@ -821,13 +859,13 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
         # **** Atomic nitrogen density ****
         g14, apdf = _globe7(_PD[7], _CPD[7], plg, df, dfa, ap, trig)
         db14 = _PDM[6, 0] * math.exp(g14) * _PD[7, 0]
-        d_n = _densu(z, db14, tinf, tlb, 14.0, _ALPHA[7], zlb, s, za, w, m, gsurf, re)
+        d_n = _densu_eval(p_alt, db14, tinf, tlb, 14.0, _ALPHA[7], s)
         if z <= _ALTL[7]:
             zh14 = _PDM[6, 2]
             b14 = _densu(
                 zh14, db14, tinf, tlb, 14.0 - xmm, _ALPHA[7] - 1.0, zlb, s, za, w, m, gsurf, re
             )
-            dm14 = _densu(z, b14, tinf, tlb, xmm, 0.0, zlb, s, za, w, m, gsurf, re)
+            dm14 = _densu_eval(p_alt, b14, tinf, tlb, xmm, 0.0, s)
             d_n = _dnet(d_n, dm14, zhm28, xmm, 14.0)
             rl = math.log(b28 * _PDM[6, 1] * abs(_PDL[0, 2]) / b14)
             hc14 = _PDM[6, 5] * _PDL[0, 1]
@@ -927,11 +965,12 @@ def nrlmsise00_density(doy, sec, alt_km, glat_deg, glon_deg, f107a, f107, ap):
 def ecef_to_geodetic(x, y, z):
     """WGS84 geodetic (lat_deg, lon_deg, alt_km) from ECEF metres.
 
-    Bowring's parametric-latitude iteration started from Bowring's 1976 approximation
-    (three fixed iterations, each roughly squaring the relative error); the height is
-    ``p cos(lat) + z sin(lat) - a sqrt(1 - e^2 sin^2 lat)``, which is well conditioned at
-    all latitudes.  Error < 1 um for any point farther than ~1 km from the centre.
-    Longitude is in (-180, 180].
+    Bowring's iteration on the parametric latitude (tan(beta) = (1 - f) tan(lat)), started
+    from tan(beta) = a z / (b p); written with sqrt/division only.  Each iteration roughly
+    squares the relative error (1 iteration ~1e-7 deg, 2 iterations at the rounding level
+    ~1e-14 deg for -5 km ... 50000 km altitude), and two are done.  The height is
+    ``p cos(lat) + z sin(lat) - a sqrt(1 - e^2 sin^2 lat)``, well conditioned at all
+    latitudes (poles included); error ~1e-8 m.  Longitude is in (-180, 180].
     """
     a = _WGS84_A
     b = _WGS84_B
@@ -939,18 +978,23 @@ def ecef_to_geodetic(x, y, z):
     ep2 = _WGS84_EP2
     p = math.hypot(x, y)
     lon = math.atan2(y, x)
-    # initial parametric latitude
-    beta = math.atan2(z * a, p * b)
-    lat = 0.0
-    for _ in range(4):
-        sb = math.sin(beta)
-        cb = math.cos(beta)
-        lat = math.atan2(z + ep2 * b * sb * sb * sb, p - e2 * a * cb * cb * cb)
-        beta = math.atan2((1.0 - _WGS84_F) * math.sin(lat), math.cos(lat))
-    sl = math.sin(lat)
-    cl = math.cos(lat)
-    n = a / math.sqrt(1.0 - e2 * sl * sl)
-    h = p * cl + z * sl - a * a / n
+    sb = z * a  # unnormalised sin/cos of the parametric latitude
+    cb = p * b
+    num = z
+    den = p
+    for _ in range(2):
+        r = math.hypot(sb, cb)
+        s = sb / r
+        c = cb / r
+        num = z + ep2 * b * s * s * s
+        den = p - e2 * a * c * c * c
+        sb = (1.0 - _WGS84_F) * num
+        cb = den
+    r = math.hypot(num, den)
+    sl = num / r
+    cl = den / r
+    lat = math.atan2(num, den)
+    h = p * cl + z * sl - a * math.sqrt(1.0 - e2 * sl * sl)
     return math.degrees(lat), math.degrees(lon), h * 1.0e-3
 
 

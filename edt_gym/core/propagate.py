@@ -340,19 +340,48 @@ def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nm
 
 
 @nb.njit(cache=True)
+def _first_problem(states, ctrl, run):
+    """0 if all is well, -(i+1) if system i has a non-finite current, i+1 if its state
+    went non-finite."""
+    for i in range(states.shape[0]):
+        if run[i, R_STATUS] == STATUS_NONFINITE:
+            return i + 1
+    return 0
+
+
+@nb.njit(cache=True)
+def _bad_current(ctrl):
+    for i in range(ctrl.shape[0]):
+        if not math.isfinite(ctrl[i, C_CURRENT]):
+            return -(i + 1)
+    return 0
+
+
+@nb.njit(cache=True)
 def advance_serial(states, prm, ctrl, run, epochs, g_all, h_all, nmax, h, nsteps, n_periods,
                    stop_when_done, record_every, hist, n_rec):
+    """Advance a batch one system after the other; returns a problem code (see
+    _first_problem), non-finite currents being refused before anything moves."""
+    bad = _bad_current(ctrl)
+    if bad != 0:
+        return bad
     for i in range(states.shape[0]):
         n_rec[i] = _advance_one(i, states, prm, ctrl, run, epochs, g_all, h_all, nmax, h,
                                 nsteps, n_periods, stop_when_done, record_every, hist)
+    return _first_problem(states, ctrl, run)
 
 
 @nb.njit(cache=True, parallel=True)
 def advance_parallel(states, prm, ctrl, run, epochs, g_all, h_all, nmax, h, nsteps,
                      n_periods, stop_when_done, record_every, hist, n_rec):
+    """advance_serial with the systems spread over the cores."""
+    bad = _bad_current(ctrl)
+    if bad != 0:
+        return bad
     for i in nb.prange(states.shape[0]):
         n_rec[i] = _advance_one(i, states, prm, ctrl, run, epochs, g_all, h_all, nmax, h,
                                 nsteps, n_periods, stop_when_done, record_every, hist)
+    return _first_problem(states, ctrl, run)
 
 
 @nb.njit(cache=True)
