@@ -40,7 +40,8 @@ def test_two_body_elements_constant_and_kepler_phase():
     m_anom = math.sqrt(MU_EARTH / a**3) * t
     ecc_anom = m_anom
     for _ in range(50):
-        ecc_anom -= (ecc_anom - 0.05 * math.sin(ecc_anom) - m_anom) / (1 - 0.05 * math.cos(ecc_anom))
+        residual = ecc_anom - 0.05 * math.sin(ecc_anom) - m_anom
+        ecc_anom -= residual / (1 - 0.05 * math.cos(ecc_anom))
     nu = 2 * math.atan2(math.sqrt(1.05) * math.sin(ecc_anom / 2),
                         math.sqrt(0.95) * math.cos(ecc_anom / 2))
     expected_L = math.radians(70.0) + nu + 2 * math.pi * math.floor(m_anom / (2 * math.pi) + 0.5)
