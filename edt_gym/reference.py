@@ -36,6 +36,11 @@ def _geodetic(x, y, z):
     return np.degrees(lat), np.degrees(lon), alt / 1e3
 
 
+def _cross(a, b):
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 class ReferenceModel:
     """d/dt of (p, f, g, h, k, L, theta, phi, theta_dot, phi_dot) with a held current."""
 
@@ -108,18 +113,18 @@ class ReferenceModel:
         p, f, g, h, k, L, th, ph, thd, phd = y
         r, v = self.rv(y)
         xh = r / np.linalg.norm(r)
-        zh = np.cross(r, v)
+        zh = _cross(r, v)
         zh /= np.linalg.norm(zh)
-        yh = np.cross(zh, xh)
+        yh = _cross(zh, xh)
         rot = np.array([xh, yh, zh])  # ECI -> orbital
         b_eci, x_ecef = self.field_eci(t, r)
         b = rot @ b_eci
-        vrel = rot @ (v - np.cross([0.0, 0.0, OMEGA_EARTH], r))
+        vrel = rot @ (v - _cross([0.0, 0.0, OMEGA_EARTH], r))
         et = np.array([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), np.sin(ph)])
         de = [np.array([-np.cos(ph) * np.sin(th), np.cos(ph) * np.cos(th), 0.0]),
               np.array([-np.sin(ph) * np.cos(th), -np.sin(ph) * np.sin(th), np.cos(ph)])]
         m, l_t = sysp.total_mass, sysp.tether_length
-        exb = np.cross(et, b)
+        exb = _cross(et, b)
         force = current * l_t * exb
         c_m = (sysp.main_mass - sysp.sub_mass) * l_t**2 * current / (2 * m)
         q = np.array([c_m * exb @ de[0], c_m * exb @ de[1]])

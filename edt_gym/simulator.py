@@ -117,6 +117,8 @@ def parameter_row(system: TetherSystem, environment: Environment, settings: Sett
     prm[L.P_YEAR_DAYS] = year_days
     prm[L.P_EPOCH_YEAR] = dy
     prm[L.P_YEARS_PER_SECOND] = rate
+    prm[L.P_EPOCH_CALENDAR_YEAR] = float(environment.epoch_datetime64.astype("datetime64[Y]")
+                                         .astype(int) + 1970)
     if fixed_field_orbital is not None:
         prm[L.P_FIELD_FIXED] = 1.0
         prm[L.P_BFIX_X:L.P_BFIX_Z + 1] = fixed_field_orbital

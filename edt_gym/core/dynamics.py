@@ -25,6 +25,7 @@ from edt_gym.core.layout import (
     P_BFIX_Y,
     P_BFIX_Z,
     P_CD,
+    P_EPOCH_CALENDAR_YEAR,
     P_EPOCH_DOY,
     P_EPOCH_SEC,
     P_F107,
@@ -40,7 +41,6 @@ from edt_gym.core.layout import (
     P_MSTAR,
     P_TETHER_DIAMETER,
     P_THETA_G0,
-    P_YEAR_DAYS,
 )
 
 
@@ -50,16 +50,26 @@ def greenwich_angle(t, prm):
 
 
 @nb.njit(cache=True)
+def _year_days(year):
+    leap = (year % 4 == 0 and year % 100 != 0) or year % 400 == 0
+    return 366.0 if leap else 365.0
+
+
+@nb.njit(cache=True)
 def day_and_second(t, prm):
-    """MSIS day of year and UT seconds at simulation time t (the epoch's year wraps)."""
+    """MSIS day of year and UT seconds at simulation time t (years roll over).
+
+    The seconds are kept exact (pymsis truncates them to whole seconds, which only moves
+    the local solar time by under a second).
+    """
     total = prm[P_EPOCH_SEC] + t
     days = math.floor(total / 86400.0)
     sec = total - 86400.0 * days
     doy = prm[P_EPOCH_DOY] + days
-    year_days = prm[P_YEAR_DAYS]
-    while doy > year_days:
-        doy -= year_days
-        year_days = 365.0
+    year = int(prm[P_EPOCH_CALENDAR_YEAR])
+    while doy > _year_days(year):
+        doy -= _year_days(year)
+        year += 1
     return doy, sec
 
 

@@ -1,0 +1,47 @@
+"""scripts/benchmark.py in its --quick smoke mode: it runs and writes every figure and the
+machine description. Speed is never asserted here (the figures depend on the machine)."""
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "benchmark.py"
+FIGURES = ("rhs_ns", "step_us", "batch64_step_per_s", "batch64_step_1thread_per_s",
+           "batch64_loop_per_s", "deorbit_s", "import_cold_s", "import_cached_s")
+MACHINE = ("cpu_model", "cores", "python", "numpy", "numba", "date")
+
+
+def _positive(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) \
+        and x > 0
+
+
+def test_quick_benchmark_writes_every_figure(tmp_path):
+    out = tmp_path / "b.json"
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)],
+                          cwd=SCRIPT.parents[1], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    assert "import + compile, cached" in proc.stdout  # the table was printed
+    data = json.loads(out.read_text())
+    assert data["mode"] == "quick"
+
+    machine = data["machine"]
+    for key in MACHINE:
+        assert machine.get(key), key
+    assert isinstance(machine["cores"], int) and machine["cores"] >= 1
+
+    figures = data["figures"]
+    assert set(FIGURES) <= set(figures)
+    for name in FIGURES:
+        f = figures[name]
+        if name == "import_cold_s" and f["value"] is None:
+            assert f["reason"]  # skipped in quick mode, and says why
+            continue
+        assert _positive(f["value"]), (name, f["value"])
+        assert isinstance(f["repeats"], int) and f["repeats"] >= 1, name
+        assert len(f["samples"]) == f["repeats"], name
+        assert all(_positive(s) for s in f["samples"]), name
+        assert f["unit"], name
+    assert _positive(figures["deorbit_s"]["days_simulated"])
