@@ -237,6 +237,7 @@ class Simulator:
         self._no_hist = np.zeros((n, 0, L.N_HIST))
         self._n_rec = np.zeros(n, dtype=np.int64)
         self._step_kernel = advance_parallel if n >= PARALLEL_THRESHOLD else advance_serial
+        self._t_field_end = min(_field_end_seconds(e) for e in self.environments)
         self.reset()
 
     # ---------------------------------------------------------------- state
@@ -258,6 +259,7 @@ class Simulator:
                     L.R_REV_TIME, L.R_CURRENT, L.R_WORK):
             run[:, col] = 0.0
         run[:, L.R_TIME] = check_time
+        self._t_latest = check_time
         run[:, L.R_T_END] = np.inf
         self._run = run
         init_run(self._states, self.params, self._run)
@@ -288,6 +290,7 @@ class Simulator:
         code = kernel(self._states, self.params, self._ctrl, self._run, self.field.epochs,
                       self.field.g, self.field.h, self.field.nmax, s.step,
                       s.steps_per_period, n_periods, stop_when_done, record_every, hist, n_rec)
+        self._t_latest = float(np.max(self._run[:, L.R_TIME]))
         self._diag = None
         if code:
             self._raise_problem(code)
@@ -302,6 +305,14 @@ class Simulator:
         raise FloatingPointError(
             f"system {i} went non-finite by t = {t:.1f} s ({t / SECONDS_PER_DAY:.4f} days); "
             f"state {self._states[i].tolist()}")
+
+    def _check_field_span(self, t_end, name):
+        if t_end > self._t_field_end:
+            raise ValueError(
+                f"{name}: the run would end {t_end / SECONDS_PER_DAY:.2f} days after t = 0, "
+                f"past the end of {self.environments[0].field_model}'s span "
+                f"({self._t_field_end / SECONDS_PER_DAY:.2f} days after the epoch); valid: "
+                f"a run that ends inside the field model's span")
 
     def step(self, currents):
         """Advance every system by one control period with the currents [A] held.
@@ -320,49 +331,82 @@ class Simulator:
             shape = np.shape(currents)
             raise ValueError(f"currents must be a number or {self.n} numbers, got "
                              f"{currents!r} (shape {shape})") from None
+        if self._t_latest + self.settings.control_period > self._t_field_end:
+            self._check_field_span(self._t_latest + self.settings.control_period, "step")
         code = self._step_kernel(*self._step_args)
+        self._t_latest += self.settings.control_period
         self._diag = None
         if code:
             self._raise_problem(code)
 
-    def run_deorbit(self, control, max_days: float = 400.0, record_interval: float = 600.0,
+    def run_deorbit(self, control, max_days: float = 365.0, record_interval: float = 600.0,
                     progress: bool = True, chunk_days: float = 2.0) -> DeorbitResult:
         """Run every system until it reaches the goal by both definitions, tumbles, or
-        ``max_days`` pass, under ``control`` (one object with ``control_row()`` or a
-        sequence of N), inside compiled code. Records the history every
+        ``max_days`` pass, and return the outcome with a decimated history.
+
+        control: either control laws for the compiled loop (one object with
+        ``control_row()``, or a sequence of N; the direct strategies of
+        ``baselines.direct``), which never leave compiled code; or a Python policy,
+        any callable ``policy(simulator) -> currents (N,)`` called at the start of every
+        control period (for controllers that need Python, e.g. an optimiser). Systems
+        that have finished are no longer advanced. The history is recorded every
         ``record_interval`` seconds (rounded to whole control periods).
         """
-        controls = _broadcast("control", control, None, self.n)
-        for c in controls:
-            if not hasattr(c, "control_row"):
-                raise ValueError(f"control {c!r} has no control_row(); the compiled loop "
-                                 "runs the direct strategies of baselines.direct")
-        self._ctrl[:] = np.array([c.control_row() for c in controls], dtype=float)
-        self._ctrl_kind_given = False
         check = float(max_days)
         if not math.isfinite(check) or check <= 0:
             raise ValueError(f"max_days = {max_days!r} must be finite and > 0")
+        done = np.flatnonzero(self._run[:, L.R_STATUS] != L.STATUS_RUNNING)
+        if done.size:
+            raise ValueError(f"system {int(done[0])} has already finished a run (goal, "
+                             "tumble or end time); call reset() before run_deorbit()")
         period = self.settings.control_period
-        record_every = max(1, int(round(record_interval / period)))
         t0 = self._run[:, L.R_TIME].copy()
+        self._check_field_span(float(np.max(t0)) + max_days * SECONDS_PER_DAY, "max_days")
+        record_every = max(1, int(round(record_interval / period)))
         self._run[:, L.R_T_END] = t0 + max_days * SECONDS_PER_DAY
-        periods_per_chunk = max(1, int(round(chunk_days * SECONDS_PER_DAY / period)))
+        python_policy = callable(control) and not hasattr(control, "control_row")
+        if python_policy:
+            self._ctrl[:, L.C_KIND] = L.KIND_GIVEN
+            periods_per_chunk = 1
+        else:
+            controls = _broadcast("control", control, None, self.n)
+            for c in controls:
+                if not hasattr(c, "control_row"):
+                    raise ValueError(f"control {c!r} has neither control_row() nor is it a "
+                                     "callable policy(simulator) -> currents")
+            self._ctrl[:] = np.array([c.control_row() for c in controls], dtype=float)
+            periods_per_chunk = max(1, int(round(chunk_days * SECONDS_PER_DAY / period)))
+        self._ctrl_kind_given = python_policy
         n_chunk_rec = periods_per_chunk // record_every + 1
         pieces = [[] for _ in range(self.n)]
         bar = _progress(progress, max_days)
+        hist = np.full((self.n, n_chunk_rec, L.N_HIST), np.nan)
+        n_rec = np.zeros(self.n, dtype=np.int64)
+        period_index = 0
+        last_bar = -1.0
         try:
             while np.any(self._run[:, L.R_STATUS] == L.STATUS_RUNNING):
-                hist = np.full((self.n, n_chunk_rec, L.N_HIST), np.nan)
-                n_rec = np.zeros(self.n, dtype=np.int64)
-                self._advance(periods_per_chunk, True, record_every, hist, n_rec)
+                if python_policy:
+                    currents = np.asarray(control(self), dtype=float)
+                    if currents.shape not in ((self.n,), ()):
+                        raise ValueError(f"the policy returned currents of shape "
+                                         f"{currents.shape}; expected ({self.n},)")
+                    self._ctrl[:, L.C_CURRENT] = currents
+                    record = period_index % record_every == 0
+                    self._advance(1, True, 1 if record else 0, hist, n_rec)
+                    period_index += 1
+                else:
+                    self._advance(periods_per_chunk, True, record_every, hist, n_rec)
                 for i in range(self.n):
-                    pieces[i].append(hist[i, :n_rec[i]])
-                running = self._run[:, L.R_STATUS] == L.STATUS_RUNNING
-                if bar is not None:
-                    days = (self._run[:, L.R_TIME] - t0) / SECONDS_PER_DAY
-                    bar.n = float(np.max(days))
+                    if n_rec[i]:
+                        pieces[i].append(hist[i, :n_rec[i]].copy())
+                days = float(np.max(self._run[:, L.R_TIME] - t0)) / SECONDS_PER_DAY
+                if bar is not None and (days - last_bar >= 0.5 or not python_policy):
+                    running = self._run[:, L.R_STATUS] == L.STATUS_RUNNING
+                    bar.n = days
                     bar.set_postfix(running=f"{int(running.sum())}/{self.n}")
                     bar.refresh()
+                    last_bar = days
         finally:
             if bar is not None:
                 bar.close()
@@ -507,6 +551,15 @@ class Simulator:
     def mean_motion(self) -> np.ndarray:
         a = self.semi_major_axis
         return np.sqrt(MU_EARTH / a**3)
+
+
+def _field_end_seconds(environment: Environment) -> float:
+    """Seconds from the epoch to the end of the field model's span (inf for the dipole)."""
+    if environment.field_model == "dipole":
+        return math.inf
+    end_year = load_igrf(environment.field_model).span[1]
+    end = np.datetime64(f"{int(round(end_year))}-01-01T00:00:00", "us")
+    return float((end - environment.epoch_datetime64).astype(np.int64)) * 1e-6
 
 
 def _progress(enabled, total_days):

@@ -46,7 +46,7 @@ PLAN = {
         "step": (500, 7),
         "batch_step": (50, 7),
         "batch_loop": (1.0, 3),  # simulated days
-        "deorbit": (400.0, 3),  # max days
+        "deorbit": (365.0, 3),  # max days
         "cached": 3,
     },
     "quick": {

@@ -43,7 +43,7 @@ def cases():
     return out
 
 
-def run(switch_test="literal", max_days=400.0, progress=True, environment=None,
+def run(switch_test="literal", max_days=365.0, progress=True, environment=None,
         settings=None, selection=None):
     """Run the cases (all, or those for which selection(case) is true); returns rows."""
     chosen = [c for c in cases() if selection is None or selection(c)]
@@ -126,7 +126,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--switch-test", choices=("literal", "physical"), default="literal")
-    ap.add_argument("--max-days", type=float, default=400.0)
+    ap.add_argument("--max-days", type=float, default=365.0,
+                    help="simulated days at most (the field model's span bounds it)")
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
