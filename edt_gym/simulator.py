@@ -254,21 +254,46 @@ class Simulator:
         if not math.isfinite(check_time) or check_time < 0:
             raise ValueError(f"time = {time!r} must be finite and >= 0 [s]")
         self._states = states
-        run = np.full((self.n, L.N_RUN), np.nan)
-        for col in (L.R_STATUS, L.R_MAX_THETA, L.R_MAX_PHI, L.R_ON_TIME, L.R_REV_SUM,
-                    L.R_REV_TIME, L.R_CURRENT, L.R_WORK):
-            run[:, col] = 0.0
-        run[:, L.R_TIME] = check_time
+        self._run = _fresh_run(self.n, check_time)
         self._t_latest = check_time
-        run[:, L.R_T_END] = np.inf
-        self._run = run
         init_run(self._states, self.params, self._run)
         self._diag = None
         s = self.settings
-        # The argument tuple of one step, built once: step() is on the env's hot path.
-        self._step_args = (self._states, self.params, self._ctrl, self._run,
-                           self.field.epochs, self.field.g, self.field.h, self.field.nmax,
-                           s.step, s.steps_per_period, 1, False, 0, self._no_hist, self._n_rec)
+        # The argument tuples of one step, built once: step() is on the env's hot path.
+        common = (self._states, self.params, self._ctrl, self._run, self.field.epochs,
+                  self.field.g, self.field.h, self.field.nmax, s.step, s.steps_per_period, 1)
+        self._step_args = common + (False, 0, self._no_hist, self._n_rec)
+        self._step_active_args = common + (True, 0, self._no_hist, self._n_rec)
+
+    def reset_systems(self, indices, orbits=None, librations=None, environments=None):
+        """Re-initialise some systems in place, at time 0, optionally with new initial
+        orbits, librations and environments (one per index; the field model must stay
+        the batch's). The others are untouched."""
+        indices = [int(i) for i in np.atleast_1d(indices)]
+        for name, seq in (("orbits", orbits), ("librations", librations),
+                          ("environments", environments)):
+            if seq is not None and len(seq) != len(indices):
+                raise ValueError(f"{name} has {len(seq)} entries for {len(indices)} indices")
+        for j, i in enumerate(indices):
+            if not 0 <= i < self.n:
+                raise ValueError(f"system index {i} is outside [0, {self.n - 1}]")
+            orbit = orbits[j] if orbits is not None else self.orbits[i]
+            lib = librations[j] if librations is not None else self.librations[i]
+            env = environments[j] if environments is not None else self.environments[i]
+            if env.field_model != self.environments[0].field_model:
+                raise ValueError(f"Environment.field_model = {env.field_model!r} must stay "
+                                 f"the batch's {self.environments[0].field_model!r}")
+            validate_combination(orbit, env, self.settings)
+            self.orbits[i], self.librations[i], self.environments[i] = orbit, lib, env
+            self.params[i] = parameter_row(self.systems[i], env, self.settings,
+                                           self._fixed_field)
+            self._states[i] = initial_state(orbit, lib)
+            self._run[i] = _fresh_run(1, 0.0)[0]
+            init_run(self._states[i:i + 1], self.params[i:i + 1], self._run[i:i + 1])
+        if environments is not None:
+            self._t_field_end = min(_field_end_seconds(e) for e in self.environments)
+        self._t_latest = float(np.max(self._run[:, L.R_TIME]))
+        self._diag = None
 
     @property
     def states(self) -> np.ndarray:
@@ -314,12 +339,14 @@ class Simulator:
                 f"({self._t_field_end / SECONDS_PER_DAY:.2f} days after the epoch); valid: "
                 f"a run that ends inside the field model's span")
 
-    def step(self, currents):
-        """Advance every system by one control period with the currents [A] held.
+    def step(self, currents, active=None):
+        """Advance every system (or those where ``active`` is true) by one control
+        period with the currents [A] held.
 
         currents: a number (every system) or a sequence of N. Non-finite currents raise
         ``ValueError`` before anything moves; a state that goes non-finite raises
-        ``FloatingPointError`` naming the system and the time.
+        ``FloatingPointError`` naming the system and the time. Inactive systems keep
+        their state and time.
         """
         if self._ctrl_kind_given is False:
             self._ctrl[:, L.C_KIND] = L.KIND_GIVEN
@@ -333,7 +360,17 @@ class Simulator:
                              f"{currents!r} (shape {shape})") from None
         if self._t_latest + self.settings.control_period > self._t_field_end:
             self._check_field_span(self._t_latest + self.settings.control_period, "step")
-        code = self._step_kernel(*self._step_args)
+        if active is None:
+            code = self._step_kernel(*self._step_args)
+        else:
+            mask = np.asarray(active, dtype=bool)
+            if mask.shape != (self.n,):
+                raise ValueError(f"active must have shape ({self.n},), got {mask.shape}")
+            # The kernel skips systems whose status is not 'running' in this mode.
+            status = self._run[:, L.R_STATUS].copy()
+            self._run[:, L.R_STATUS] = np.where(mask, L.STATUS_RUNNING, L.STATUS_DONE)
+            code = self._step_kernel(*self._step_active_args)
+            self._run[~mask, L.R_STATUS] = status[~mask]
         self._t_latest += self.settings.control_period
         self._diag = None
         if code:
@@ -551,6 +588,16 @@ class Simulator:
     def mean_motion(self) -> np.ndarray:
         a = self.semi_major_axis
         return np.sqrt(MU_EARTH / a**3)
+
+
+def _fresh_run(n, time):
+    run = np.full((n, L.N_RUN), np.nan)
+    for col in (L.R_STATUS, L.R_MAX_THETA, L.R_MAX_PHI, L.R_ON_TIME, L.R_REV_SUM,
+                L.R_REV_TIME, L.R_CURRENT, L.R_WORK):
+        run[:, col] = 0.0
+    run[:, L.R_TIME] = time
+    run[:, L.R_T_END] = np.inf
+    return run
 
 
 def _field_end_seconds(environment: Environment) -> float:

@@ -1,0 +1,102 @@
+"""A Stable-Baselines3 ``VecEnv`` over the same batch as the native vector env.
+
+SB3 does not accept ``gymnasium.vector`` environments; this adapter speaks SB3's own
+protocol (same-step autoreset, ``terminal_observation`` and ``TimeLimit.truncated`` in
+the per-env info dicts, seeds through ``seed()``) over one Simulator, so training steps
+all N episodes with one compiled call. Needs the ``rl`` extra.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils.seeding import np_random
+from stable_baselines3.common.vec_env import VecEnv
+
+from edt_gym.envs.core import CONFIG_FIELDS, EnvConfig, EpisodeBatch
+from edt_gym.envs.deorbit import EDTDeorbitEnv, check_actions
+from edt_gym.observation import HIGH, LOW
+
+
+class EDTDeorbitSB3VecEnv(VecEnv):
+    """num_envs episodes of EDTDeorbit-v0 for SB3 (see ``EDTDeorbitEnv`` for the manual)."""
+
+    def __init__(self, num_envs: int = 8, **kwargs):
+        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
+            raise ValueError(f"num_envs = {num_envs!r} must be an integer >= 1")
+        unknown = set(kwargs) - set(CONFIG_FIELDS)
+        if unknown:
+            raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: "
+                             f"{sorted(CONFIG_FIELDS)}")
+        self.config = EnvConfig(**kwargs)
+        self.kwargs = dict(kwargs)
+        super().__init__(int(num_envs), spaces.Box(LOW, HIGH, dtype=np.float32),
+                         spaces.Box(-1.0, 1.0, (1,), np.float32))
+        self._batch = EpisodeBatch(self.config, self.num_envs)
+        self._rngs = [np_random(None)[0] for _ in range(self.num_envs)]
+        self._actions = None
+
+    def reset(self):
+        for i, s in enumerate(self._seeds):
+            if s is not None:
+                self._rngs[i] = np_random(int(s))[0]
+        options = self._options[0] if self._options and self._options[0] else None
+        self._batch.reset(list(range(self.num_envs)), self._rngs, options)
+        self._reset_seeds()
+        self._reset_options()
+        return self._batch.obs.copy()
+
+    def step_async(self, actions):
+        self._actions = check_actions(actions, self.num_envs)
+
+    def step_wait(self):
+        b = self._batch
+        lib, dep, tumbled, goal, truncated = b.step(self._actions * self.config.max_current)
+        penalty = np.where(tumbled, -self.config.tumble_penalty, 0.0)
+        terminated = tumbled | goal
+        truncated = truncated & ~terminated
+        rewards = (lib + dep + penalty).astype(np.float32)
+        dones = terminated | truncated
+        obs = b.obs.copy()
+        infos = [b.info(i, lib[i], dep[i], penalty[i]) for i in range(self.num_envs)]
+        ended = np.flatnonzero(dones)
+        if ended.size:
+            for i in ended:
+                infos[i]["terminal_observation"] = obs[i].copy()
+                infos[i]["TimeLimit.truncated"] = bool(truncated[i])
+            b.reset(list(ended), [self._rngs[i] for i in ended])
+            obs[ended] = b.obs[ended]
+        return obs, rewards, dones, infos
+
+    def close(self):
+        pass
+
+    def _indices(self, indices):
+        if indices is None:
+            return range(self.num_envs)
+        if isinstance(indices, int):
+            return [indices]
+        return indices
+
+    def get_attr(self, attr_name, indices=None):
+        if attr_name == "render_mode":
+            return [None for _ in self._indices(indices)]
+        value = getattr(self, attr_name)
+        return [value for _ in self._indices(indices)]
+
+    def set_attr(self, attr_name, value, indices=None):
+        raise AttributeError(f"EDTDeorbitSB3VecEnv does not set per-env attribute "
+                             f"{attr_name!r}; construct it with the arguments instead")
+
+    def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
+        raise AttributeError(f"EDTDeorbitSB3VecEnv has no per-env method {method_name!r}")
+
+    def env_is_wrapped(self, wrapper_class, indices=None):
+        return [False for _ in self._indices(indices)]
+
+    @property
+    def simulator(self):
+        return self._batch.sim
+
+
+__all__ = ["EDTDeorbitSB3VecEnv", "EDTDeorbitEnv"]
