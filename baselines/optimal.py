@@ -20,9 +20,11 @@ Non-dimensional model (MODEL.md (22)-(26)) with e = 0 and ' = d/ds, s = u - u_st
 argument of latitude travelled since the start of the horizon (the clock of the
 reference, MODEL.md's practical points), x = (theta, phi, theta', phi'):
 
-    theta'' = 2 (theta' + 1) phi' tan(phi) - 3 sin(theta) cos(theta) + C_u I bhat_theta / cos^2(phi)
+    theta'' = 2 (theta' + 1) phi' tan(phi) - 3 sin(theta) cos(theta)
+              + C_u I bhat_theta / cos^2(phi)
     phi''   = -[(theta' + 1)^2 + 3 cos^2(theta)] sin(phi) cos(phi) + C_u I bhat_phi
-    bhat_q  = (e_t x Bhat) . de_t/dq,   B = (mu_m / R^3) Bhat,   C_u = mu_m (m_M - m_S) / (2 m m* mu)
+    bhat_q  = (e_t x Bhat) . de_t/dq,   B = (mu_m / R^3) Bhat,
+    C_u     = mu_m (m_M - m_S) / (2 m m* mu)
 
 Derivation of C_u: Q_q = C_m (e_t x B) . de_t/dq with C_m = (m_M - m_S) l^2 I / (2m), and
 Qbar = Q / (m* l^2 nu_dot^2) with nu_dot^2 = mu / R^3 on a circular orbit, so

@@ -303,8 +303,9 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
 
 def test_two_day_closed_loop_is_stable_and_deorbits():
     """Two days at 44 deg with the defaults (w_E = 0.4, N = 50): no tumble, libration
-    below 60 deg, no solver failure, and the revolution-mean a falls by more than 1 km
-    (strategy 2 at chi = 18 deg: about 0.4 km/day)."""
+    below 60 deg, no solver failure, and the revolution-mean a falls by more than 0.3 km
+    between the first and last completed revolutions (the paper's 50 km in 126 days is
+    0.4 km/day)."""
     sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
     strat = OptimalStrategy()
     res = sim.run_deorbit(strat, max_days=2.0, progress=False)
@@ -314,7 +315,7 @@ def test_two_day_closed_loop_is_stable_and_deorbits():
     assert strat.n_failures == 0 and strat.n_solves >= 30
     a_mean = res.history[0]["a_mean"]
     a_mean = a_mean[np.isfinite(a_mean)]
-    assert a_mean[0] - a_mean[-1] > 1.0e3
+    assert a_mean[0] - a_mean[-1] > 0.3e3
 
 
 def test_predict_needs_attach_and_acts_like_the_policy():
