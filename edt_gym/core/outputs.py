@@ -13,7 +13,15 @@ import numpy as np
 from edt_gym.constants import MU_EARTH, R_EARTH
 from edt_gym.core.dynamics import field_eci, kinematics, motional_emf, switch_terms
 from edt_gym.core.elements import mee_to_rv
-from edt_gym.core.layout import P_GOAL_A, R_A_MEAN, R_CURRENT, R_T_TUMBLE, R_TIME
+from edt_gym.core.layout import (
+    P_GOAL_A,
+    R_A_MEAN,
+    R_CURRENT,
+    R_REV_SUM,
+    R_REV_TIME,
+    R_T_TUMBLE,
+    R_TIME,
+)
 from edt_gym.core.propagate import argument_of_latitude, coefficients_at, osculating_a
 from edt_gym.observation import ALTITUDE_SCALE, ANGLE_SCALE, EMF_SCALE, FIELD_SCALE
 
@@ -68,7 +76,13 @@ def env_outputs(states, prm_all, run, epochs, g_all, h_all, nmax, max_current, d
         x[X_EMF_OVER_E0] = emf / (dipole_moment / (rm * rm * rm) * vm)
         x[X_OMEGA] = omega
         x[X_A_OSC] = a
-        x[X_A_MEAN] = run[i, R_A_MEAN]
+        # The last completed revolution's mean; during the first, the running mean.
+        if not math.isnan(run[i, R_A_MEAN]):
+            x[X_A_MEAN] = run[i, R_A_MEAN]
+        elif run[i, R_REV_TIME] > 0.0:
+            x[X_A_MEAN] = run[i, R_REV_SUM] / run[i, R_REV_TIME]
+        else:
+            x[X_A_MEAN] = a
         x[X_ALTITUDE] = rm - R_EARTH
         x[X_EMF] = emf
 
