@@ -47,6 +47,8 @@ PLAN = {
         "batch_step": (50, 7),
         "batch_loop": (1.0, 3),  # simulated days
         "deorbit": (365.0, 3),  # max days
+        "env_single": (3000, 5),
+        "env_vector": (100, 5),
         "cached": 3,
     },
     "quick": {
@@ -55,6 +57,8 @@ PLAN = {
         "batch_step": (10, 3),
         "batch_loop": (0.05, 2),
         "deorbit": (5.0, 2),
+        "env_single": (300, 2),
+        "env_vector": (10, 2),
         "cached": 3,
     },
 }
@@ -186,6 +190,51 @@ def bench_step(n, repeats):
         samples.append((time.perf_counter() - t) / n * 1e6)
     return figure("Simulator().step(0.05), one 60 s step", samples, "us/step", repeats,
                   target=20.0, note=f"{n} consecutive steps per repeat after reset()")
+
+
+def bench_env_single(n, repeats):
+    """EDTDeorbit-v0 through gym.make (with its wrappers), zero current, resets included."""
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401  (registers the env)
+
+    env = gym.make("EDTDeorbit-v0")
+    env.reset(seed=0)
+    action = np.zeros(1, dtype=np.float32)
+    env.step(action)  # compile
+    samples = []
+    for _ in range(repeats):
+        env.reset(seed=0)
+        t = time.perf_counter()
+        for _ in range(n):
+            _, _, terminated, truncated, _ = env.step(action)
+            if terminated or truncated:
+                env.reset()
+        samples.append(n / (time.perf_counter() - t))
+    return figure("env via gym.make, single", samples, "steps/s", repeats, target=20_000.0,
+                  better="higher", note=f"{n} steps per repeat, action 0")
+
+
+def bench_env_vector(n, repeats):
+    """gym.make_vec("EDTDeorbit-v0", num_envs=64): the native batched VectorEnv."""
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401
+
+    env = gym.make_vec("EDTDeorbit-v0", num_envs=BATCH)
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-0.2, 0.2, (BATCH, 1)).astype(np.float32)
+    env.step(actions)  # compile
+    samples = []
+    for _ in range(repeats):
+        env.reset(seed=0)
+        t = time.perf_counter()
+        for _ in range(n):
+            env.step(actions)
+        samples.append(n * BATCH / (time.perf_counter() - t))
+    return figure(f"vector env, {BATCH} envs (make_vec)", samples, "env-steps/s", repeats,
+                  target=100_000.0, better="higher", note=f"{n} steps of {BATCH} per repeat")
 
 
 def bench_batch_step(n, repeats, threads=None):
@@ -375,6 +424,9 @@ def main(argv=None) -> int:
     figures["batch64_loop_per_s"] = bench_batch_loop(*plan["batch_loop"])
     log("deorbit ...")
     figures["deorbit_s"] = bench_deorbit(*plan["deorbit"], quick=args.quick)
+    log("env ...")
+    figures["env_single_per_s"] = bench_env_single(*plan["env_single"])
+    figures["env_vector64_per_s"] = bench_env_vector(*plan["env_vector"])
     log("import + compile (subprocesses) ...")
     figures["import_cold_s"], figures["import_cached_s"] = bench_import(plan["cached"],
                                                                         args.quick)
