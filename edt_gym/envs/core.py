@@ -22,6 +22,7 @@ from edt_gym.core.outputs import (
     X_ALTITUDE,
     X_EMF,
     env_outputs,
+    env_outputs_parallel,
     step_terms,
 )
 from edt_gym.observation import N_OBS
@@ -37,7 +38,7 @@ from edt_gym.params import (
     check_range,
 )
 from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
-from edt_gym.simulator import Simulator
+from edt_gym.simulator import PARALLEL_THRESHOLD, Simulator
 
 STEPS_PER_DAY = 1440  # at the default 60 s control period
 FULL_DEORBIT_DAYS = 365.0
@@ -191,9 +192,9 @@ class EpisodeBatch:
 
     def _refresh(self):
         s = self.sim
-        env_outputs(s._states, s.params, s._run, s.field.epochs, s.field.g, s.field.h,
-                    s.field.nmax, self.config.max_current, DIPOLE_MOMENT_PAPER, self.obs,
-                    self.aux)
+        kernel = env_outputs_parallel if self.n >= PARALLEL_THRESHOLD else env_outputs
+        kernel(s._states, s.params, s._run, s.field.epochs, s.field.g, s.field.h, s.field.nmax,
+               self.config.max_current, DIPOLE_MOMENT_PAPER, self.obs, self.aux)
 
     def reset(self, indices, rngs, options=None):
         """New episodes for the given systems, drawn from their generators."""
