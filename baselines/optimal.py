@@ -295,7 +295,8 @@ class LibrationOCP:
     def __init__(self, n_nodes: int = DEFAULT_NODES, horizon: float = TWO_PI,
                  max_current: float = 0.1, dipole: Dipole | None = None,
                  system: TetherSystem | None = None, angle_bound: float = 1.4,
-                 time_limit: float = 2.0, max_iter: int = 300, tol: float = 1e-8):
+                 time_limit: float = 2.0, max_iter: int = 300, tol: float = 1e-8,
+                 ipopt_options: dict | None = None):
         import casadi as ca
 
         self.n = int(n_nodes)
@@ -343,7 +344,8 @@ class LibrationOCP:
         ubx[4 * n:] = 1.0
         self._lbx, self._ubx = lbx, ubx
         base = {"print_level": 0, "sb": "yes", "tol": tol, "max_iter": int(max_iter),
-                "max_wall_time": self.time_limit, "mu_strategy": "adaptive"}
+                "max_wall_time": self.time_limit, "mu_strategy": "adaptive",
+                **(ipopt_options or {})}
         opts = {"ipopt": base, "print_time": False, "expand": True}
         self._solver_cold = ca.nlpsol("ocp_cold", "ipopt", self._nlp, opts)
         self._warm_opts = {"ipopt": dict(base, warm_start_init_point="yes",

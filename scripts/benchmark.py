@@ -460,5 +460,81 @@ def main(argv=None) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------- strategy 3
+# Appended by the optimal-strategy work (baselines/optimal.py); run with --optimal.
+# Figures: one-orbit LG solve (N = 50) cold and warm, and a full strategy-3 deorbit at
+# 44 deg; written to results/benchmark_optimal.json (not benchmark.json).
+
+
+def bench_optimal_solve(repeats):
+    """One-orbit solves: cold (from the constant-state guess) and warm (from the previous
+    orbit's solution, primal and multipliers), as in a receding-horizon run."""
+    from baselines.optimal import LibrationOCP, horizon_context, sim_nondimensional_state
+    from edt_gym import InitialOrbit
+
+    sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
+    ocp = LibrationOCP()
+    ctx = horizon_context(sim, ocp.dipole, 0.4)
+    x0 = sim_nondimensional_state(sim)
+    ocp.solve(x0, ctx)  # warm-up (first call allocations)
+    cold = [ocp.solve(x0 + np.array([0.01 * k, -0.01 * k, 0.0, 0.0]), ctx).wall
+            for k in range(repeats)]
+    sol = ocp.solve(x0, ctx)
+    warm, iters = [], []
+    for k in range(repeats + 1):
+        c = ctx.copy()
+        c[2] += 0.42 * (k + 1)  # the Earth turns about 24 deg per orbit
+        sol = ocp.solve(sol.end_state, c, warm=sol)
+        if k:  # the first warm solve also builds the warm solver
+            warm.append(sol.wall)
+            iters.append(sol.iterations)
+    return (figure("strategy 3: one-orbit solve, cold (N = 50)", cold, "s", repeats),
+            figure("strategy 3: one-orbit solve, warm (N = 50)", warm, "s", repeats,
+                   target=0.1, median_iterations=statistics.median(iters)))
+
+
+def bench_optimal_deorbit(max_days, repeats):
+    """A full strategy-3 deorbit at 44 deg (w_E default, N = 50), problem build excluded."""
+    from baselines.optimal import OptimalStrategy
+    from edt_gym import InitialOrbit
+
+    samples, extra = [], {}
+    for _ in range(repeats):
+        sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
+        strat = OptimalStrategy().attach(sim)
+        t = time.perf_counter()
+        res = sim.run_deorbit(strat, max_days=max_days, progress=False)
+        samples.append(time.perf_counter() - t)
+        s = strat.summary()
+        extra = {"days_goal_osculating": float(res.days_goal_osculating[0]),
+                 "days_simulated": float(res.days_simulated[0]), "n_solves": s["n_solves"],
+                 "n_failures": s["n_failures"], "solve_wall_total": s["solve_wall_total"]}
+    return figure(f"strategy 3: deorbit at 44 deg ({max_days:g} days max)", samples, "s",
+                  repeats, target=180.0 if max_days >= 365 else None, **extra)
+
+
+def main_optimal(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="strategy-3 benchmark (--optimal)")
+    parser.add_argument("--out", type=Path, default=REPO / "results" / "benchmark_optimal.json")
+    parser.add_argument("--quick", action="store_true", help="1-day deorbit, 3 solves each")
+    args = parser.parse_args(argv)
+    info = machine()
+    figures = {}
+    print("strategy 3: solves ...", file=sys.stderr, flush=True)
+    figures["optimal_solve_cold_s"], figures["optimal_solve_warm_s"] = \
+        bench_optimal_solve(3 if args.quick else 15)
+    print("strategy 3: deorbit ...", file=sys.stderr, flush=True)
+    figures["optimal_deorbit_s"] = bench_optimal_deorbit(1.0 if args.quick else 365.0, 1)
+    info["load_average_end"] = list(os.getloadavg())
+    print(table(figures))
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    with open(args.out, "w") as f:
+        json.dump(_clean({"mode": "quick" if args.quick else "full", "machine": info,
+                          "figures": figures}), f, indent=1)
+    return 0
+
+
 if __name__ == "__main__":
+    if "--optimal" in sys.argv[1:]:  # strategy 3's figures (section above)
+        sys.exit(main_optimal([a for a in sys.argv[1:] if a != "--optimal"]))
     sys.exit(main())
