@@ -1,0 +1,127 @@
+"""A trained agent as a policy on RAW env observations, with the same SB3-style
+``predict(observation, state=None, episode_start=None, deterministic=True)`` as the
+baselines, so that one harness evaluates both.
+
+``TrainedAgent.load(run_dir)`` reads the run's ``config.json`` (observation selection),
+the model and the ``VecNormalize`` statistics. Deterministic predictions go through a NumPy
+copy of the actor network (PPO: the Gaussian mean clipped to [-1, 1]; SAC: tanh of the
+mean), about ten times faster than ``model.predict`` for one observation; the test suite
+checks it against ``model.predict``.
+"""
+
+from __future__ import annotations
+
+import json
+import pickle
+from pathlib import Path
+
+import numpy as np
+
+from agents.envs import check_indices, normalize_observation
+
+
+def _numpy_mlp(modules):
+    """[(W, b) or activation name] for a torch Sequential of Linear and activations."""
+    import torch.nn as nn
+
+    layers = []
+    for m in modules:
+        if isinstance(m, nn.Linear):
+            layers.append((m.weight.detach().cpu().numpy().astype(np.float64),
+                           m.bias.detach().cpu().numpy().astype(np.float64)))
+        elif isinstance(m, nn.Tanh):
+            layers.append("tanh")
+        elif isinstance(m, nn.ReLU):
+            layers.append("relu")
+        elif isinstance(m, nn.Flatten | nn.Identity):
+            continue
+        else:
+            return None
+    return layers
+
+
+def _run(layers, x):
+    for layer in layers:
+        if layer == "tanh":
+            x = np.tanh(x)
+        elif layer == "relu":
+            x = np.maximum(x, 0.0)
+        else:
+            w, b = layer
+            x = x @ w.T + b
+    return x
+
+
+class TrainedAgent:
+    """An SB3 model plus its normalisation, acting on raw EDTDeorbit-v0 observations."""
+
+    def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
+                 obs_indices=None, name: str = "agent", fast: bool = True):
+        self.model = model
+        self.obs_rms = obs_rms
+        self.clip_obs = float(clip_obs)
+        self.epsilon = float(epsilon)
+        self.indices = np.asarray(check_indices(obs_indices), dtype=np.int64)
+        self.name = name
+        self._layers = self._extract() if fast else None
+
+    @classmethod
+    def load(cls, path, best: bool = False, name: str | None = None, fast: bool = True):
+        """From a run folder (``model.zip`` or, with best, ``best_model.zip``) or a model
+        .zip beside its ``vecnormalize.pkl`` and ``config.json``."""
+        from agents.training import algo_class
+
+        path = Path(path)
+        run_dir = path if path.is_dir() else path.parent
+        model_path = path if not path.is_dir() else \
+            path / ("best_model.zip" if best else "model.zip")
+        config = json.loads((run_dir / "config.json").read_text())
+        stem = "best_vecnormalize.pkl" if model_path.name.startswith("best") else \
+            "vecnormalize.pkl"
+        obs_rms, clip_obs, eps = None, 10.0, 1e-8
+        if (run_dir / stem).exists():
+            with open(run_dir / stem, "rb") as f:
+                vn = pickle.load(f)
+            if vn.norm_obs:
+                obs_rms, clip_obs, eps = vn.obs_rms, vn.clip_obs, vn.epsilon
+        model = algo_class(config["algo"]).load(model_path, device="cpu")
+        label = name or f"{config['algo'].upper()} ({run_dir.name})"
+        return cls(model, obs_rms, clip_obs, eps, config["hyperparams"].get("obs_indices"),
+                   label, fast)
+
+    def _extract(self):
+        from stable_baselines3 import PPO, SAC
+
+        pol = self.model.policy
+        try:
+            if isinstance(self.model, PPO) and not pol.use_sde:
+                if not pol.share_features_extractor and \
+                        type(pol.pi_features_extractor).__name__ != "FlattenExtractor":
+                    return None
+                body = _numpy_mlp(pol.mlp_extractor.policy_net)
+                head = _numpy_mlp([pol.action_net])
+                return None if body is None or head is None else ("ppo", body + head)
+            if isinstance(self.model, SAC) and not pol.actor.use_sde:
+                body = _numpy_mlp(pol.actor.latent_pi)
+                head = _numpy_mlp([pol.actor.mu])
+                return None if body is None or head is None else ("sac", body + head)
+        except AttributeError:
+            return None
+        return None
+
+    def normalize(self, observation) -> np.ndarray:
+        o = np.asarray(observation, dtype=np.float32)[..., self.indices]
+        if self.obs_rms is None:
+            return o
+        return normalize_observation(o, self.obs_rms, self.clip_obs, self.epsilon)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        """Raw observation (14,) or (n, 14) -> (action (1,) or (n, 1) in [-1, 1], state)."""
+        x = self.normalize(observation)
+        if deterministic and self._layers is not None:
+            kind, layers = self._layers
+            y = _run(layers, x.astype(np.float64))
+            y = np.tanh(y) if kind == "sac" else np.clip(y, -1.0, 1.0)
+            return y.astype(np.float32), state
+        action, state = self.model.predict(x, state, episode_start, deterministic)
+        return np.clip(action, -1.0, 1.0).astype(np.float32), state
