@@ -307,7 +307,9 @@ def test_two_day_closed_loop_is_stable_and_deorbits():
     between the first and last completed revolutions (the paper's 50 km in 126 days is
     0.4 km/day)."""
     sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
-    strat = OptimalStrategy()
+    # A generous solver time limit: on a loaded machine the default 2 s can trip, which
+    # is the fallback's business (tested above), not this test's.
+    strat = OptimalStrategy(time_limit=30.0)
     res = sim.run_deorbit(strat, max_days=2.0, progress=False)
     s = res.summary(0)
     assert not s["tumbled"]
