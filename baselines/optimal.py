@@ -63,7 +63,7 @@ from baselines.direct import DirectStrategy, strategy_2
 from edt_gym import observation as obs_layout
 from edt_gym.constants import IGRF_REFERENCE_RADIUS, MU_EARTH, OMEGA_EARTH
 from edt_gym.params import Environment, TetherSystem
-from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT, performance_integrand, reference_emf
+from edt_gym.performance import performance_integrand, reference_emf
 
 log = logging.getLogger(__name__)
 
@@ -71,6 +71,12 @@ TWO_PI = 2.0 * math.pi
 DEFAULT_NODES = 50
 DEFAULT_GAINS = (0.1, 0.1)
 SUCCESS_STATUSES = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+OPTIMAL_DEORBIT_WEIGHT = 0.25
+"""Strategy 3's default w_E, chosen by scripts/wE_tradeoff.py's rule: the largest w_E whose
+full deorbit is stable, within 10 % of the paper's time and with a smaller maximum
+libration than strategy 2 at chi = 18 deg. At 44 deg: 129.96 days (+3.2 %), 50.9 deg
+against 51.2 deg; at 65 deg: 178.82 days (+3.5 %), 36.6 deg against 54.2 deg
+(results/optimal.json). The env's reward keeps edt_gym.performance's 0.4 (MODEL.md)."""
 Q_MIN = 0.5
 """[1/A] |q_H| below which the tracking law does not divide (I_H = 0)."""
 
@@ -508,7 +514,7 @@ class OptimalStrategy:
     max_periods: re-solve after this many control periods even if u has not wrapped.
     """
 
-    def __init__(self, deorbit_weight: float = DEFAULT_DEORBIT_WEIGHT,
+    def __init__(self, deorbit_weight: float = OPTIMAL_DEORBIT_WEIGHT,
                  n_nodes: int = DEFAULT_NODES, max_current: float = 0.1, dipole=None,
                  gains=DEFAULT_GAINS, warm_start: bool = True, time_limit: float = 2.0,
                  fallback: DirectStrategy | None = None, max_periods: int = 110,

@@ -37,9 +37,12 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "scripts"))
 
 from baselines.direct import DirectStrategy  # noqa: E402
-from baselines.optimal import DEFAULT_NODES, OptimalStrategy  # noqa: E402
+from baselines.optimal import (  # noqa: E402
+    DEFAULT_NODES,
+    OPTIMAL_DEORBIT_WEIGHT,  # noqa: E402
+    OptimalStrategy,
+)
 from edt_gym import Environment, InitialOrbit, Settings, Simulator  # noqa: E402
-from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT  # noqa: E402
 
 PAPER_S3 = {44.0: 125.92, 65.0: 172.74}
 PAPER_S2_CHI18 = {44.0: 127.03, 65.0: 150.61}
@@ -48,7 +51,7 @@ CHI = 18.0
 INCLINATIONS = (44.0, 65.0)
 
 
-def run_strategy3(inclination_deg, deorbit_weight=DEFAULT_DEORBIT_WEIGHT,
+def run_strategy3(inclination_deg, deorbit_weight=OPTIMAL_DEORBIT_WEIGHT,
                   n_nodes=DEFAULT_NODES, max_days=365.0, record_interval=60.0,
                   dipole=None, warm_start=True):
     """One full strategy-3 deorbit; returns a dict (summary, strategy counters, wall time,
@@ -276,7 +279,7 @@ def _clean(x):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--max-days", type=float, default=365.0)
-    ap.add_argument("--w-e", type=float, default=DEFAULT_DEORBIT_WEIGHT, help="w_E of f_F")
+    ap.add_argument("--w-e", type=float, default=OPTIMAL_DEORBIT_WEIGHT, help="w_E of f_F")
     ap.add_argument("--nodes", type=int, default=DEFAULT_NODES, help="LG nodes N")
     ap.add_argument("--dipole", choices=("simulation", "paper"), default="simulation",
                     help="the OCP's dipole: IGRF degree 1 at the epoch (default) or the "
