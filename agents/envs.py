@@ -5,10 +5,13 @@ Rewards:
 
 - ``{"kind": "paper"}`` (default): the env's own reward, minus the integral of the paper's
   f_F over the step and the tumble penalty (``EDTDeorbitEnv``'s manual).
-- ``{"kind": "hinge", "limit_deg": 40, "weight": 1.0}``: the paper's reward minus
+- ``{"kind": "hinge", "limit_deg": 45, "weight": 20.0, "libration_scale": 0.0}``: the
+  deorbit work and the tumble penalty of the paper's reward, ``libration_scale`` times its
+  quadratic libration term (0: dropped), minus a hinge penalty on libration beyond a limit,
   ``weight * d_nu * (max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2)`` (angles in rad,
-  d_nu ~ 0.066 the step on the argument-of-latitude clock): a penalty on libration beyond a
-  limit only. ``info["shaping"]`` holds the added term.
+  d_nu ~ 0.066 the step on the argument-of-latitude clock): deorbit as fast as possible
+  while the libration stays inside the limit. ``info["shaping"]`` holds the change from the
+  paper's reward.
 """
 
 from __future__ import annotations
@@ -46,9 +49,11 @@ class SelectObservation(VecEnvWrapper):
 
 
 class HingeReward(VecEnvWrapper):
-    """The paper's reward plus a hinge penalty on libration beyond ``limit_deg``."""
+    """Deorbit work + tumble penalty + libration_scale * libration term - hinge penalty on
+    libration beyond ``limit_deg``."""
 
-    def __init__(self, venv, limit_deg: float = 40.0, weight: float = 1.0):
+    def __init__(self, venv, limit_deg: float = 45.0, weight: float = 20.0,
+                 libration_scale: float = 0.0):
         super().__init__(venv)
         if not 0.0 < float(limit_deg) < 85.0:
             raise ValueError(f"limit_deg = {limit_deg!r}; valid: (0, 85)")
@@ -56,6 +61,7 @@ class HingeReward(VecEnvWrapper):
             raise ValueError(f"weight = {weight!r}; valid: >= 0")
         self.limit = math.radians(float(limit_deg))
         self.weight = float(weight)
+        self.libration_scale = float(libration_scale)
 
     def reset(self):
         return self.venv.reset()
@@ -66,9 +72,12 @@ class HingeReward(VecEnvWrapper):
         for i, info in enumerate(infos):
             over_t = max(0.0, abs(info["theta"]) - self.limit)
             over_p = max(0.0, abs(info["phi"]) - self.limit)
-            shaping = -self.weight * D_NU * (over_t ** 2 + over_p ** 2)
-            info["shaping"] = shaping
-            rewards[i] += shaping
+            hinge = -self.weight * D_NU * (over_t ** 2 + over_p ** 2)
+            shaped = info["deorbit_work"] + info["tumble_penalty"] + hinge + \
+                self.libration_scale * info["libration"]
+            info["shaping"] = shaped - (info["deorbit_work"] + info["tumble_penalty"] +
+                                        info["libration"])
+            rewards[i] = shaped
         return obs, rewards.astype(np.float32), dones, infos
 
 
@@ -87,7 +96,8 @@ def check_reward(reward: dict | None) -> dict:
     kind = reward.get("kind", "paper")
     if kind not in REWARD_KINDS:
         raise ValueError(f"reward kind = {kind!r}; valid: {', '.join(REWARD_KINDS)}")
-    extra = set(reward) - ({"kind"} if kind == "paper" else {"kind", "limit_deg", "weight"})
+    extra = set(reward) - ({"kind"} if kind == "paper" else
+                           {"kind", "limit_deg", "weight", "libration_scale"})
     if extra:
         raise ValueError(f"reward {kind!r} takes no {sorted(extra)}")
     return reward
@@ -101,7 +111,8 @@ def make_vec_env(n_envs: int, env_kwargs: dict | None = None, seed: int | None =
         venv.seed(int(seed))
     reward = check_reward(reward)
     if reward["kind"] == "hinge":
-        venv = HingeReward(venv, reward.get("limit_deg", 40.0), reward.get("weight", 1.0))
+        venv = HingeReward(venv, reward.get("limit_deg", 45.0), reward.get("weight", 20.0),
+                           reward.get("libration_scale", 0.0))
     if obs_indices is not None and list(obs_indices) != list(range(N_OBS)):
         venv = SelectObservation(venv, obs_indices)
     return venv

@@ -36,11 +36,12 @@ from pathlib import Path
 import numpy as np
 
 from agents.callbacks import ON_THRESHOLD
-from edt_gym.constants import R_EARTH
+from edt_gym.constants import R_EARTH, SECONDS_PER_DAY
+from edt_gym.envs.core import FULL_DEORBIT_DAYS
 from edt_gym.envs.deorbit import EDTDeorbitEnv
 
 GOAL_A = R_EARTH + 450.0e3
-BIN_DAYS = 0.25  # resolution of the stored histories (envelopes and means per bin)
+BIN_DAYS = 0.5  # resolution of the stored histories (envelopes and means per bin)
 RANDOM_STARTS = {"libration_deg": 10.0, "libration_rate": 0.2,
                  "arg_latitude_deg": (0.0, 360.0), "greenwich_angle_deg": (0.0, 360.0),
                  "epoch_offset_days": (0.0, 100.0), "f107": (70.0, 150.0)}
@@ -79,7 +80,10 @@ def make_policy(spec: str):
     if not path.exists():
         raise ValueError(f"policy {spec!r}: not strategy1:CHI, strategy2:CHI, strategy3 or "
                          "an existing run folder / model .zip")
-    return TrainedAgent.load(path, best=best)
+    agent = TrainedAgent.load(path, best=best)
+    if best:
+        agent.name += " best"
+    return agent
 
 
 def policy_name(policy, spec: str | None = None) -> str:
@@ -169,8 +173,17 @@ def run_deorbit(policy, inclination_deg: float = 44.0, env_kwargs: dict | None =
     tumbled = False
     days_mean = math.nan
     t0 = time.perf_counter()
+    span_end = False
     while not (terminated or truncated):
-        obs, _, terminated, truncated, info = env.step(_action(policy, obs))
+        try:
+            obs, _, terminated, truncated, info = env.step(_action(policy, obs))
+        except ValueError as exc:
+            # The field model's span (IGRF-13 to 2025) ends before the env's 365-day limit
+            # when the epoch is shifted: count the run as truncated there.
+            if "span" not in str(exc):
+                raise
+            span_end = truncated = True
+            break
         rec.add(info)
         lib_sum += info["libration"]
         dep_sum += info["deorbit_work"]
@@ -191,7 +204,9 @@ def run_deorbit(policy, inclination_deg: float = 44.0, env_kwargs: dict | None =
         # simulator, observation and terms) with the same policy until the mean crosses.
         # TODO(env): an env argument to stop at the mean goal would make this public.
         batch = env.unwrapped._batch
-        limit = days_end + mean_extra_days
+        sim = env.simulator
+        # Not past the env's own 365-day limit (the field model's span ends soon after).
+        limit = min(days_end + mean_extra_days, FULL_DEORBIT_DAYS)
         while True:
             a = _action(policy, batch.obs[0].copy())
             lib, dep, tumb, _, _ = batch.step(a * max_current)
@@ -202,13 +217,14 @@ def run_deorbit(policy, inclination_deg: float = 44.0, env_kwargs: dict | None =
             if info["mean_semi_major_axis"] <= GOAL_A:
                 days_mean = info["time_days"]
                 break
-            if tumb[0] or info["time_days"] >= limit:
+            t_next = info["time_days"] * SECONDS_PER_DAY + 2 * sim.settings.control_period
+            if tumb[0] or info["time_days"] >= limit or t_next > sim._t_field_end:
                 break
     wall = time.perf_counter() - t0
     d = rec.data[: rec.n]
     metrics = {
         "days_osculating": days_osc, "days_mean": days_mean, "tumbled": bool(tumbled),
-        "days_tumble": days_tumble,
+        "days_tumble": days_tumble, "field_span_end": span_end,
         "max_theta_deg": float(np.degrees(np.max(np.abs(d[:, 3])))),
         "max_phi_deg": float(np.degrees(np.max(np.abs(d[:, 4])))),
         "J": float(-(lib_sum + dep_sum)), "J_libration": float(-lib_sum),
@@ -249,7 +265,10 @@ def run_cases(jobs, workers: int = 1, log=print) -> list[dict]:
     results = [None] * len(jobs)
     if workers <= 1:
         for k, job in enumerate(jobs):
-            results[k] = run_case(job)
+            try:
+                results[k] = run_case(job)
+            except Exception as exc:  # noqa: BLE001 - report the case, keep the others
+                results[k] = _failed(job, exc)
             _log_done(log, results[k])
         return results
     import multiprocessing as mp
@@ -258,13 +277,26 @@ def run_cases(jobs, workers: int = 1, log=print) -> list[dict]:
     with ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
         futures = {pool.submit(run_case, job): k for k, job in enumerate(jobs)}
         for fut in as_completed(futures):
-            results[futures[fut]] = fut.result()
-            _log_done(log, results[futures[fut]])
+            k = futures[fut]
+            try:
+                results[k] = fut.result()
+            except Exception as exc:  # noqa: BLE001 - report the case, keep the others
+                results[k] = _failed(jobs[k], exc)
+            _log_done(log, results[k])
     return results
+
+
+def _failed(job, exc) -> dict:
+    return {"spec": job["spec"], "name": job["spec"], "inclination_deg": job["inclination_deg"],
+            "random_start": bool(job.get("random")), "error": f"{type(exc).__name__}: {exc}",
+            "metrics": None, "history": {}}
 
 
 def _log_done(log, r):
     if log is None:
+        return
+    if r.get("error"):
+        log(f"  {r['name']} at {r['inclination_deg']:.0f} deg FAILED: {r['error']}")
         return
     m = r["metrics"]
     what = f"tumbled at day {m['days_tumble']:.2f}" if m["tumbled"] else \
@@ -288,6 +320,10 @@ def table(results) -> str:
     for r in results:
         if r.get("random_start"):
             continue
+        if r.get("error"):
+            lines.append(f"| {r['inclination_deg']:.0f} | {r['name']} | failed: {r['error']} |"
+                         + " |" * 6)
+            continue
         m = r["metrics"]
         tumble = f"yes (day {m['days_tumble']:.2f})" if m["tumbled"] else "no"
         lines.append(
@@ -301,7 +337,7 @@ def random_table(results) -> str:
     """Markdown summary of the randomised-start runs, per policy and inclination."""
     rows = {}
     for r in results:
-        if r.get("random_start"):
+        if r.get("random_start") and not r.get("error"):
             rows.setdefault((r["inclination_deg"], r["name"]), []).append(r["metrics"])
     if not rows:
         return ""
@@ -339,12 +375,13 @@ def figures(results, out_dir) -> list[Path]:
             axes[0].plot(h["days"], h["a_osc_min_km"], color=c, lw=0.5, alpha=0.5)
             axes[1].plot(h["days"], h["max_abs_theta_deg"], color=c, lw=0.8, label=r["name"])
             axes[2].plot(h["days"], h["max_abs_phi_deg"], color=c, lw=0.8, label=r["name"])
-            axes[3].plot(h["days"], h["on_fraction"], color=c, lw=0.8, label=r["name"])
+            axes[3].plot(h["days"], h["mean_abs_current"], color=c, lw=0.8, label=r["name"])
+            axes[3].plot(h["days"], h["on_fraction"], color=c, lw=0.5, ls="--")
         axes[0].axhline(450.0, color="k", ls=":", lw=0.8)
         axes[0].set_ylabel("a - R_E [km]\n(mean; thin: osc. min per bin)")
         axes[1].set_ylabel(f"max |theta| per {BIN_DAYS} day [deg]")
         axes[2].set_ylabel(f"max |phi| per {BIN_DAYS} day [deg]")
-        axes[3].set_ylabel("current on-fraction")
+        axes[3].set_ylabel(f"mean |I| / I_max per {BIN_DAYS} day\n(dashed: on-fraction)")
         axes[3].set_xlabel("days")
         axes[0].set_title(f"full deorbits at i = {inc:.0f} deg (EDTDeorbit-v0, paper's system)")
         axes[0].legend(fontsize=7)

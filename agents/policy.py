@@ -75,7 +75,10 @@ class TrainedAgent:
         run_dir = path if path.is_dir() else path.parent
         model_path = path if not path.is_dir() else \
             path / ("best_model.zip" if best else "model.zip")
-        config = json.loads((run_dir / "config.json").read_text())
+        config_path = run_dir / "config.json"
+        if not config_path.exists() and (run_dir.parent / "config.json").exists():
+            config_path = run_dir.parent / "config.json"  # a run's checkpoints/model.zip
+        config = json.loads(config_path.read_text())
         stem = "best_vecnormalize.pkl" if model_path.name.startswith("best") else \
             "vecnormalize.pkl"
         obs_rms, clip_obs, eps = None, 10.0, 1e-8
@@ -85,7 +88,7 @@ class TrainedAgent:
             if vn.norm_obs:
                 obs_rms, clip_obs, eps = vn.obs_rms, vn.clip_obs, vn.epsilon
         model = algo_class(config["algo"]).load(model_path, device="cpu")
-        label = name or f"{config['algo'].upper()} ({run_dir.name})"
+        label = name or f"{config['algo'].upper()} ({config_path.parent.name})"
         return cls(model, obs_rms, clip_obs, eps, config["hyperparams"].get("obs_indices"),
                    label, fast)
 

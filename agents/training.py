@@ -143,7 +143,8 @@ def train(config: dict, run_dir, progress_bar: bool = False, verbose: int = 1,
                 reset_num_timesteps=not state, tb_log_name=algo.upper(),
                 progress_bar=progress_bar)
     wall = time.perf_counter() - t0
-    evaluation.evaluate()
+    if not evaluation.history or evaluation.history[-1]["timesteps"] != model.num_timesteps:
+        evaluation.evaluate()
     checkpoint.save()
     model.save(run_dir / "model.zip")
     model.get_vec_normalize_env().save(str(run_dir / "vecnormalize.pkl"))

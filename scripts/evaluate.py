@@ -26,7 +26,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-SHIPPED = ("results/agents/ppo", "results/agents/sac")
+SHIPPED = ("results/agents/ppo", "results/agents/ppo_hinge", "results/agents/sac")
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25")
 
 
@@ -41,9 +41,13 @@ def main(argv=None):
     ap.add_argument("policies", nargs="*", help="policy specs (see above)")
     ap.add_argument("--inclinations", nargs="+", type=float, default=[44.0, 65.0])
     ap.add_argument("--random-starts", type=int, default=0, metavar="K",
-                    help="also K full deorbits per policy and inclination from randomised "
-                         "starts (10 deg, 0.2 rate, any u, Earth phase, epoch +0-100 d, "
-                         "F10.7 70-150), seeds 0..K-1")
+                    help="also K full deorbits per trained agent and inclination from "
+                         "randomised starts (10 deg, 0.2 rate, any u, Earth phase, epoch "
+                         "+0-100 d, F10.7 70-150), seeds 0..K-1")
+    ap.add_argument("--random-baselines", action="store_true",
+                    help="run the randomised starts for the strategies too")
+    ap.add_argument("--only-random", action="store_true",
+                    help="skip the default-start cases (with --random-starts)")
     ap.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE",
                     help="EDTDeorbit-v0 arguments for every case (values as YAML)")
     ap.add_argument("--workers", type=int, default=2, help="processes (default 2)")
@@ -55,11 +59,13 @@ def main(argv=None):
 
     specs = args.policies or default_policies()
     kwargs = parse_kwargs(args.env_kwargs)
-    jobs = [{"spec": s, "inclination_deg": inc, "env_kwargs": kwargs, "seed": 0}
-            for inc in args.inclinations for s in specs]
+    jobs = [] if args.only_random else \
+        [{"spec": s, "inclination_deg": inc, "env_kwargs": kwargs, "seed": 0}
+         for inc in args.inclinations for s in specs]
     jobs += [{"spec": s, "inclination_deg": inc, "env_kwargs": kwargs, "seed": k,
               "random": True}
-             for inc in args.inclinations for s in specs for k in range(args.random_starts)]
+             for inc in args.inclinations for s in specs for k in range(args.random_starts)
+             if args.random_baselines or not s.startswith("strategy")]
     print(f"{len(jobs)} full deorbits of {len(specs)} policies on {args.workers} worker(s)")
     start = time.perf_counter()
     results = run_cases(jobs, args.workers)

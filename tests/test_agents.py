@@ -165,3 +165,23 @@ def test_ppo_throughput_reports_steps_and_env_share():
 
     r = ppo_throughput(2.0, n_envs=4)
     assert r["steps"] > 0 and r["env_steps_per_s"] > 0 and 0 < r["env_time_share"] < 1
+
+
+def test_hinge_reward_replaces_the_libration_term_by_a_hinge():
+    import math
+
+    from agents.envs import D_NU, make_vec_env
+
+    env = make_vec_env(2, {"max_episode_steps": 50, "libration_deg": 60.0}, 0, None,
+                       {"kind": "hinge", "limit_deg": 30.0, "weight": 5.0})
+    env.reset()
+    for _ in range(3):
+        _, rewards, _, infos = env.step(np.ones((2, 1), dtype=np.float32))
+    for r, info in zip(rewards, infos):
+        lim = math.radians(30.0)
+        hinge = -5.0 * D_NU * (max(0.0, abs(info["theta"]) - lim) ** 2
+                               + max(0.0, abs(info["phi"]) - lim) ** 2)
+        assert r == pytest.approx(info["deorbit_work"] + info["tumble_penalty"] + hinge,
+                                  rel=1e-5, abs=1e-7)
+    with pytest.raises(ValueError):
+        make_vec_env(1, {}, 0, None, {"kind": "hinge", "limit": 3})

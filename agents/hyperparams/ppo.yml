@@ -4,7 +4,7 @@
 # checkpoint_freq.
 EDTDeorbit-v0:
   n_envs: 32
-  n_timesteps: 6.0e6
+  n_timesteps: 4.0e6
   policy: MlpPolicy
   # VecNormalize: observations normalised (clipped at 10), rewards scaled by the running
   # std of the discounted return.

@@ -2,7 +2,7 @@
 # keys read by agents.config rather than by SAC).
 EDTDeorbit-v0:
   n_envs: 16
-  n_timesteps: 8.0e5
+  n_timesteps: 5.0e5
   policy: MlpPolicy
   normalize: {norm_obs: true, norm_reward: true, clip_obs: 10.0, gamma: 0.995}
   obs_indices: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13]
