@@ -7,8 +7,8 @@ index J, tumbled or not, current on-time), comparison figures and the numbers as
 Policies (positional): strategy1:CHI, strategy2:CHI (literal switch test; append
 :physical for the other), strategy3 (baselines.optimal, slow: one IPOPT solve per orbit),
 a training run folder or model .zip (append @best for the best evaluation model). With
-none given: the shipped agents results/agents/{ppo,sac} and strategies 1 (chi 18) and 2
-(chi 18 and 25).
+none given: the shipped agents (results/agents/ppo, results/agents/ppo_hinge and
+results/agents/sac@best) and strategies 1 (chi 18) and 2 (chi 18 and 25).
 
     python scripts/evaluate.py                                   # shipped agents vs baselines
     python scripts/evaluate.py results/agents/ppo strategy2:25 --inclinations 44
@@ -26,12 +26,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-SHIPPED = ("results/agents/ppo", "results/agents/ppo_hinge", "results/agents/sac")
+SHIPPED = ("results/agents/ppo", "results/agents/ppo_hinge", "results/agents/sac@best")
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25")
 
 
 def default_policies() -> list[str]:
-    agents = [str(ROOT / p) for p in SHIPPED if (ROOT / p / "model.zip").exists()]
+    agents = [str(ROOT / p) for p in SHIPPED
+              if (ROOT / p.split("@")[0] / "model.zip").exists()]
     return agents + list(DEFAULT_BASELINES)
 
 
