@@ -111,6 +111,13 @@ def train(config: dict, run_dir, progress_bar: bool = False, verbose: int = 1,
     state = json.loads(state_path.read_text()) if resume and state_path.exists() else None
     done_steps = state["num_timesteps"] if state else 0
     wall_before = state["wall_seconds"] if state else 0.0
+    summary_path = run_dir / "summary.json"
+    if resume and summary_path.exists() and (run_dir / "model.zip").exists() and \
+            json.loads(summary_path.read_text())["num_timesteps"] >= total:
+        # A finished run (e.g. a shipped one without its checkpoints): never retrain over it.
+        if verbose:
+            print(f"{run_dir}: already trained (summary.json); use a new folder to train again")
+        return json.loads(summary_path.read_text())
     if state and done_steps >= total and (run_dir / "model.zip").exists():
         if verbose:
             print(f"{run_dir}: already trained for {done_steps} >= {total} steps")
