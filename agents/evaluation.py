@@ -218,7 +218,7 @@ def run_deorbit(policy, inclination_deg: float = 44.0, env_kwargs: dict | None =
                 days_mean = info["time_days"]
                 break
             t_next = info["time_days"] * SECONDS_PER_DAY + 2 * sim.settings.control_period
-            if tumb[0] or info["time_days"] >= limit or t_next > sim._t_field_end:
+            if tumb[0] or info["time_days"] >= limit or t_next > sim.field_end[0]:
                 break
     wall = time.perf_counter() - t0
     d = rec.data[: rec.n]

@@ -237,7 +237,8 @@ class Simulator:
         self._no_hist = np.zeros((n, 0, L.N_HIST))
         self._n_rec = np.zeros(n, dtype=np.int64)
         self._step_kernel = advance_parallel if n >= PARALLEL_THRESHOLD else advance_serial
-        self._t_field_end = min(_field_end_seconds(e) for e in self.environments)
+        self.field_end = np.array([field_end_seconds(e) for e in self.environments])
+        """(N,) seconds after each system's epoch where its field model's span ends."""
         self.reset()
 
     # ---------------------------------------------------------------- state
@@ -255,8 +256,8 @@ class Simulator:
             raise ValueError(f"time = {time!r} must be finite and >= 0 [s]")
         self._states = states
         self._run = _fresh_run(self.n, check_time)
-        self._t_latest = check_time
         init_run(self._states, self.params, self._run)
+        self._update_field_slack()
         self._diag = None
         s = self.settings
         # The argument tuples of one step, built once: step() is on the env's hot path.
@@ -290,9 +291,8 @@ class Simulator:
             self._states[i] = initial_state(orbit, lib)
             self._run[i] = _fresh_run(1, 0.0)[0]
             init_run(self._states[i:i + 1], self.params[i:i + 1], self._run[i:i + 1])
-        if environments is not None:
-            self._t_field_end = min(_field_end_seconds(e) for e in self.environments)
-        self._t_latest = float(np.max(self._run[:, L.R_TIME]))
+            self.field_end[i] = field_end_seconds(env)
+        self._update_field_slack()
         self._diag = None
 
     @property
@@ -315,7 +315,7 @@ class Simulator:
         code = kernel(self._states, self.params, self._ctrl, self._run, self.field.epochs,
                       self.field.g, self.field.h, self.field.nmax, s.step,
                       s.steps_per_period, n_periods, stop_when_done, record_every, hist, n_rec)
-        self._t_latest = float(np.max(self._run[:, L.R_TIME]))
+        self._update_field_slack()
         self._diag = None
         if code:
             self._raise_problem(code)
@@ -331,13 +331,23 @@ class Simulator:
             f"system {i} went non-finite by t = {t:.1f} s ({t / SECONDS_PER_DAY:.4f} days); "
             f"state {self._states[i].tolist()}")
 
-    def _check_field_span(self, t_end, name):
-        if t_end > self._t_field_end:
+    def _update_field_slack(self):
+        # The least time any system has left inside its field model's span: step() only
+        # looks closer when it runs out.
+        self._field_slack = float(np.min(self.field_end - self._run[:, L.R_TIME]))
+
+    def _check_field_span(self, t_end, name, active=None):
+        """Raise if a system (among the active ones) would run past its field span."""
+        late = np.asarray(t_end) > self.field_end
+        if active is not None:
+            late &= active
+        if np.any(late):
+            i = int(np.flatnonzero(late)[0])
             raise ValueError(
-                f"{name}: the run would end {t_end / SECONDS_PER_DAY:.2f} days after t = 0, "
-                f"past the end of {self.environments[0].field_model}'s span "
-                f"({self._t_field_end / SECONDS_PER_DAY:.2f} days after the epoch); valid: "
-                f"a run that ends inside the field model's span")
+                f"{name}: system {i} would reach {np.broadcast_to(t_end, (self.n,))[i] / 86400:.2f}"
+                f" days after its epoch, past the end of "
+                f"{self.environments[i].field_model}'s span ({self.field_end[i] / 86400:.2f} "
+                f"days after the epoch); valid: a run that ends inside the field model's span")
 
     def step(self, currents, active=None):
         """Advance every system (or those where ``active`` is true) by one control
@@ -358,8 +368,10 @@ class Simulator:
             shape = np.shape(currents)
             raise ValueError(f"currents must be a number or {self.n} numbers, got "
                              f"{currents!r} (shape {shape})") from None
-        if self._t_latest + self.settings.control_period > self._t_field_end:
-            self._check_field_span(self._t_latest + self.settings.control_period, "step")
+        period = self.settings.control_period
+        if self._field_slack < period:
+            self._check_field_span(self._run[:, L.R_TIME] + period, "step",
+                                   None if active is None else np.asarray(active, dtype=bool))
         if active is None:
             code = self._step_kernel(*self._step_args)
         else:
@@ -371,7 +383,10 @@ class Simulator:
             self._run[:, L.R_STATUS] = np.where(mask, L.STATUS_RUNNING, L.STATUS_DONE)
             code = self._step_kernel(*self._step_active_args)
             self._run[~mask, L.R_STATUS] = status[~mask]
-        self._t_latest += self.settings.control_period
+        if active is None:
+            self._field_slack -= period
+        else:
+            self._update_field_slack()
         self._diag = None
         if code:
             self._raise_problem(code)
@@ -398,7 +413,7 @@ class Simulator:
                              "tumble or end time); call reset() before run_deorbit()")
         period = self.settings.control_period
         t0 = self._run[:, L.R_TIME].copy()
-        self._check_field_span(float(np.max(t0)) + max_days * SECONDS_PER_DAY, "max_days")
+        self._check_field_span(t0 + max_days * SECONDS_PER_DAY, "max_days")
         record_every = max(1, int(round(record_interval / period)))
         self._run[:, L.R_T_END] = t0 + max_days * SECONDS_PER_DAY
         python_policy = callable(control) and not hasattr(control, "control_row")
@@ -600,7 +615,7 @@ def _fresh_run(n, time):
     return run
 
 
-def _field_end_seconds(environment: Environment) -> float:
+def field_end_seconds(environment: Environment) -> float:
     """Seconds from the epoch to the end of the field model's span (inf for the dipole)."""
     if environment.field_model == "dipole":
         return math.inf

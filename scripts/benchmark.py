@@ -49,6 +49,7 @@ PLAN = {
         "deorbit": (365.0, 3),  # max days
         "env_single": (3000, 5),
         "env_vector": (100, 5),
+        "ppo": (30.0, 3),
         "cached": 3,
     },
     "quick": {
@@ -59,6 +60,7 @@ PLAN = {
         "deorbit": (5.0, 2),
         "env_single": (300, 2),
         "env_vector": (10, 2),
+        "ppo": (5.0, 1),
         "cached": 3,
     },
 }
@@ -235,6 +237,20 @@ def bench_env_vector(n, repeats):
         samples.append(n * BATCH / (time.perf_counter() - t))
     return figure(f"vector env, {BATCH} envs (make_vec)", samples, "env-steps/s", repeats,
                   target=100_000.0, better="higher", note=f"{n} steps of {BATCH} per repeat")
+
+
+def bench_ppo(seconds, repeats):
+    """PPO training throughput on the batched SB3 vector env (agents.throughput)."""
+    try:
+        from agents.throughput import ppo_throughput
+    except ImportError as exc:  # the rl extra is not installed
+        return figure("PPO training", [], "env-steps/s", 0, note=f"skipped: {exc}")
+    runs = [ppo_throughput(seconds) for _ in range(repeats)]
+    share = statistics.median(r["env_time_share"] for r in runs)
+    return figure("PPO training (32 envs, 1 torch thread)",
+                  [r["env_steps_per_s"] for r in runs], "env-steps/s", repeats, better="higher",
+                  note=f"{seconds:g} s of training per repeat; median share of time in the "
+                       f"env {100 * share:.0f} %", env_time_share=share)
 
 
 def bench_batch_step(n, repeats, threads=None):
@@ -427,6 +443,8 @@ def main(argv=None) -> int:
     log("env ...")
     figures["env_single_per_s"] = bench_env_single(*plan["env_single"])
     figures["env_vector64_per_s"] = bench_env_vector(*plan["env_vector"])
+    log("PPO training ...")
+    figures["ppo_train_per_s"] = bench_ppo(*plan["ppo"])
     log("import + compile (subprocesses) ...")
     figures["import_cold_s"], figures["import_cached_s"] = bench_import(plan["cached"],
                                                                         args.quick)

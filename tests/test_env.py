@@ -247,3 +247,25 @@ def test_sb3_vec_env_adapter():
     assert dones.all() and all(i["TimeLimit.truncated"] for i in infos)
     assert infos[0]["terminal_observation"].shape == (14,)
     assert rewards.dtype == np.float32
+
+
+def test_full_deorbit_truncates_at_the_field_span():
+    """A full-deorbit episode from 2024-12-30 (IGRF-13 ends 2025-01-01) is truncated after
+    the 2 days = 2880 steps left, instead of failing; a batch whose systems have different
+    epochs checks each system's own span."""
+    env = EDTDeorbitEnv(full_deorbit=True, epoch_offset_days=364.0)
+    env.reset(seed=0)
+    n, te, tr = 0, False, False
+    while not (te or tr):
+        _, _, te, tr, _ = env.step(np.array([0.0], dtype=np.float32))
+        n += 1
+    assert tr and not te and n == 2880
+    from edt_gym import Environment, Simulator
+
+    sim = Simulator(environment=[Environment(), Environment(epoch="2024-12-31T23:00:00")])
+    sim.step([0.0, 0.0], active=[True, False])
+    for _ in range(100):
+        sim.step([0.0, 0.0], active=[True, False])  # system 1 does not move: no error
+    with pytest.raises(ValueError, match="system 1"):
+        for _ in range(61):
+            sim.step([0.0, 0.0])

@@ -38,7 +38,7 @@ from edt_gym.params import (
     check_range,
 )
 from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
-from edt_gym.simulator import PARALLEL_THRESHOLD, Simulator
+from edt_gym.simulator import PARALLEL_THRESHOLD, Simulator, field_end_seconds
 
 STEPS_PER_DAY = 1440  # at the default 60 s control period
 FULL_DEORBIT_DAYS = 365.0
@@ -203,10 +203,14 @@ class EpisodeBatch:
         self.sim.reset_systems(indices, [d[0] for d in draws], [d[1] for d in draws],
                                [d[2] for d in draws])
         self._refresh()
-        for i in indices:
+        for j, i in enumerate(indices):
             self.steps[i] = 0
             self.a0[i] = self.aux[i, X_A_OSC]
-            self.limits[i] = config.steps_limit
+            # An episode that would outlast the field model's span (a late epoch offset
+            # with full_deorbit) is truncated at the span's end rather than fail there.
+            end = field_end_seconds(draws[j][2])
+            span_steps = int(end // self.period) if math.isfinite(end) else config.steps_limit
+            self.limits[i] = min(config.steps_limit, span_steps)
 
     def step(self, currents, active=None):
         """Advance the active systems (all if None) with currents (N,) [A]; returns

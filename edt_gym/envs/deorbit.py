@@ -96,7 +96,9 @@ class EDTDeorbitEnv(gym.Env):
     - Termination: the osculating semi-major axis reaches R_E + 450 km (the paper's
       deorbit definition), or |theta| or |phi| passes 85 deg (tumbled; with the penalty).
     - Truncation: after `max_episode_steps` steps (4320 = 3 days by default, for training);
-      `full_deorbit=True` sets 365 days (the whole deorbit takes 110-230 days).
+      `full_deorbit=True` sets 365 days (the whole deorbit takes 110-230 days). An episode
+      is also truncated where it would run past the end of the field model's span
+      (2025-01-01 for IGRF-13), e.g. a full deorbit from a late epoch offset.
 
     ## Arguments
 
@@ -162,7 +164,7 @@ class EDTDeorbitEnv(gym.Env):
         b.sim._states[:] = state["states"]
         b.sim._run[:] = state["run"]
         b.sim.params[:] = state["params"]
-        b.sim._t_latest = float(np.max(b.sim._run[:, L.R_TIME]))
+        b.sim._update_field_slack()
         b.steps[:], b.a0[:], b.limits[:] = state["steps"], state["a0"], state["limits"]
         b._refresh()
         self._history = state["history"]
