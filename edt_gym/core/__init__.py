@@ -1,13 +1,8 @@
 """Compiled kernels: flat functions over plain arrays and floats, no objects, no units.
 
-Threading: numba's OpenMP layer busy-waits at every parallel region's barrier, and on a
-two-core machine with anything else running it made a batch step ten times slower; the
-workqueue layer does not. It is the default here unless NUMBA_THREADING_LAYER is set.
+Threading: the batch kernels use numba's default threading layer (OpenMP here), the
+fastest on an idle machine (64 systems: 144k system-steps/s against 125k with
+workqueue). OpenMP's threads busy-wait at every parallel region's barrier, so on a
+two-core machine with other work running a batch step can be ten times slower; set
+NUMBA_THREADING_LAYER=workqueue there (it kept 55k env-steps/s under a load of 2).
 """
-
-import os
-
-if "NUMBA_THREADING_LAYER" not in os.environ:
-    import numba
-
-    numba.config.THREADING_LAYER = "workqueue"
