@@ -10,10 +10,19 @@ import math
 import numba as nb
 import numpy as np
 
-from edt_gym.constants import MU_EARTH, R_EARTH
-from edt_gym.core.dynamics import field_eci, kinematics, motional_emf, switch_terms
-from edt_gym.core.elements import mee_to_rv
+from edt_gym.constants import R_EARTH
 from edt_gym.core.layout import (
+    D_ALTITUDE,
+    D_ARGLAT,
+    D_B_PHI,
+    D_B_THETA,
+    D_BX,
+    D_BY,
+    D_BZ,
+    D_EMF,
+    D_OMEGA_ORBIT,
+    D_VREL,
+    N_DIAG,
     P_GOAL_A,
     R_A_MEAN,
     R_CURRENT,
@@ -22,7 +31,7 @@ from edt_gym.core.layout import (
     R_T_TUMBLE,
     R_TIME,
 )
-from edt_gym.core.propagate import argument_of_latitude, coefficients_at, osculating_a
+from edt_gym.core.propagate import diagnose_one, osculating_a
 from edt_gym.observation import ALTITUDE_SCALE, ANGLE_SCALE, EMF_SCALE, FIELD_SCALE
 
 # Columns of the auxiliary output (N, N_AUX).
@@ -33,41 +42,35 @@ N_AUX = 7
 @nb.njit(cache=True)
 def _outputs_one(i, states, prm_all, run, epochs, g_all, h_all, nmax, max_current,
                  dipole_moment, obs, aux):
-    """Row i of env_outputs."""
+    """Row i of env_outputs: the Simulator's diagnostics (without the density), scaled."""
     gc = np.zeros((14, 14))
     hc = np.zeros((14, 14))
+    d = np.empty(N_DIAG)
     y = states[i]
     prm = prm_all[i]
-    t = run[i, R_TIME]
-    coefficients_at(t, prm, epochs, g_all, h_all, gc, hc)
-    r, v = mee_to_rv(y[0], y[1], y[2], y[3], y[4], y[5], MU_EARTH)
-    b_eci = field_eci(t, r[0], r[1], r[2], gc, hc, nmax, prm)
-    _, _, b, vrel = kinematics(y, b_eci, prm)
-    emf = motional_emf(y[6], y[7], b, vrel)
-    b_theta, b_phi, _ = switch_terms(y[6], y[7], b)
-    cl = math.cos(y[5])
-    sl = math.sin(y[5])
-    w = 1.0 + y[1] * cl + y[2] * sl
-    omega = math.sqrt(MU_EARTH * y[0]) * (w / y[0]) ** 2
-    u = argument_of_latitude(y)
+    diagnose_one(y, prm, run[i, R_TIME], run[i, R_CURRENT], epochs, g_all, h_all, nmax, gc,
+                 hc, False, d)
+    omega = d[D_OMEGA_ORBIT]
+    emf = d[D_EMF]
+    u = d[D_ARGLAT]
     a = osculating_a(y)
     o = obs[i]
     o[0] = y[6] / ANGLE_SCALE
     o[1] = y[7] / ANGLE_SCALE
     o[2] = y[8] / omega
     o[3] = y[9] / omega
-    o[4] = b[0] / FIELD_SCALE
-    o[5] = b[1] / FIELD_SCALE
-    o[6] = b[2] / FIELD_SCALE
+    o[4] = d[D_BX] / FIELD_SCALE
+    o[5] = d[D_BY] / FIELD_SCALE
+    o[6] = d[D_BZ] / FIELD_SCALE
     o[7] = emf / EMF_SCALE
-    o[8] = b_theta / FIELD_SCALE
-    o[9] = b_phi / FIELD_SCALE
+    o[8] = d[D_B_THETA] / FIELD_SCALE
+    o[9] = d[D_B_PHI] / FIELD_SCALE
     o[10] = math.sin(u)
     o[11] = math.cos(u)
     o[12] = (a - prm[P_GOAL_A]) / ALTITUDE_SCALE
     o[13] = run[i, R_CURRENT] / max_current
-    rm = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
-    vm = math.sqrt(vrel[0] * vrel[0] + vrel[1] * vrel[1] + vrel[2] * vrel[2])
+    rm = d[D_ALTITUDE] + R_EARTH
+    vm = d[D_VREL]
     x = aux[i]
     x[X_LIBRATION] = y[6] * y[6] + y[7] * y[7]
     x[X_EMF_OVER_E0] = emf / (dipole_moment / (rm * rm * rm) * vm)
@@ -80,7 +83,7 @@ def _outputs_one(i, states, prm_all, run, epochs, g_all, h_all, nmax, max_curren
         x[X_A_MEAN] = run[i, R_REV_SUM] / run[i, R_REV_TIME]
     else:
         x[X_A_MEAN] = a
-    x[X_ALTITUDE] = rm - R_EARTH
+    x[X_ALTITUDE] = d[D_ALTITUDE]
     x[X_EMF] = emf
 
 

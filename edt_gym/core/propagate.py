@@ -392,40 +392,43 @@ def init_run(states, prm, run):
 
 
 @nb.njit(cache=True)
+def diagnose_one(y, prm, t, current, epochs, g_all, h_all, nmax, gc, hc, with_density, d):
+    """The quantities of one system's state into d (N_DIAG,); gc, hc are scratch. The
+    density (the costliest entry) is NaN unless with_density."""
+    coefficients_at(t, prm, epochs, g_all, h_all, gc, hc)
+    r, v = mee_to_rv(y[0], y[1], y[2], y[3], y[4], y[5], MU_EARTH)
+    _, _, b_orb, vrel = kinematics(y, field_eci(t, r[0], r[1], r[2], gc, hc, nmax, prm), prm)
+    a, e, inc, raan, _, _ = mee_to_classical(y[0], y[1], y[2], y[3], y[4], y[5])
+    d[D_A] = a
+    rmag = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
+    d[D_ALTITUDE] = rmag - R_EARTH
+    d[D_ECC] = e
+    d[D_INC] = inc
+    d[D_RAAN] = raan % TWO_PI
+    d[D_ARGLAT] = argument_of_latitude(y)
+    d[D_BX] = b_orb[0]
+    d[D_BY] = b_orb[1]
+    d[D_BZ] = b_orb[2]
+    emf = motional_emf(y[6], y[7], b_orb, vrel)
+    d[D_EMF] = emf
+    b_theta, b_phi, _ = switch_terms(y[6], y[7], b_orb)
+    d[D_B_THETA] = b_theta
+    d[D_B_PHI] = b_phi
+    d[D_LORENTZ_POWER] = lorentz_power(current, prm[P_LENGTH], emf)
+    d[D_DENSITY] = density_eci(t, r[0], r[1], r[2], prm) if with_density else math.nan
+    d[D_VREL] = math.sqrt(vrel[0] ** 2 + vrel[1] ** 2 + vrel[2] ** 2)
+    w = 1.0 + y[1] * math.cos(y[5]) + y[2] * math.sin(y[5])
+    d[D_OMEGA_ORBIT] = math.sqrt(MU_EARTH * y[0]) * (w / y[0]) ** 2
+
+
+@nb.njit(cache=True)
 def diagnostics(states, prm_all, run, epochs, g_all, h_all, nmax, out):
     """Per-system quantities at the current state into out (N, N_DIAG)."""
     gc = np.zeros((14, 14))
     hc = np.zeros((14, 14))
     for i in range(states.shape[0]):
-        y = states[i]
-        prm = prm_all[i]
-        t = run[i, R_TIME]
-        coefficients_at(t, prm, epochs, g_all, h_all, gc, hc)
-        r, v = mee_to_rv(y[0], y[1], y[2], y[3], y[4], y[5], MU_EARTH)
-        _, _, b_orb, vrel = kinematics(y, field_eci(t, r[0], r[1], r[2], gc, hc, nmax, prm),
-                                       prm)
-        a, e, inc, raan, _, _ = mee_to_classical(y[0], y[1], y[2], y[3], y[4], y[5])
-        d = out[i]
-        d[D_A] = a
-        rmag = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
-        d[D_ALTITUDE] = rmag - R_EARTH
-        d[D_ECC] = e
-        d[D_INC] = inc
-        d[D_RAAN] = raan % TWO_PI
-        d[D_ARGLAT] = argument_of_latitude(y)
-        d[D_BX] = b_orb[0]
-        d[D_BY] = b_orb[1]
-        d[D_BZ] = b_orb[2]
-        emf = motional_emf(y[6], y[7], b_orb, vrel)
-        d[D_EMF] = emf
-        b_theta, b_phi, _ = switch_terms(y[6], y[7], b_orb)
-        d[D_B_THETA] = b_theta
-        d[D_B_PHI] = b_phi
-        d[D_LORENTZ_POWER] = lorentz_power(run[i, R_CURRENT], prm[P_LENGTH], emf)
-        d[D_DENSITY] = density_eci(t, r[0], r[1], r[2], prm)
-        d[D_VREL] = math.sqrt(vrel[0] ** 2 + vrel[1] ** 2 + vrel[2] ** 2)
-        w = 1.0 + y[1] * math.cos(y[5]) + y[2] * math.sin(y[5])
-        d[D_OMEGA_ORBIT] = math.sqrt(MU_EARTH * y[0]) * (w / y[0]) ** 2
+        diagnose_one(states[i], prm_all[i], run[i, R_TIME], run[i, R_CURRENT], epochs, g_all,
+                     h_all, nmax, gc, hc, True, out[i])
 
 
 @nb.njit(cache=True)
