@@ -232,8 +232,8 @@ class Simulator:
         self.params = np.array([parameter_row(s, e, self.settings, fixed_field_orbital)
                                 for s, e in zip(self.systems, self.environments)])
         self._fixed_field = fixed_field_orbital
+        # Between runs every row's kind is KIND_GIVEN (0): step() only writes currents.
         self._ctrl = np.zeros((n, L.N_CONTROL))
-        self._ctrl_kind_given = False
         self._no_hist = np.zeros((n, 0, L.N_HIST))
         self._n_rec = np.zeros(n, dtype=np.int64)
         self._step_kernel = advance_parallel if n >= PARALLEL_THRESHOLD else advance_serial
@@ -358,9 +358,6 @@ class Simulator:
         ``FloatingPointError`` naming the system and the time. Inactive systems keep
         their state and time.
         """
-        if self._ctrl_kind_given is False:
-            self._ctrl[:, L.C_KIND] = L.KIND_GIVEN
-            self._ctrl_kind_given = True
         try:
             # A number or N of them; NaN/inf are refused by the kernel before it moves.
             self._ctrl[:, L.C_CURRENT] = currents
@@ -428,7 +425,6 @@ class Simulator:
                                      "callable policy(simulator) -> currents")
             self._ctrl[:] = np.array([c.control_row() for c in controls], dtype=float)
             periods_per_chunk = max(1, int(round(chunk_days * SECONDS_PER_DAY / period)))
-        self._ctrl_kind_given = python_policy
         n_chunk_rec = periods_per_chunk // record_every + 1
         pieces = [[] for _ in range(self.n)]
         bar = _progress(progress, max_days)
@@ -460,6 +456,7 @@ class Simulator:
                     bar.refresh()
                     last_bar = days
         finally:
+            self._ctrl[:, L.C_KIND] = L.KIND_GIVEN
             if bar is not None:
                 bar.close()
         run = self._run

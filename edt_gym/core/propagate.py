@@ -340,9 +340,9 @@ def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nm
 
 
 @nb.njit(cache=True)
-def _first_problem(states, ctrl, run):
-    """0 if all is well, -(i+1) if system i has a non-finite current, i+1 if its state
-    went non-finite."""
+def _first_problem(states, run):
+    """0 if all is well, i+1 if system i's state went non-finite (the advance kernels
+    return -(i+1) for a non-finite current of system i, from _bad_current)."""
     for i in range(states.shape[0]):
         if run[i, R_STATUS] == STATUS_NONFINITE:
             return i + 1
@@ -368,7 +368,7 @@ def advance_serial(states, prm, ctrl, run, epochs, g_all, h_all, nmax, h, nsteps
     for i in range(states.shape[0]):
         n_rec[i] = _advance_one(i, states, prm, ctrl, run, epochs, g_all, h_all, nmax, h,
                                 nsteps, n_periods, stop_when_done, record_every, hist)
-    return _first_problem(states, ctrl, run)
+    return _first_problem(states, run)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -381,7 +381,7 @@ def advance_parallel(states, prm, ctrl, run, epochs, g_all, h_all, nmax, h, nste
     for i in nb.prange(states.shape[0]):
         n_rec[i] = _advance_one(i, states, prm, ctrl, run, epochs, g_all, h_all, nmax, h,
                                 nsteps, n_periods, stop_when_done, record_every, hist)
-    return _first_problem(states, ctrl, run)
+    return _first_problem(states, run)
 
 
 @nb.njit(cache=True)
