@@ -137,8 +137,10 @@ def test_truncation_tumble_and_goal():
 
 
 def test_vector_env_equals_single_envs():
-    """N vector envs (one batch) give the same observations and rewards as N single envs
-    with seeds seed + i, through an episode end and the next-step autoreset."""
+    """N vector envs (one batch) give the same observations, rewards and infos as N single
+    envs with seeds seed + i, through an episode end and the next-step autoreset. (The
+    vector env builds its info arrays apart from the single env's dicts, for speed; this
+    keeps the two in step.)"""
     n, seed = 3, 11
     kwargs = dict(RANDOM, max_episode_steps=8)
     venv = EDTDeorbitVectorEnv(num_envs=n, **kwargs)
@@ -151,13 +153,17 @@ def test_vector_env_equals_single_envs():
     resets = 0
     for _ in range(20):
         actions = rng.uniform(-1, 1, (n, 1)).astype(np.float32)
-        vobs, vrew, vte, vtr, _ = venv.step(actions)
+        vobs, vrew, vte, vtr, vinfo = venv.step(actions)
         for i, s in enumerate(singles):
             if pending[i]:
-                o, r, te, tr = s.reset()[0], 0.0, False, False
+                o, info = s.reset()
+                r, te, tr = 0.0, False, False
                 resets += 1
             else:
-                o, r, te, tr, _ = s.step(actions[i])
+                o, r, te, tr, info = s.step(actions[i])
+            assert set(info) == {k for k in vinfo if not k.startswith("_")}
+            for key, value in info.items():
+                assert vinfo[key][i] == pytest.approx(value, rel=1e-9, abs=1e-15), key
             pending[i] = te or tr
             np.testing.assert_allclose(vobs[i], o, rtol=1e-6, atol=1e-6)
             assert vrew[i] == pytest.approx(r, rel=1e-9, abs=1e-15)

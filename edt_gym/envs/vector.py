@@ -30,7 +30,10 @@ def episode_seeds(seed, n):
 
 
 def stack_infos(batch, lib, dep, penalty):
-    """Gymnasium's vector info: each key an (N,) array, with its '_key' mask."""
+    """Gymnasium's vector info: each key an (N,) array, with its '_key' mask.
+
+    The same keys and values as ``EpisodeBatch.info`` (a test holds them equal), built as
+    arrays here because a dict per environment costs ten times as much on this hot path."""
     x = batch.aux
     sim = batch.sim
     span = batch.a0 - batch.goal_a
