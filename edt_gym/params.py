@@ -13,7 +13,7 @@ calls.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -278,15 +278,3 @@ def validate_combination(orbit: InitialOrbit, environment: Environment, settings
             raise ValueError(
                 f"Environment.epoch = {environment.epoch!r} (year {year:.3f}) is outside "
                 f"the span of {environment.field_model} [{lo}, {hi})")
-
-
-def replace_checked(obj, **changes):
-    """dataclasses.replace with a clear error on unknown field names."""
-    known = {f.name for f in fields(obj)}
-    unknown = set(changes) - known
-    if unknown:
-        raise ValueError(f"{type(obj).__name__} has no parameter(s) {sorted(unknown)}; "
-                         f"known: {sorted(known)}")
-    from dataclasses import replace
-
-    return replace(obj, **changes)

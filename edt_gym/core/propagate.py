@@ -429,16 +429,3 @@ def diagnostics(states, prm_all, run, epochs, g_all, h_all, nmax, out):
     for i in range(states.shape[0]):
         diagnose_one(states[i], prm_all[i], run[i, R_TIME], run[i, R_CURRENT], epochs, g_all,
                      h_all, nmax, gc, hc, True, out[i])
-
-
-@nb.njit(cache=True)
-def positions(states):
-    """ECI positions and velocities (N, 6) of a batch."""
-    out = np.empty((states.shape[0], 6))
-    for i in range(states.shape[0]):
-        y = states[i]
-        r, v = mee_to_rv(y[0], y[1], y[2], y[3], y[4], y[5], MU_EARTH)
-        for j in range(3):
-            out[i, j] = r[j]
-            out[i, 3 + j] = v[j]
-    return out
