@@ -226,7 +226,8 @@ def model_terms(x, current, s, ctx, tilt, c_u, max_current, m=np):
     vn = m.sqrt(vy * vy + vz * vz)
     et, _, _ = _unit_vectors(theta, phi, m)
     ehat = _dot(_cross((0.0 * vy, vy / vn, vz / vn), bhat), et)
-    f_f = performance_integrand(theta, phi, current, max_current, e0 * ehat, e0, w_e)
+    # py_func: the compiled integrand's own body, on CasADi symbols and numpy arrays.
+    f_f = performance_integrand.py_func(theta, phi, current, max_current, e0 * ehat, e0, w_e)
     return (dtheta, dphi, ddtheta, ddphi), f_f
 
 

@@ -588,6 +588,11 @@ class Simulator:
         return ~np.isnan(self._run[:, L.R_T_GOAL_MEAN])
 
     @property
+    def running(self) -> np.ndarray:
+        """(N,) still running: neither finished (both goals, or the end time) nor tumbled."""
+        return self._run[:, L.R_STATUS] == L.STATUS_RUNNING
+
+    @property
     def tumbled(self) -> np.ndarray:
         """(N,) |theta| or |phi| has passed Settings.tumble_angle_deg."""
         return ~np.isnan(self._run[:, L.R_T_TUMBLE])
