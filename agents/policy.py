@@ -2,8 +2,10 @@
 ``predict(observation, state=None, episode_start=None, deterministic=True)`` as the
 baselines, so that one harness evaluates both.
 
-``TrainedAgent.load(run_dir)`` reads the run's ``config.json`` (observation selection),
-the model and the ``VecNormalize`` statistics. Deterministic predictions go through a NumPy
+``TrainedAgent.load(run_dir)`` reads the run's ``config.json`` (observation selection:
+the hyperparameters' ``SelectObservation`` env wrapper), the model and the
+``VecNormalize`` statistics; any missing or unreadable file raises ``ValueError`` naming
+it. Deterministic predictions go through a NumPy
 copy of the actor network (PPO: the Gaussian mean clipped to [-1, 1]; SAC: tanh of the
 mean), about ten times faster than ``model.predict`` for one observation; the test suite
 checks it against ``model.predict``.
@@ -11,13 +13,16 @@ checks it against ``model.predict``.
 
 from __future__ import annotations
 
-import json
 import pickle
 from pathlib import Path
 
 import numpy as np
 
-from agents.envs import check_indices, normalize_observation
+from agents.config import observation_indices
+from agents.envs import normalize_observation
+from edt_gym.io import read_json
+from edt_gym.observation import N_OBS, check_observations
+from edt_gym.wrappers import check_indices
 
 
 def _numpy_mlp(modules):
@@ -78,19 +83,31 @@ class TrainedAgent:
         config_path = run_dir / "config.json"
         if not config_path.exists() and (run_dir.parent / "config.json").exists():
             config_path = run_dir.parent / "config.json"  # a run's checkpoints/model.zip
-        config = json.loads(config_path.read_text())
+        config = read_json(config_path, "run configuration")
+        if not model_path.exists():
+            raise ValueError(f"model file {model_path} does not exist")
         stem = "best_vecnormalize.pkl" if model_path.name.startswith("best") else \
             "vecnormalize.pkl"
         obs_rms, clip_obs, eps = None, 10.0, 1e-8
         if (run_dir / stem).exists():
-            with open(run_dir / stem, "rb") as f:
-                vn = pickle.load(f)
+            try:
+                with open(run_dir / stem, "rb") as f:
+                    vn = pickle.load(f)
+            except Exception as exc:  # noqa: BLE001 - a corrupt pickle raises many types
+                raise ValueError(f"normalisation file {run_dir / stem} cannot be read "
+                                 f"({type(exc).__name__}: {exc})") from None
             if vn.norm_obs:
                 obs_rms, clip_obs, eps = vn.obs_rms, vn.clip_obs, vn.epsilon
-        model = algo_class(config["algo"]).load(model_path, device="cpu")
+        try:
+            model = algo_class(config["algo"]).load(model_path, device="cpu")
+        except Exception as exc:  # noqa: BLE001 - a corrupt zip raises many types
+            raise ValueError(f"model file {model_path} cannot be read "
+                             f"({type(exc).__name__}: {exc})") from None
         label = name or f"{config['algo'].upper()} ({config_path.parent.name})"
-        return cls(model, obs_rms, clip_obs, eps, config["hyperparams"].get("obs_indices"),
-                   label, fast)
+        hp = config["hyperparams"]
+        # Runs made before the zoo format kept the selection as obs_indices.
+        indices = hp["obs_indices"] if "obs_indices" in hp else observation_indices(hp)
+        return cls(model, obs_rms, clip_obs, eps, indices, label, fast)
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC
@@ -113,18 +130,27 @@ class TrainedAgent:
         return None
 
     def normalize(self, observation) -> np.ndarray:
+        """(n, n_selected) normalised float32 from raw (n, N_OBS) observations."""
         o = np.asarray(observation, dtype=np.float32)[..., self.indices]
         if self.obs_rms is None:
             return o
         return normalize_observation(o, self.obs_rms, self.clip_obs, self.epsilon)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        """Raw observation (14,) or (n, 14) -> (action (1,) or (n, 1) in [-1, 1], state)."""
-        x = self.normalize(observation)
+        """Raw observation (14,) or (n, 14) -> (action (1,) or (n, 1) in [-1, 1], state).
+
+        A wrong shape or a non-finite observation raises ``ValueError``; so does a
+        non-finite action (a broken model), rather than reaching the env."""
+        batch, single = check_observations(observation, N_OBS)
+        x = self.normalize(batch)
         if deterministic and self._layers is not None:
             kind, layers = self._layers
             y = _run(layers, x.astype(np.float64))
-            y = np.tanh(y) if kind == "sac" else np.clip(y, -1.0, 1.0)
-            return y.astype(np.float32), state
-        action, state = self.model.predict(x, state, episode_start, deterministic)
-        return np.clip(action, -1.0, 1.0).astype(np.float32), state
+            action = (np.tanh(y) if kind == "sac" else np.clip(y, -1.0, 1.0)).astype(np.float32)
+        else:
+            action, state = self.model.predict(x, state, episode_start, deterministic)
+            action = np.clip(action, -1.0, 1.0).astype(np.float32)
+        if not np.all(np.isfinite(action)):
+            raise ValueError(f"{self.name} returned a non-finite action for a finite "
+                             "observation; the model is broken")
+        return (action[0] if single else action), state

@@ -45,15 +45,16 @@ def ppo_throughput(seconds: float = 30.0, n_envs: int | None = None, threads: in
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.callbacks import StopAfter
+    from agents.config import normalize_kwargs, observation_indices
     from agents.envs import make_vec_env
     from agents.training import build_config, make_model
 
     torch.set_num_threads(int(threads))
     config = build_config("ppo", n_envs=n_envs, seed=seed)
     hp = config["hyperparams"]
-    timed = _Timed(make_vec_env(hp["n_envs"], hp["env_kwargs"], seed, hp["obs_indices"],
-                                hp["reward"]))
-    env = VecNormalize(timed, **hp["normalize"])
+    timed = _Timed(make_vec_env(hp["n_envs"], hp["env_kwargs"], seed,
+                                observation_indices(hp)))
+    env = VecNormalize(timed, **normalize_kwargs(hp))
     model = make_model(config, env)
     timed.seconds = 0.0
     start = time.perf_counter()

@@ -87,11 +87,10 @@ class DirectStrategy:
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3-style: observation (n_obs,) or (n_envs, n_obs) -> (action, state).
 
-        The action is the current over max_current, in [-1, 1], shaped like SB3's.
+        The action is the current over max_current, in [-1, 1], shaped like SB3's. An
+        observation of another shape or with a non-finite entry raises ``ValueError``.
         """
-        o = np.asarray(observation, dtype=np.float64)
-        single = o.ndim == 1
-        batch = np.atleast_2d(o)
+        batch, single = obs_layout.check_observations(observation)
         q = obs_layout.physical(batch)
         actions = np.empty((batch.shape[0], 1), dtype=np.float32)
         for j in range(batch.shape[0]):

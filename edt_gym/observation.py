@@ -3,7 +3,9 @@
 Shared by the Gymnasium environment and by the policies that act on it (the direct
 strategies of ``baselines``), so that both read the same indices and scales. Every
 entry is a physical quantity divided by a fixed scale, so ``physical`` inverts it
-exactly (up to float32 rounding).
+exactly (up to float32 rounding). ``observe_readout`` builds it from a Simulator's
+readout in compiled code (the env's hot path); ``observe`` is the same from the
+Simulator's properties with numpy.
 
 | index | name            | meaning                                   | scale          | bounds  |
 |-------|-----------------|-------------------------------------------|----------------|---------|
@@ -25,7 +27,27 @@ from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
+
+from edt_gym.core.layout import (
+    O_A_GOAL,
+    O_A_OSC,
+    O_ARGLAT,
+    O_B_PHI,
+    O_B_THETA,
+    O_BX,
+    O_BY,
+    O_BZ,
+    O_CURRENT,
+    O_EMF,
+    O_MAX_CURRENT,
+    O_OMEGA_ORBIT,
+    O_PHI,
+    O_PHI_DOT,
+    O_THETA,
+    O_THETA_DOT,
+)
 
 NAMES = ("theta", "phi", "theta_dot", "phi_dot", "b_x", "b_y", "b_z", "emf", "b_theta",
          "b_phi", "sin_u", "cos_u", "altitude_to_go", "last_current")
@@ -41,8 +63,45 @@ HIGH = np.array([2, 2, 20, 20, 2, 2, 2, 2, 2, 2, 1, 1, 20, 1], dtype=np.float32)
 LOW = -HIGH
 
 
-def observe(sim, max_current: float) -> np.ndarray:
-    """(N, N_OBS) float32 observation of every system of a ``Simulator``."""
+@nb.njit(cache=True)
+def observe_readout(readout, obs):
+    """obs (N, N_OBS) float32 from a Simulator readout (N, N_OUT)."""
+    for i in range(readout.shape[0]):
+        x = readout[i]
+        o = obs[i]
+        omega = x[O_OMEGA_ORBIT]
+        u = x[O_ARGLAT]
+        o[0] = x[O_THETA] / ANGLE_SCALE
+        o[1] = x[O_PHI] / ANGLE_SCALE
+        o[2] = x[O_THETA_DOT] / omega
+        o[3] = x[O_PHI_DOT] / omega
+        o[4] = x[O_BX] / FIELD_SCALE
+        o[5] = x[O_BY] / FIELD_SCALE
+        o[6] = x[O_BZ] / FIELD_SCALE
+        o[7] = x[O_EMF] / EMF_SCALE
+        o[8] = x[O_B_THETA] / FIELD_SCALE
+        o[9] = x[O_B_PHI] / FIELD_SCALE
+        o[10] = math.sin(u)
+        o[11] = math.cos(u)
+        o[12] = (x[O_A_OSC] - x[O_A_GOAL]) / ALTITUDE_SCALE
+        o[13] = x[O_CURRENT] / x[O_MAX_CURRENT]
+
+
+def check_observations(observation, n_obs: int = N_OBS, name: str = "observation"):
+    """(n, n_obs) float64 from an (n_obs,) or (n, n_obs) observation; a wrong shape or a
+    non-finite entry raises ``ValueError``. Returns (batch, was_single)."""
+    o = np.asarray(observation, dtype=np.float64)
+    if o.ndim not in (1, 2) or o.shape[-1] != n_obs:
+        raise ValueError(f"{name} must have shape ({n_obs},) or (n, {n_obs}), got {o.shape}")
+    if not np.all(np.isfinite(o)):
+        bad = np.argwhere(~np.isfinite(np.atleast_2d(o)))[0]
+        raise ValueError(f"{name} has a non-finite entry at {tuple(int(k) for k in bad)}")
+    return np.atleast_2d(o), o.ndim == 1
+
+
+def observe(sim) -> np.ndarray:
+    """(N, N_OBS) float32 observation of every system of a ``Simulator``, from its
+    properties with numpy (the reference that ``observe_readout`` is tested against)."""
     lib = sim.libration
     omega = sim.orbit_rate
     b = sim.field_orbital
@@ -59,7 +118,7 @@ def observe(sim, max_current: float) -> np.ndarray:
     out[:, 10] = np.sin(u)
     out[:, 11] = np.cos(u)
     out[:, 12] = (sim.semi_major_axis - sim.goal_semi_major_axis) / ALTITUDE_SCALE
-    out[:, 13] = sim.current / max_current
+    out[:, 13] = sim.current / sim.max_current
     return out.astype(np.float32)
 
 

@@ -12,12 +12,15 @@ calls.
 
 from __future__ import annotations
 
+import datetime
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from edt_gym.constants import R_EARTH
+from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
 
 FIELD_MODELS = ("igrf13", "igrf14", "dipole")
 ATMOSPHERE_MODELS = ("nrlmsise00", "none")
@@ -28,12 +31,21 @@ SWITCH_TESTS = ("literal", "physical")
 ATMOSPHERE_FLOOR = {"nrlmsise00": 150.0e3, "none": 100.0e3}
 
 
+def check_number(name, value) -> float:
+    """``value`` as a float if it is a real number (int, float or a numpy number); strings,
+    booleans and anything else raise ``ValueError`` (a string is not coerced, a boolean is
+    not taken as 0 or 1)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
+                                                                       np.floating)):
+        raise ValueError(f"{name} must be a number, got {value!r} "
+                         f"({type(value).__name__})")
+    return float(value)
+
+
 def check_range(name, value, low=-math.inf, high=math.inf, *, low_open=False, high_open=False):
-    """Raise ``ValueError`` unless ``value`` is a finite number inside the range."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    """Raise ``ValueError`` unless ``value`` is a finite number inside the range; returns it
+    as a float."""
+    x = check_number(name, value)
     below = x <= low if low_open else x < low
     above = x >= high if high_open else x > high
     if not math.isfinite(x) or below or above:
@@ -49,9 +61,29 @@ def check_choice(name, value, choices):
     return value
 
 
-def _positive(obj, *names):
-    for name in names:
-        check_range(f"{type(obj).__name__}.{name}", getattr(obj, name), 0.0, low_open=True)
+def check_integer(name, value, low, high=None) -> int:
+    """``value`` as an int if it is an integer (not a boolean) in [low, high]."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} must be an integer, got {value!r} ({type(value).__name__})")
+    if value < low or (high is not None and value > high):
+        top = "inf" if high is None else high
+        raise ValueError(f"{name} = {value!r} is outside the valid range [{low}, {top}]")
+    return int(value)
+
+
+def check_bool(name, value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} = {value!r} must be True or False")
+    return bool(value)
+
+
+def _check_fields(obj, ranges):
+    """Check each field of a frozen dataclass against {name: (low, high, low_open)} and store
+    it back as a float."""
+    for name, (low, high, low_open) in ranges.items():
+        x = check_range(f"{type(obj).__name__}.{name}", getattr(obj, name), low, high,
+                        low_open=low_open)
+        object.__setattr__(obj, name, x)
 
 
 @dataclass(frozen=True)
@@ -74,12 +106,23 @@ class TetherSystem:
     """[-] C_d of all three bodies."""
     tether_diameter: float = 0.69e-3
     """[m] tether diameter (not given by the paper: aluminium wire of 1 g/m)."""
+    max_current: float = 0.1
+    """[A] I_max, the largest current the system drives: currents beyond it are refused, and
+    it scales the performance index's deorbit term (MODEL.md section 9)."""
+
+    # (low, high, low_open): the dumbbell model needs the tether short beside the orbit
+    # radius, and below about 10 m the drag torques on the end bodies dominate the
+    # gravity gradient (1 um tethers went non-finite on the first step).
+    RANGES: ClassVar[dict] = {
+        "main_mass": (0.0, 1.0e5, True), "sub_mass": (0.0, 1.0e5, True),
+        "tether_length": (10.0, 1.0e5, False), "tether_linear_density": (0.0, 1.0, True),
+        "main_area": (0.0, 1.0e3, False), "sub_area": (0.0, 1.0e3, False),
+        "drag_coefficient": (0.0, 10.0, False), "tether_diameter": (0.0, 0.1, True),
+        "max_current": (0.0, 100.0, True),
+    }
 
     def __post_init__(self):
-        _positive(self, "main_mass", "sub_mass", "tether_length", "tether_linear_density",
-                  "tether_diameter")
-        for name in ("main_area", "sub_area", "drag_coefficient"):
-            check_range(f"TetherSystem.{name}", getattr(self, name), 0.0)
+        _check_fields(self, self.RANGES)
 
     @property
     def tether_mass(self) -> float:
@@ -130,18 +173,25 @@ class InitialOrbit:
     true_anomaly_deg: float = 0.0
     """[deg] true anomaly."""
 
+    # Modified equinoctial elements are singular at 180 deg (h, k = tan(i/2) (cos, sin)
+    # RAAN); retrograde orbits up to 175 deg integrate well.
+    MAX_INCLINATION_DEG: ClassVar[float] = 175.0
+
     def __post_init__(self):
         if self.semi_major_axis is not None:
-            check_range("InitialOrbit.semi_major_axis", self.semi_major_axis, R_EARTH,
-                        low_open=True)
+            x = check_range("InitialOrbit.semi_major_axis", self.semi_major_axis, R_EARTH,
+                            R_EARTH + 4.0e7, low_open=True)
+            object.__setattr__(self, "semi_major_axis", x)
         elif self.altitude is not None:
-            check_range("InitialOrbit.altitude", self.altitude, 0.0, low_open=True)
+            x = check_range("InitialOrbit.altitude", self.altitude, 0.0, 4.0e7, low_open=True)
+            object.__setattr__(self, "altitude", x)
         else:
             raise ValueError("InitialOrbit needs altitude or semi_major_axis; both are None")
-        check_range("InitialOrbit.eccentricity", self.eccentricity, 0.0, 1.0, high_open=True)
-        check_range("InitialOrbit.inclination_deg", self.inclination_deg, 0.0, 180.0)
-        for name in ("raan_deg", "arg_perigee_deg", "true_anomaly_deg"):
-            check_range(f"InitialOrbit.{name}", getattr(self, name))
+        _check_fields(self, {"eccentricity": (0.0, 0.9, False),
+                             "inclination_deg": (0.0, self.MAX_INCLINATION_DEG, False),
+                             "raan_deg": (-math.inf, math.inf, False),
+                             "arg_perigee_deg": (-math.inf, math.inf, False),
+                             "true_anomaly_deg": (-math.inf, math.inf, False)})
 
     @property
     def a(self) -> float:
@@ -171,10 +221,10 @@ class InitialLibration:
 
     def __post_init__(self):
         for name in ("pitch_deg", "roll_deg"):
-            check_range(f"InitialLibration.{name}", getattr(self, name), -85.0, 85.0,
-                        low_open=True, high_open=True)
-        for name in ("pitch_rate", "roll_rate"):
-            check_range(f"InitialLibration.{name}", getattr(self, name), -0.1, 0.1)
+            x = check_range(f"InitialLibration.{name}", getattr(self, name), -85.0, 85.0,
+                            low_open=True, high_open=True)
+            object.__setattr__(self, name, x)
+        _check_fields(self, {"pitch_rate": (-0.1, 0.1, False), "roll_rate": (-0.1, 0.1, False)})
 
 
 @dataclass(frozen=True)
@@ -182,7 +232,8 @@ class Environment:
     """Environment models: epoch, geomagnetic field, atmosphere, J2, Earth rotation."""
 
     epoch: str = "2024-01-01T00:00:00"
-    """[UTC, ISO 8601] the instant t = 0."""
+    """[UTC, ISO 8601] the instant t = 0 (a ``datetime.datetime`` or ``numpy.datetime64``
+    is taken too and stored as its ISO string)."""
     field_model: str = "igrf13"
     """'igrf13', 'igrf14' (degree 13, linear secular variation) or 'dipole' (below)."""
     atmosphere: str = "nrlmsise00"
@@ -207,20 +258,14 @@ class Environment:
     def __post_init__(self):
         check_choice("Environment.field_model", self.field_model, FIELD_MODELS)
         check_choice("Environment.atmosphere", self.atmosphere, ATMOSPHERE_MODELS)
-        try:
-            np.datetime64(self.epoch, "us")
-        except (TypeError, ValueError):
-            raise ValueError(f"Environment.epoch = {self.epoch!r} is not an ISO 8601 "
-                             "date-time such as '2024-01-01T00:00:00'") from None
-        check_range("Environment.f107", self.f107, 0.0, 400.0, low_open=True)
-        check_range("Environment.f107a", self.f107a, 0.0, 400.0, low_open=True)
-        check_range("Environment.ap", self.ap, 0.0, 400.0)
-        if not isinstance(self.j2, (bool, np.bool_)):
-            raise ValueError(f"Environment.j2 = {self.j2!r} must be True or False")
-        check_range("Environment.greenwich_angle_deg", self.greenwich_angle_deg)
-        check_range("Environment.dipole_pole_longitude_deg", self.dipole_pole_longitude_deg)
-        check_range("Environment.dipole_tilt_deg", self.dipole_tilt_deg, 0.0, 180.0)
-        check_range("Environment.dipole_moment", self.dipole_moment, 0.0, low_open=True)
+        object.__setattr__(self, "epoch", parse_epoch("Environment.epoch", self.epoch))
+        _check_fields(self, {"f107": (0.0, 400.0, True), "f107a": (0.0, 400.0, True),
+                             "ap": (0.0, 400.0, False),
+                             "greenwich_angle_deg": (-math.inf, math.inf, False),
+                             "dipole_pole_longitude_deg": (-math.inf, math.inf, False),
+                             "dipole_tilt_deg": (0.0, 180.0, False),
+                             "dipole_moment": (0.0, math.inf, True)})
+        object.__setattr__(self, "j2", check_bool("Environment.j2", self.j2))
 
     @property
     def epoch_datetime64(self) -> np.datetime64:
@@ -239,25 +284,58 @@ class Settings:
     """[m] the deorbit goal: semi-major axis down to R_E + goal_altitude."""
     tumble_angle_deg: float = 85.0
     """[deg] a run has tumbled when |theta| or |phi| passes this (roll is singular at 90)."""
+    deorbit_weight: float = DEFAULT_DEORBIT_WEIGHT
+    """[-] w_E of the performance index the runs integrate (MODEL.md section 9)."""
+    hinge_limit_deg: float = 45.0
+    """[deg] the limit of the libration-excess integral (the env's hinge reward)."""
+    rigid_tether: bool = False
+    """The rigid-tether reference mode: the libration is held at zero (the tether along the
+    local vertical, whatever the initial libration), so no current can make it tumble."""
 
     def __post_init__(self):
-        check_range("Settings.step", self.step, 0.0, 600.0, low_open=True)
-        check_range("Settings.control_period", self.control_period, 0.0, 86400.0,
-                    low_open=True)
+        # Below 0.1 s a 60 s period takes hundreds of steps for no gain in accuracy (RK4
+        # at 10 s is converged to well under a metre per day).
+        _check_fields(self, {"step": (0.1, 600.0, False),
+                             "control_period": (0.0, 86400.0, True),
+                             "goal_altitude": (0.0, 4.0e7, True),
+                             "deorbit_weight": (0.0, 1.0e3, False)})
         ratio = self.control_period / self.step
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise ValueError(f"Settings.control_period = {self.control_period!r} must be a "
                              f"whole multiple (>= 1) of Settings.step = {self.step!r}")
-        check_range("Settings.goal_altitude", self.goal_altitude, 0.0, low_open=True)
-        check_range("Settings.tumble_angle_deg", self.tumble_angle_deg, 0.0, 90.0,
-                    low_open=True, high_open=True)
+        for name in ("tumble_angle_deg", "hinge_limit_deg"):
+            x = check_range(f"Settings.{name}", getattr(self, name), 0.0, 90.0,
+                            low_open=True, high_open=True)
+            object.__setattr__(self, name, x)
+        object.__setattr__(self, "rigid_tether",
+                           check_bool("Settings.rigid_tether", self.rigid_tether))
 
     @property
     def steps_per_period(self) -> int:
         return int(round(self.control_period / self.step))
 
 
-def validate_combination(orbit: InitialOrbit, environment: Environment, settings: Settings):
+def parse_epoch(name, value) -> str:
+    """An epoch as its ISO 8601 string (microseconds); a number is refused (numpy would
+    read 2024 as microseconds after 1970)."""
+    if isinstance(value, np.datetime64):
+        value = str(value.astype("datetime64[us]"))
+    elif isinstance(value, datetime.datetime):
+        if value.tzinfo is not None:
+            value = value.astimezone(datetime.timezone.utc).replace(tzinfo=None)
+        value = value.isoformat()
+    if not isinstance(value, str):
+        raise ValueError(f"{name} = {value!r} must be an ISO 8601 date-time string such as "
+                         f"'2024-01-01T00:00:00' (UTC), got {type(value).__name__}")
+    try:
+        return str(np.datetime64(value, "us"))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not an ISO 8601 date-time such as "
+                         "'2024-01-01T00:00:00'") from None
+
+
+def validate_combination(system: TetherSystem, orbit: InitialOrbit, environment: Environment,
+                         settings: Settings):
     """Checks that involve more than one parameter object."""
     floor = ATMOSPHERE_FLOOR[environment.atmosphere]
     if orbit.perigee_altitude < floor:
@@ -265,6 +343,16 @@ def validate_combination(orbit: InitialOrbit, environment: Environment, settings
             f"InitialOrbit perigee altitude = {orbit.perigee_altitude / 1e3:.1f} km is below "
             f"the floor of atmosphere model {environment.atmosphere!r} "
             f"({floor / 1e3:.0f} km); valid: perigee altitude >= {floor / 1e3:.0f} km")
+    # Either end may swing below the centre of mass: the farther one (d_S for a heavy
+    # main satellite) must stay above the floor at perigee.
+    reach = max(system.main_lever, system.sub_lever)
+    if orbit.perigee_altitude - reach < floor:
+        raise ValueError(
+            f"TetherSystem.tether_length = {system.tether_length:g} m: an end "
+            f"{reach / 1e3:.1f} km from the centre of mass reaches "
+            f"{(orbit.perigee_altitude - reach) / 1e3:.1f} km at perigee, below the floor of "
+            f"atmosphere model {environment.atmosphere!r} ({floor / 1e3:.0f} km); valid: "
+            f"perigee altitude - {reach / 1e3:.1f} km >= {floor / 1e3:.0f} km")
     if settings.goal_altitude >= orbit.a - R_EARTH:
         raise ValueError(
             f"Settings.goal_altitude = {settings.goal_altitude:.1f} m must be below the "

@@ -15,7 +15,7 @@ import numpy as np
 from edt_gym.constants import J2, MU_EARTH, OMEGA_EARTH, R_EARTH, SECONDS_PER_DAY
 from edt_gym.core.igrf import decimal_year, igrf_field_spherical
 from edt_gym.params import Environment, TetherSystem
-from edt_gym.simulator import field_table
+from edt_gym.packing import field_model
 
 WGS84_A = 6378137.0
 WGS84_F = 1.0 / 298.257223563
@@ -47,7 +47,7 @@ class ReferenceModel:
     def __init__(self, system: TetherSystem, environment: Environment):
         self.sys = system
         self.env = environment
-        self.table = field_table(environment)
+        self.table = field_model(environment)
         self.epoch = environment.epoch_datetime64
         self.year0 = decimal_year(self.epoch)
         self.year_rate = (decimal_year(self.epoch + np.timedelta64(1, "D")) - self.year0) \

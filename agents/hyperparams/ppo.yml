@@ -1,23 +1,23 @@
-# PPO for EDTDeorbit-v0, rl-baselines3-zoo style: keyed by env id. Values are plain YAML
-# (no Python expressions). Keys that are not PPO arguments are read by agents.config:
-# n_envs, n_timesteps, policy, normalize, env_kwargs, obs_indices, reward, eval_*,
-# checkpoint_freq.
+# PPO for EDTDeorbit-v0 in rl-baselines3-zoo's format (keyed by env id), so that zoo trains
+# with it unchanged:
+#   python -m rl_zoo3.train --algo ppo --env EDTDeorbit-v0 --gym-packages edt_gym \
+#       --conf-file agents/hyperparams/ppo.yml
+# and so does `edt-gym train --algo ppo` (agents.training, on the batched simulator).
 EDTDeorbit-v0:
   n_envs: 32
-  n_timesteps: 4.0e6
+  n_timesteps: !!float 4e6
   policy: MlpPolicy
   # VecNormalize: observations normalised (clipped at 10), rewards scaled by the running
-  # std of the discounted return.
-  normalize: {norm_obs: true, norm_reward: true, clip_obs: 10.0, gamma: 0.995}
-  # Observation 12 (osculating a above the goal) is dropped: short training episodes
+  # std of the discounted return (zoo sets its gamma to the algorithm's).
+  normalize: "dict(norm_obs=True, norm_reward=True, clip_obs=10.0)"
+  # Observation 12 (osculating a above the goal) is dropped: 3-day training episodes
   # never see it below ~0.49, a full deorbit takes it to 0 (out of distribution).
-  obs_indices: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13]
-  # The paper-mirroring reward (-integral of f_F, tumble penalty); see agents/envs.py
-  # for the 'hinge' alternative.
-  reward: {kind: paper}
-  # Randomised starts (EnvConfig fields), 3-day training episodes.
-  env_kwargs:
-    max_episode_steps: 4320
+  env_wrapper:
+    - edt_gym.wrappers.SelectObservation:
+        indices: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13]
+  # EDTDeorbit-v0's arguments: the paper's reward, randomised starts.
+  env_kwargs: &training-starts
+    reward: paper
     libration_deg: 10.0
     libration_rate: 0.2
     arg_latitude_deg: [0.0, 360.0]
@@ -30,13 +30,23 @@ EDTDeorbit-v0:
   n_epochs: 5
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 3.0e-4
+  learning_rate: !!float 3e-4
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
-  policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0, activation_fn: tanh}
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0, activation_fn=nn.Tanh)"
+
+# edt-gym's own keys; rl-zoo3 reads only the env id's entry above and ignores this one.
+# Evaluation and checkpoint frequencies of agents.training [env steps], and the named
+# variants: overrides of the entry above (`edt-gym train --algo ppo --variant hinge45`;
+# with zoo: --env-kwargs reward:"'hinge'" hinge_limit_deg:45.0 plus the starts above).
+edt-gym:
   eval_freq: 200000
   eval_envs: 8
   eval_episode_steps: 1440
   checkpoint_freq: 200000
+  variants:
+    paper: {}
+    hinge45:
+      env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 45.0, hinge_weight: 20.0}

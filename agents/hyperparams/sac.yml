@@ -1,14 +1,16 @@
-# SAC for EDTDeorbit-v0, rl-baselines3-zoo style: keyed by env id (see ppo.yml for the
-# keys read by agents.config rather than by SAC).
+# SAC for EDTDeorbit-v0 in rl-baselines3-zoo's format (see ppo.yml):
+#   python -m rl_zoo3.train --algo sac --env EDTDeorbit-v0 --gym-packages edt_gym \
+#       --conf-file agents/hyperparams/sac.yml
 EDTDeorbit-v0:
   n_envs: 16
-  n_timesteps: 5.0e5
+  n_timesteps: !!float 5e5
   policy: MlpPolicy
-  normalize: {norm_obs: true, norm_reward: true, clip_obs: 10.0, gamma: 0.995}
-  obs_indices: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13]
-  reward: {kind: paper}
-  env_kwargs:
-    max_episode_steps: 4320
+  normalize: "dict(norm_obs=True, norm_reward=True, clip_obs=10.0)"
+  env_wrapper:
+    - edt_gym.wrappers.SelectObservation:
+        indices: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13]
+  env_kwargs: &training-starts
+    reward: paper
     libration_deg: 10.0
     libration_rate: 0.2
     arg_latitude_deg: [0.0, 360.0]
@@ -24,10 +26,17 @@ EDTDeorbit-v0:
   gradient_steps: 1
   gamma: 0.995
   tau: 0.005
-  learning_rate: 3.0e-4
+  learning_rate: !!float 3e-4
   ent_coef: auto
-  policy_kwargs: {net_arch: [128, 128], activation_fn: relu}
+  policy_kwargs: "dict(net_arch=[128, 128], activation_fn=nn.ReLU)"
+
+# edt-gym's own keys (rl-zoo3 ignores them; see ppo.yml).
+edt-gym:
   eval_freq: 100000
   eval_envs: 8
   eval_episode_steps: 1440
   checkpoint_freq: 100000
+  variants:
+    paper: {}
+    hinge45:
+      env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 45.0, hinge_weight: 20.0}

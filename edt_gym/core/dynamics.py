@@ -39,6 +39,7 @@ from edt_gym.core.layout import (
     P_MASS_M,
     P_MASS_S,
     P_MSTAR,
+    P_RIGID,
     P_TETHER_DIAMETER,
     P_THETA_G0,
 )
@@ -242,6 +243,12 @@ def rhs(y, current, rho, b_eci, prm, dy):
     dy[8] = (-alpha + 2.0 * (thd + omega_o) * phd * sp / cp - 3.0 * n2 * st * ct
              + q_theta / (mstar_l2 * cp * cp))
     dy[9] = (-((thd + omega_o) ** 2 + 3.0 * n2 * ct * ct) * sp * cp + q_phi / mstar_l2)
+    if prm[P_RIGID] != 0.0:
+        # The rigid-tether reference: the tether held along the local vertical.
+        dy[6] = 0.0
+        dy[7] = 0.0
+        dy[8] = 0.0
+        dy[9] = 0.0
 
 
 @nb.njit(cache=True)

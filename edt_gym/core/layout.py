@@ -17,8 +17,9 @@ N_STATE = 10
     P_EPOCH_DOY, P_EPOCH_SEC, P_EPOCH_YEAR, P_YEAR_DAYS,
     P_FIELD_FIXED, P_BFIX_X, P_BFIX_Y, P_BFIX_Z,
     P_GOAL_A, P_TUMBLE_ANGLE, P_YEARS_PER_SECOND, P_EPOCH_CALENDAR_YEAR,
-) = range(30)
-N_PARAM = 30
+    P_MAX_CURRENT, P_DEORBIT_WEIGHT, P_HINGE_LIMIT, P_RIGID,
+) = range(34)
+N_PARAM = 34
 
 # Per-system control law for the compiled loop (N, N_CONTROL).
 C_KIND, C_CURRENT, C_CHI, C_SWITCH_TEST = range(4)
@@ -27,6 +28,7 @@ KIND_GIVEN = 0  # the current in C_CURRENT, held (Simulator.step)
 KIND_CONSTANT_SWITCHED = 1  # strategy 1: I_c = I_0, energy switch
 KIND_SIGNED_SWITCHED = 2  # strategy 2: I_c = |I_0| sgn(E_m), energy switch
 KIND_CONSTANT = 3  # I_0 always on, no switch
+KIND_SIGNED = 4  # |I_0| sgn(E_m) always on, no switch (the rigid-tether reference)
 TEST_LITERAL = 0
 TEST_PHYSICAL = 1
 
@@ -35,19 +37,30 @@ TEST_PHYSICAL = 1
     R_TIME, R_STATUS, R_T_GOAL_OSC, R_T_GOAL_MEAN, R_T_TUMBLE, R_MAX_THETA, R_MAX_PHI,
     R_ON_TIME, R_REV_INDEX, R_REV_SUM, R_REV_TIME, R_REV_START, R_A_MEAN, R_CURRENT, R_T_END,
     R_WORK,
-) = range(16)
-N_RUN = 16
+    # The performance integrals over the nu clock (trapezoid rule per control period): the
+    # paper's f_F in its libration and deorbit parts, and the hinge's libration excess;
+    # their values when the osculating goal was first reached (NaN before); nu travelled.
+    R_J_LIBRATION, R_J_DEORBIT, R_J_HINGE, R_GOAL_J_LIBRATION, R_GOAL_J_DEORBIT,
+    R_GOAL_J_HINGE, R_NU,
+    # The open control period's start: integrands, orbital rate and time (R_OPEN_T is NaN
+    # when no period is open); R_GOAL_OPEN: the osculating goal was reached at its end.
+    R_OPEN_LIBRATION, R_OPEN_DEORBIT, R_OPEN_HINGE, R_OPEN_OMEGA, R_OPEN_T, R_GOAL_OPEN,
+) = range(29)
+N_RUN = 29
 STATUS_RUNNING = 0
 STATUS_DONE = 1  # reached the goal by both definitions, or its end time
 STATUS_TUMBLED = 2
 STATUS_NONFINITE = 3
 
-# Diagnostics (N, N_DIAG).
+# Readout (N, N_OUT): the per-system quantities of the current state that consumers (the
+# env, Python policies, reports) need, from one compiled call. Flags are 0.0 or 1.0.
 (
-    D_A, D_ALTITUDE, D_ECC, D_INC, D_RAAN, D_ARGLAT, D_BX, D_BY, D_BZ, D_EMF, D_B_THETA,
-    D_B_PHI, D_LORENTZ_POWER, D_DENSITY, D_VREL, D_OMEGA_ORBIT,
-) = range(16)
-N_DIAG = 16
+    O_TIME, O_THETA, O_PHI, O_THETA_DOT, O_PHI_DOT, O_OMEGA_ORBIT, O_BX, O_BY, O_BZ, O_EMF,
+    O_B_THETA, O_B_PHI, O_ARGLAT, O_A_OSC, O_A_MEAN, O_A_GOAL, O_ALTITUDE, O_RADIUS, O_VREL,
+    O_ECC, O_INC, O_RAAN, O_CURRENT, O_MAX_CURRENT, O_LORENTZ_POWER, O_J_LIBRATION,
+    O_J_DEORBIT, O_J_HINGE, O_NU, O_TUMBLED, O_GOAL_OSC, O_GOAL_MEAN, O_RUNNING,
+) = range(33)
+N_OUT = 33
 
 # History record columns.
 H_TIME, H_A_OSC, H_A_MEAN, H_THETA, H_PHI, H_CURRENT, H_EMF = range(7)

@@ -16,14 +16,23 @@ Scheme (the approximations that buy speed, all covered by the accuracy tests):
 
 The direct strategies of MODEL.md section 8 run inside the loop, so a full deorbit
 never leaves compiled code; the same ``direct_current`` serves the Python policies.
+
+The loop also integrates the paper's performance index over the nu clock (the trapezoid
+rule over each control period, ``edt_gym.performance``): a period is opened at its start
+with the integrands there and closed at the next period's start (the same state, so the
+same numbers) or, for the last one, by ``closed_integrals`` when something reads it.
+
+The kernels take their arrays bundled: ``Batch`` (states, params, ctrl, run) and
+``FieldModel`` (the coefficient table), both plain named tuples of arrays.
 """
 
 import math
+from typing import NamedTuple
 
 import numba as nb
 import numpy as np
 
-from edt_gym.constants import MU_EARTH, R_EARTH
+from edt_gym.constants import DIPOLE_MOMENT_PAPER, MU_EARTH
 from edt_gym.core.dynamics import (
     density_eci,
     field_eci,
@@ -35,29 +44,14 @@ from edt_gym.core.dynamics import (
     rhs,
     switch_terms,
 )
-from edt_gym.core.elements import mee_to_classical, mee_to_rv
+from edt_gym.core.elements import mee_to_rv
 from edt_gym.core.igrf import igrf_coefficients_at
+from edt_gym.performance import libration_hinge, performance_integrand, reference_emf
 from edt_gym.core.layout import (
     C_CHI,
     C_CURRENT,
     C_KIND,
     C_SWITCH_TEST,
-    D_A,
-    D_ALTITUDE,
-    D_ARGLAT,
-    D_B_PHI,
-    D_B_THETA,
-    D_BX,
-    D_BY,
-    D_BZ,
-    D_DENSITY,
-    D_ECC,
-    D_EMF,
-    D_INC,
-    D_LORENTZ_POWER,
-    D_OMEGA_ORBIT,
-    D_RAAN,
-    D_VREL,
     H_A_MEAN,
     H_A_OSC,
     H_CURRENT,
@@ -68,18 +62,35 @@ from edt_gym.core.layout import (
     KIND_CONSTANT,
     KIND_CONSTANT_SWITCHED,
     KIND_GIVEN,
+    KIND_SIGNED,
     N_STATE,
+    P_DEORBIT_WEIGHT,
     P_EPOCH_YEAR,
     P_FIELD_FIXED,
     P_GOAL_A,
+    P_HINGE_LIMIT,
     P_LENGTH,
+    P_MAX_CURRENT,
     P_TUMBLE_ANGLE,
     P_YEARS_PER_SECOND,
     R_A_MEAN,
     R_CURRENT,
+    R_GOAL_J_DEORBIT,
+    R_GOAL_J_HINGE,
+    R_GOAL_J_LIBRATION,
+    R_GOAL_OPEN,
+    R_J_DEORBIT,
+    R_J_HINGE,
+    R_J_LIBRATION,
     R_MAX_PHI,
     R_MAX_THETA,
+    R_NU,
     R_ON_TIME,
+    R_OPEN_DEORBIT,
+    R_OPEN_HINGE,
+    R_OPEN_LIBRATION,
+    R_OPEN_OMEGA,
+    R_OPEN_T,
     R_REV_INDEX,
     R_REV_START,
     R_REV_SUM,
@@ -102,12 +113,39 @@ TWO_PI = 2.0 * math.pi
 SEGMENT_SECONDS = 60.0  # [s] longest stretch the environment sampling spans
 
 
+class Batch(NamedTuple):
+    """The per-system arrays of a batch (layouts in edt_gym.core.layout)."""
+
+    states: np.ndarray
+    """(N, N_STATE) states."""
+    params: np.ndarray
+    """(N, N_PARAM) parameters."""
+    ctrl: np.ndarray
+    """(N, N_CONTROL) control laws."""
+    run: np.ndarray
+    """(N, N_RUN) run bookkeeping."""
+
+
+class FieldModel(NamedTuple):
+    """Gauss coefficient table the kernels interpolate in time."""
+
+    epochs: np.ndarray
+    """(K,) decimal years."""
+    g: np.ndarray
+    """(K, 14, 14) [nT]."""
+    h: np.ndarray
+    """(K, 14, 14) [nT]."""
+    nmax: int
+    """Degree of the synthesis."""
+
+
 @nb.njit(cache=True)
 def direct_current(kind, i0, chi, test, theta, phi, theta_dot, phi_dot, emf, b_theta,
                    b_phi):
     """The current of a direct strategy (MODEL.md section 8) [A].
 
-    kind: KIND_GIVEN or KIND_CONSTANT return i0 as it is; KIND_CONSTANT_SWITCHED
+    kind: KIND_GIVEN or KIND_CONSTANT return i0 as it is, KIND_SIGNED |i0| sgn(E_m)
+    with no switch (the rigid-tether reference); KIND_CONSTANT_SWITCHED
     (strategy 1, I_c = I_0) and KIND_SIGNED_SWITCHED (strategy 2, I_c = |I_0| sgn E_m)
     let I_c through when |theta| <= chi and |phi| <= chi, or when the libration loses
     energy: test TEST_LITERAL uses the paper's E_m (b_theta theta_dot + b_phi phi_dot)
@@ -115,6 +153,12 @@ def direct_current(kind, i0, chi, test, theta, phi, theta_dot, phi_dot, emf, b_t
     """
     if kind == KIND_GIVEN or kind == KIND_CONSTANT:
         return i0
+    if kind == KIND_SIGNED:
+        if emf > 0.0:
+            return abs(i0)
+        if emf < 0.0:
+            return -abs(i0)
+        return 0.0
     if kind == KIND_CONSTANT_SWITCHED:
         ic = i0
     elif emf > 0.0:
@@ -213,9 +257,9 @@ def rk4_period(t, y, current, prm, h, nsteps, gc, hc, nmax, work, bn, rho_first)
 
 
 @nb.njit(cache=True)
-def coefficients_at(t, prm, epochs, g_all, h_all, gc, hc):
+def coefficients_at(t, prm, field, gc, hc):
     year = prm[P_EPOCH_YEAR] + t * prm[P_YEARS_PER_SECOND]
-    igrf_coefficients_at(year, epochs, g_all, h_all, gc, hc)
+    igrf_coefficients_at(year, field.epochs, field.g, field.h, gc, hc)
 
 
 @nb.njit(cache=True)
@@ -231,6 +275,80 @@ def argument_of_latitude(y):
 
 
 @nb.njit(cache=True)
+def orbit_rate(y):
+    """omega_O = sqrt(mu p) (w / p)^2 [rad/s], the Keplerian part of L_dot."""
+    w = 1.0 + y[1] * math.cos(y[5]) + y[2] * math.sin(y[5])
+    return math.sqrt(MU_EARTH * y[0]) * (w / y[0]) ** 2
+
+
+@nb.njit(cache=True)
+def integrands(theta, phi, current, emf, e0, prm):
+    """(libration, deorbit, hinge) integrands at a state: the two parts of the paper's f_F
+    (``performance_integrand`` at zero current, and at zero angles) and the hinge's
+    libration excess."""
+    imax = prm[P_MAX_CURRENT]
+    w = prm[P_DEORBIT_WEIGHT]
+    lib = performance_integrand(theta, phi, 0.0, imax, emf, e0, w)
+    dep = performance_integrand(0.0, 0.0, current, imax, emf, e0, w)
+    return lib, dep, libration_hinge(theta, phi, prm[P_HINGE_LIMIT])
+
+
+@nb.njit(cache=True)
+def closed_integrals(run, prm, theta, phi, emf, e0, omega, t):
+    """(J_libration, J_deorbit, J_hinge, nu) with the open period, if any, closed by the
+    trapezoid rule at this state (its end): the open period's current is run[R_CURRENT]."""
+    jl = run[R_J_LIBRATION]
+    jd = run[R_J_DEORBIT]
+    jh = run[R_J_HINGE]
+    nu = run[R_NU]
+    t0 = run[R_OPEN_T]
+    if not math.isnan(t0):
+        lib, dep, hinge = integrands(theta, phi, run[R_CURRENT], emf, e0, prm)
+        dnu = 0.5 * (run[R_OPEN_OMEGA] + omega) * (t - t0)
+        jl += 0.5 * dnu * (run[R_OPEN_LIBRATION] + lib)
+        jd += 0.5 * dnu * (run[R_OPEN_DEORBIT] + dep)
+        jh += 0.5 * dnu * (run[R_OPEN_HINGE] + hinge)
+        nu += dnu
+    return jl, jd, jh, nu
+
+
+@nb.njit(cache=True)
+def close_period(run, prm, theta, phi, emf, e0, omega, t):
+    """Close the open period at this state, and stamp the integrals at the osculating goal
+    if it was reached at the period's end."""
+    jl, jd, jh, nu = closed_integrals(run, prm, theta, phi, emf, e0, omega, t)
+    run[R_J_LIBRATION] = jl
+    run[R_J_DEORBIT] = jd
+    run[R_J_HINGE] = jh
+    run[R_NU] = nu
+    run[R_OPEN_T] = math.nan
+    if run[R_GOAL_OPEN] != 0.0:
+        run[R_GOAL_J_LIBRATION] = jl
+        run[R_GOAL_J_DEORBIT] = jd
+        run[R_GOAL_J_HINGE] = jh
+        run[R_GOAL_OPEN] = 0.0
+
+
+@nb.njit(cache=True)
+def open_period(run, prm, theta, phi, current, emf, e0, omega, t):
+    """Open a control period at its start state, with its current."""
+    lib, dep, hinge = integrands(theta, phi, current, emf, e0, prm)
+    run[R_OPEN_LIBRATION] = lib
+    run[R_OPEN_DEORBIT] = dep
+    run[R_OPEN_HINGE] = hinge
+    run[R_OPEN_OMEGA] = omega
+    run[R_OPEN_T] = t
+
+
+@nb.njit(cache=True)
+def reference_emf_at(r, vrel):
+    """E_0 of the performance index at position r with relative velocity vrel."""
+    radius = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
+    speed = math.sqrt(vrel[0] * vrel[0] + vrel[1] * vrel[1] + vrel[2] * vrel[2])
+    return reference_emf(radius, speed, DIPOLE_MOMENT_PAPER)
+
+
+@nb.njit(cache=True)
 def bookkeep(y, run, prm, dt):
     """Goal, tumble, maxima and revolution-mean bookkeeping on the state at run[R_TIME].
 
@@ -243,6 +361,7 @@ def bookkeep(y, run, prm, dt):
     goal = prm[P_GOAL_A]
     if a <= goal and math.isnan(run[R_T_GOAL_OSC]):
         run[R_T_GOAL_OSC] = t
+        run[R_GOAL_OPEN] = 1.0
     u = argument_of_latitude(y)
     if dt == 0.0:
         # A start at u = 0 (the paper's) is a revolution boundary; otherwise the first
@@ -274,13 +393,12 @@ def bookkeep(y, run, prm, dt):
 
 
 @nb.njit(cache=True)
-def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nmax, h,
-                 nsteps, n_periods, stop_when_done, record_every, hist):
+def _advance_one(i, batch, field, h, nsteps, n_periods, stop_when_done, record_every, hist):
     """Advance system i by up to n_periods control periods; returns records written."""
-    y = states[i]
-    prm = prm_all[i]
-    ctrl = ctrl_all[i]
-    run = run_all[i]
+    y = batch.states[i]
+    prm = batch.params[i]
+    ctrl = batch.ctrl[i]
+    run = batch.run[i]
     gc = np.zeros((14, 14))
     hc = np.zeros((14, 14))
     work = np.empty((5, N_STATE))
@@ -294,10 +412,13 @@ def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nm
         if stop_when_done and run[R_STATUS] != STATUS_RUNNING:
             break
         t = run[R_TIME]
-        coefficients_at(t, prm, epochs, g_all, h_all, gc, hc)
-        rho = sample_segment(t, y, first_seg, gc, hc, nmax, prm, bn)
-        _, _, b_orb, vrel = kinematics(y, (bn[0, 0], bn[0, 1], bn[0, 2]), prm)
+        coefficients_at(t, prm, field, gc, hc)
+        rho = sample_segment(t, y, first_seg, gc, hc, field.nmax, prm, bn)
+        r, _, b_orb, vrel = kinematics(y, (bn[0, 0], bn[0, 1], bn[0, 2]), prm)
         emf = motional_emf(y[6], y[7], b_orb, vrel)
+        e0 = reference_emf_at(r, vrel)
+        omega = orbit_rate(y)
+        close_period(run, prm, y[6], y[7], emf, e0, omega, t)
         if kind == KIND_GIVEN or kind == KIND_CONSTANT:
             current = ctrl[C_CURRENT]
         else:
@@ -306,6 +427,7 @@ def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nm
                                      int(ctrl[C_SWITCH_TEST]), y[6], y[7], y[8], y[9],
                                      emf, b_theta, b_phi)
         run[R_CURRENT] = current
+        open_period(run, prm, y[6], y[7], current, emf, e0, omega, t)
         if record_every > 0 and step % record_every == 0 and n_rec < hist.shape[1]:
             rec = hist[i, n_rec]
             rec[H_TIME] = t
@@ -316,7 +438,7 @@ def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nm
             rec[H_CURRENT] = current
             rec[H_EMF] = emf
             n_rec += 1
-        t_new = rk4_period(t, y, current, prm, h, nsteps, gc, hc, nmax, work, bn, rho)
+        t_new = rk4_period(t, y, current, prm, h, nsteps, gc, hc, field.nmax, work, bn, rho)
         run[R_TIME] = t_new
         finite = True
         for j in range(N_STATE):
@@ -342,7 +464,7 @@ def _advance_one(i, states, prm_all, ctrl_all, run_all, epochs, g_all, h_all, nm
 @nb.njit(cache=True)
 def _first_problem(states, run):
     """0 if all is well, i+1 if system i's state went non-finite (the advance kernels
-    return -(i+1) for a non-finite current of system i, from _bad_current)."""
+    return -(i+1) for a bad current of system i, from _bad_current)."""
     for i in range(states.shape[0]):
         if run[i, R_STATUS] == STATUS_NONFINITE:
             return i + 1
@@ -350,38 +472,43 @@ def _first_problem(states, run):
 
 
 @nb.njit(cache=True)
-def _bad_current(ctrl):
-    for i in range(ctrl.shape[0]):
-        if not math.isfinite(ctrl[i, C_CURRENT]):
+def _bad_current(batch):
+    """-(i+1) for the first system whose given current is not finite or exceeds its
+    I_max (a compiled control law's I_0 is checked before the run), else 0."""
+    for i in range(batch.ctrl.shape[0]):
+        current = batch.ctrl[i, C_CURRENT]
+        if not math.isfinite(current):
+            return -(i + 1)
+        if abs(current) > batch.params[i, P_MAX_CURRENT] * (1.0 + 1e-12):
             return -(i + 1)
     return 0
 
 
 @nb.njit(cache=True)
-def advance_serial(states, prm, ctrl, run, epochs, g_all, h_all, nmax, h, nsteps, n_periods,
-                   stop_when_done, record_every, hist, n_rec):
+def advance_serial(batch, field, h, nsteps, n_periods, stop_when_done, record_every, hist,
+                   n_rec):
     """Advance a batch one system after the other; returns a problem code (see
-    _first_problem), non-finite currents being refused before anything moves."""
-    bad = _bad_current(ctrl)
+    _first_problem), bad currents being refused before anything moves."""
+    bad = _bad_current(batch)
     if bad != 0:
         return bad
-    for i in range(states.shape[0]):
-        n_rec[i] = _advance_one(i, states, prm, ctrl, run, epochs, g_all, h_all, nmax, h,
-                                nsteps, n_periods, stop_when_done, record_every, hist)
-    return _first_problem(states, run)
+    for i in range(batch.states.shape[0]):
+        n_rec[i] = _advance_one(i, batch, field, h, nsteps, n_periods, stop_when_done,
+                                record_every, hist)
+    return _first_problem(batch.states, batch.run)
 
 
 @nb.njit(cache=True, parallel=True)
-def advance_parallel(states, prm, ctrl, run, epochs, g_all, h_all, nmax, h, nsteps,
-                     n_periods, stop_when_done, record_every, hist, n_rec):
+def advance_parallel(batch, field, h, nsteps, n_periods, stop_when_done, record_every, hist,
+                     n_rec):
     """advance_serial with the systems spread over the cores."""
-    bad = _bad_current(ctrl)
+    bad = _bad_current(batch)
     if bad != 0:
         return bad
-    for i in nb.prange(states.shape[0]):
-        n_rec[i] = _advance_one(i, states, prm, ctrl, run, epochs, g_all, h_all, nmax, h,
-                                nsteps, n_periods, stop_when_done, record_every, hist)
-    return _first_problem(states, run)
+    for i in nb.prange(batch.states.shape[0]):
+        n_rec[i] = _advance_one(i, batch, field, h, nsteps, n_periods, stop_when_done,
+                                record_every, hist)
+    return _first_problem(batch.states, batch.run)
 
 
 @nb.njit(cache=True)
@@ -389,43 +516,3 @@ def init_run(states, prm, run):
     """Bookkeeping of the initial states (run[:, R_TIME] already set)."""
     for i in range(states.shape[0]):
         bookkeep(states[i], run[i], prm[i], 0.0)
-
-
-@nb.njit(cache=True)
-def diagnose_one(y, prm, t, current, epochs, g_all, h_all, nmax, gc, hc, with_density, d):
-    """The quantities of one system's state into d (N_DIAG,); gc, hc are scratch. The
-    density (the costliest entry) is NaN unless with_density."""
-    coefficients_at(t, prm, epochs, g_all, h_all, gc, hc)
-    r, v = mee_to_rv(y[0], y[1], y[2], y[3], y[4], y[5], MU_EARTH)
-    _, _, b_orb, vrel = kinematics(y, field_eci(t, r[0], r[1], r[2], gc, hc, nmax, prm), prm)
-    a, e, inc, raan, _, _ = mee_to_classical(y[0], y[1], y[2], y[3], y[4], y[5])
-    d[D_A] = a
-    rmag = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
-    d[D_ALTITUDE] = rmag - R_EARTH
-    d[D_ECC] = e
-    d[D_INC] = inc
-    d[D_RAAN] = raan % TWO_PI
-    d[D_ARGLAT] = argument_of_latitude(y)
-    d[D_BX] = b_orb[0]
-    d[D_BY] = b_orb[1]
-    d[D_BZ] = b_orb[2]
-    emf = motional_emf(y[6], y[7], b_orb, vrel)
-    d[D_EMF] = emf
-    b_theta, b_phi, _ = switch_terms(y[6], y[7], b_orb)
-    d[D_B_THETA] = b_theta
-    d[D_B_PHI] = b_phi
-    d[D_LORENTZ_POWER] = lorentz_power(current, prm[P_LENGTH], emf)
-    d[D_DENSITY] = density_eci(t, r[0], r[1], r[2], prm) if with_density else math.nan
-    d[D_VREL] = math.sqrt(vrel[0] ** 2 + vrel[1] ** 2 + vrel[2] ** 2)
-    w = 1.0 + y[1] * math.cos(y[5]) + y[2] * math.sin(y[5])
-    d[D_OMEGA_ORBIT] = math.sqrt(MU_EARTH * y[0]) * (w / y[0]) ** 2
-
-
-@nb.njit(cache=True)
-def diagnostics(states, prm_all, run, epochs, g_all, h_all, nmax, out):
-    """Per-system quantities at the current state into out (N, N_DIAG)."""
-    gc = np.zeros((14, 14))
-    hc = np.zeros((14, 14))
-    for i in range(states.shape[0]):
-        diagnose_one(states[i], prm_all[i], run[i, R_TIME], run[i, R_CURRENT], epochs, g_all,
-                     h_all, nmax, gc, hc, True, out[i])

@@ -1,9 +1,8 @@
-"""The Gymnasium environment EDTDeorbit-v0, single and vectorised."""
+"""The Gymnasium environment EDTDeorbit-v0 (and EDTDeorbitFull-v0), single and vectorised."""
 
+from edt_gym import ENV_ID, FULL_ENV_ID
 from edt_gym.envs.core import EnvConfig
 from edt_gym.envs.deorbit import EDTDeorbitEnv
 from edt_gym.envs.vector import EDTDeorbitVectorEnv
 
-ENV_ID = "EDTDeorbit-v0"
-
-__all__ = ["ENV_ID", "EDTDeorbitEnv", "EDTDeorbitVectorEnv", "EnvConfig"]
+__all__ = ["ENV_ID", "FULL_ENV_ID", "EDTDeorbitEnv", "EDTDeorbitVectorEnv", "EnvConfig"]

@@ -1,31 +1,32 @@
-"""What the single and the vector environment share: configuration, episode draws, and
-a batch of episodes over one ``Simulator`` (one compiled call per step for all of them).
+"""What the single, the vector and the SB3 environment share: the configuration, the
+episode draws, and ``EpisodeBatch``, N episodes over one ``Simulator`` that builds the
+observations, rewards, end flags and info of every step in one compiled call. The three
+front-ends only reshape its arrays.
 
-The environments are thin adapters over this; this in turn is a thin adapter over the
-simulator: it turns simulator states into observations and rewards, and knows nothing
-of Gymnasium.
+This is a thin adapter over the simulator's public API (reset_systems, step, readout,
+snapshot/restore); it knows nothing of Gymnasium.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from edt_gym.constants import DIPOLE_MOMENT_PAPER, MU_EARTH, R_EARTH, SECONDS_PER_DAY
+from edt_gym.constants import MU_EARTH, R_EARTH, SECONDS_PER_DAY
 from edt_gym.core import layout as L
-from edt_gym.core.outputs import (
-    N_AUX,
-    X_A_MEAN,
-    X_A_OSC,
-    X_ALTITUDE,
-    X_EMF,
-    env_outputs,
-    env_outputs_parallel,
-    step_terms,
+from edt_gym.core.igrf import decimal_year, load_igrf
+from edt_gym.envs.reward import (
+    GOAL_COLUMNS,
+    GOALS,
+    INFO_KEYS,
+    N_INFO,
+    REWARDS,
+    step_outputs,
 )
 from edt_gym.observation import N_OBS
+from edt_gym.packing import field_end_seconds
 from edt_gym.params import (
     ATMOSPHERE_MODELS,
     FIELD_MODELS,
@@ -36,12 +37,20 @@ from edt_gym.params import (
     TetherSystem,
     check_choice,
     check_range,
+    parse_epoch,
 )
 from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
-from edt_gym.simulator import PARALLEL_THRESHOLD, Simulator, field_end_seconds
+from edt_gym.simulator import Simulator
 
 STEPS_PER_DAY = 1440  # at the default 60 s control period
-FULL_DEORBIT_DAYS = 365.0
+TRAINING_HORIZON = 3 * STEPS_PER_DAY
+"""EDTDeorbit-v0's registered max_episode_steps (3 days)."""
+FULL_DEORBIT_HORIZON = 365 * STEPS_PER_DAY
+"""EDTDeorbitFull-v0's (365 days; whole deorbits take 110-230 days)."""
+
+RANGE_FIELDS = ("inclination_deg", "libration_deg", "libration_rate", "arg_latitude_deg",
+                "greenwich_angle_deg", "epoch_offset_days", "f107", "ap")
+"""The arguments that may be ranges drawn per episode (also reset options)."""
 
 
 def _pair(name, value, low, high):
@@ -60,18 +69,25 @@ def _pair(name, value, low, high):
 
 @dataclass(frozen=True)
 class EnvConfig:
-    """Every tunable of EDTDeorbit-v0 (the constructor's keyword arguments)."""
+    """Every tunable of EDTDeorbit-v0 (the constructor's keyword arguments; the manual is
+    ``EDTDeorbitEnv``'s docstring)."""
 
     max_current: float = 0.1
     """[A] I_max: the action a in [-1, 1] is the current a * I_max."""
-    max_episode_steps: int = 3 * STEPS_PER_DAY
-    """Truncation after this many 60 s steps (3 days: training); full_deorbit overrides."""
-    full_deorbit: bool = False
-    """Episodes run to the goal or a tumble (truncated at 365 days): for evaluation."""
     deorbit_weight: float = DEFAULT_DEORBIT_WEIGHT
     """w_E of f_F (MODEL.md section 9)."""
+    reward: str = "paper"
+    """'paper' (minus the integral of f_F) or 'hinge' (deorbit work and a hinge on the
+    libration beyond hinge_limit_deg)."""
+    hinge_limit_deg: float = 45.0
+    """[deg] the hinge reward's libration limit."""
+    hinge_weight: float = 20.0
+    """The hinge reward's weight on the integral of the squared excess [1/rad^2]."""
     tumble_penalty: float = 100.0
     """Subtracted from the reward of the step on which the tether tumbles."""
+    goal: str = "osculating"
+    """Which deorbit definition terminates: 'osculating' (the paper's: the osculating a at
+    R_E + 450 km) or 'mean' (the revolution-mean a there, 15-40 days later)."""
     initial_altitude: float = 500.0e3
     """[m] initial semi-major axis minus R_E (the goal is R_E + 450 km)."""
     inclination_deg: float | tuple = 44.0
@@ -85,54 +101,80 @@ class EnvConfig:
     greenwich_angle_deg: float | tuple = 0.0
     """[deg] Earth rotation phase theta_g0, or a (low, high) range."""
     epoch_offset_days: float | tuple = 0.0
-    """[days] shift of the epoch from Environment's, or a (low, high) range."""
+    """[days] shift of the epoch from ``epoch``, or a (low, high) range."""
     f107: float | tuple = 70.0
     """[sfu] F10.7 = F10.7a, or a (low, high) range."""
     ap: float | tuple = 5.0
     """[-] daily Ap, or a (low, high) range."""
     field_model: str = "igrf13"
+    """'igrf13', 'igrf14' or 'dipole'."""
     atmosphere: str = "nrlmsise00"
+    """'nrlmsise00' or 'none'."""
     epoch: str = "2024-01-01T00:00:00"
+    """[UTC] the epoch before the offset."""
 
     def __post_init__(self):
-        check_range("max_current", self.max_current, 0.0, 10.0, low_open=True)
-        if not isinstance(self.max_episode_steps, (int, np.integer)) or self.max_episode_steps < 1:
-            raise ValueError(f"max_episode_steps = {self.max_episode_steps!r} must be an "
-                             "integer >= 1")
-        if not isinstance(self.full_deorbit, (bool, np.bool_)):
-            raise ValueError(f"full_deorbit = {self.full_deorbit!r} must be True or False")
-        check_range("deorbit_weight", self.deorbit_weight, 0.0, 1e3)
-        check_range("tumble_penalty", self.tumble_penalty, 0.0, 1e9)
-        check_range("initial_altitude", self.initial_altitude, 450.0e3, 2000.0e3,
-                    low_open=True)
+        for name, low, high, low_open in (("max_current", 0.0, 100.0, True),
+                                          ("deorbit_weight", 0.0, 1e3, False),
+                                          ("hinge_weight", 0.0, 1e6, False),
+                                          ("tumble_penalty", 0.0, 1e9, False),
+                                          ("initial_altitude", 450.0e3, 2000.0e3, True)):
+            object.__setattr__(self, name, check_range(name, getattr(self, name), low, high,
+                                                       low_open=low_open))
+        object.__setattr__(self, "hinge_limit_deg", check_range(
+            "hinge_limit_deg", self.hinge_limit_deg, 0.0, 85.0, low_open=True, high_open=True))
+        check_choice("reward", self.reward, REWARDS)
+        check_choice("goal", self.goal, GOALS)
         check_choice("field_model", self.field_model, FIELD_MODELS)
         check_choice("atmosphere", self.atmosphere, ATMOSPHERE_MODELS)
-        Environment(epoch=self.epoch)  # validates the epoch's format
-        for name, lo, hi in (("inclination_deg", 0.0, 180.0), ("libration_deg", 0.0, 80.0),
-                             ("libration_rate", 0.0, 5.0), ("arg_latitude_deg", -360.0, 360.0),
+        object.__setattr__(self, "epoch", parse_epoch("epoch", self.epoch))
+        for name, lo, hi in (("inclination_deg", 0.0, InitialOrbit.MAX_INCLINATION_DEG),
+                             ("libration_deg", 0.0, 80.0), ("libration_rate", 0.0, 5.0),
+                             ("arg_latitude_deg", -360.0, 360.0),
                              ("greenwich_angle_deg", -360.0, 360.0),
                              ("epoch_offset_days", 0.0, 3650.0), ("f107", 60.0, 300.0),
                              ("ap", 0.0, 300.0)):
             object.__setattr__(self, name, _pair(name, getattr(self, name), lo, hi))
+        self._check_epochs()
 
-    @property
-    def steps_limit(self) -> int:
-        return int(FULL_DEORBIT_DAYS * STEPS_PER_DAY) if self.full_deorbit else \
-            int(self.max_episode_steps)
+    def _check_epochs(self):
+        """Every drawn epoch must lie inside the field model's span (episodes are
+        truncated where they reach its end)."""
+        if not self.field_model.startswith("igrf"):
+            return
+        lo, hi = load_igrf(self.field_model).span
+        first = decimal_year(np.datetime64(self.epoch, "us"))
+        last = decimal_year(self._epoch_at(self.epoch_offset_days[1]))
+        if not lo <= first or not last < hi:
+            raise ValueError(
+                f"epoch = {self.epoch!r} with epoch_offset_days up to "
+                f"{self.epoch_offset_days[1]:g} reaches year {last:.3f}, outside the span of "
+                f"{self.field_model} [{lo}, {hi}); valid: epochs (plus offsets) before "
+                f"{int(hi)}-01-01")
+
+    def _epoch_at(self, offset_days):
+        return np.datetime64(self.epoch, "us") + np.timedelta64(
+            int(round(offset_days * SECONDS_PER_DAY * 1e6)), "us")
 
     def with_options(self, options: dict | None) -> EnvConfig:
-        """reset(options=...): any of the range fields, for this episode only."""
+        """reset(options=...): any of the range fields, for this episode only. A vector
+        env's ``reset_mask`` (which Gymnasium's SyncVectorEnv passes on to every env) is
+        the vector env's business and is not an episode option."""
+        options = {k: v for k, v in (options or {}).items() if k != "reset_mask"}
         if not options:
             return self
-        allowed = {"inclination_deg", "libration_deg", "libration_rate", "arg_latitude_deg",
-                   "greenwich_angle_deg", "epoch_offset_days", "f107", "ap"}
-        unknown = set(options) - allowed
+        unknown = set(options) - set(RANGE_FIELDS)
         if unknown:
             raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: "
-                             f"{sorted(allowed)}")
-        from dataclasses import replace
-
+                             f"{sorted(RANGE_FIELDS)}")
         return replace(self, **options)
+
+    def system(self) -> TetherSystem:
+        return TetherSystem(max_current=self.max_current)
+
+    def settings(self) -> Settings:
+        return Settings(deorbit_weight=self.deorbit_weight,
+                        hinge_limit_deg=self.hinge_limit_deg)
 
 
 CONFIG_FIELDS = tuple(f.name for f in fields(EnvConfig))
@@ -154,9 +196,7 @@ def draw_episode(config: EnvConfig, rng: np.random.Generator):
     orbit = InitialOrbit(altitude=config.initial_altitude,
                          inclination_deg=u(config.inclination_deg),
                          true_anomaly_deg=u(config.arg_latitude_deg))
-    offset = u(config.epoch_offset_days)
-    epoch = np.datetime64(config.epoch, "us") + np.timedelta64(
-        int(round(offset * SECONDS_PER_DAY * 1e6)), "us")
+    epoch = config._epoch_at(u(config.epoch_offset_days))
     f107 = u(config.f107)
     environment = Environment(epoch=str(epoch), field_model=config.field_model,
                               atmosphere=config.atmosphere, f107=f107, f107a=f107,
@@ -164,78 +204,125 @@ def draw_episode(config: EnvConfig, rng: np.random.Generator):
     return orbit, libration, environment
 
 
-class EpisodeBatch:
-    """N episodes of EDTDeorbit over one Simulator."""
+@dataclass(frozen=True)
+class StepArrays:
+    """One step of N episodes (arrays reused by the next step: copy what you keep)."""
 
-    def __init__(self, config: EnvConfig, n: int):
+    obs: np.ndarray
+    """(N, N_OBS) float32."""
+    rewards: np.ndarray
+    """(N,) float64."""
+    terminated: np.ndarray
+    """(N,) bool."""
+    truncated: np.ndarray
+    """(N,) bool."""
+    info: np.ndarray
+    """(N, N_INFO) float64, columns INFO_KEYS."""
+
+
+class EpisodeBatch:
+    """N episodes of EDTDeorbit over one Simulator.
+
+    max_episode_steps: truncation after this many steps (None: only where an episode
+    would pass the field model's span; the single env leaves the horizon to Gymnasium's
+    TimeLimit).
+    """
+
+    def __init__(self, config: EnvConfig, n: int, max_episode_steps: int | None = None):
         self.config = config
         self.n = n
+        self.max_episode_steps = max_episode_steps
         rng = np.random.default_rng(0)
         draws = [draw_episode(config, rng) for _ in range(n)]
-        self.sim = Simulator(system=TetherSystem(), orbit=[d[0] for d in draws],
+        self.sim = Simulator(system=config.system(), orbit=[d[0] for d in draws],
                              libration=[d[1] for d in draws],
-                             environment=[d[2] for d in draws], settings=Settings())
+                             environment=[d[2] for d in draws], settings=config.settings())
         self.period = self.sim.settings.control_period
-        self.obs = np.zeros((n, N_OBS), dtype=np.float32)
-        self.aux = np.zeros((n, N_AUX))
-        self._before = np.zeros((n, N_AUX))
-        self._lib = np.zeros(n)
-        self._dep = np.zeros(n)
-        self._flags = np.zeros((n, 3), dtype=np.bool_)
+        self._before = np.zeros((n, L.N_OUT))
+        self._after = np.zeros((n, L.N_OUT))
+        self._none_active = np.zeros(n, dtype=np.bool_)
         self._all_active = np.ones(n, dtype=np.bool_)
         self.steps = np.zeros(n, dtype=np.int64)
         self.a0 = np.zeros(n)
-        self.limits = np.full(n, config.steps_limit, dtype=np.int64)
-        self.goal_a = R_EARTH + self.sim.settings.goal_altitude
-        self._refresh()
-        self.a0[:] = self.aux[:, X_A_OSC]
+        self.limits = np.zeros(n, dtype=np.int64)
+        self._hinge = config.reward == "hinge"
+        self._goal_col = GOAL_COLUMNS[config.goal]
+        self.out = StepArrays(np.zeros((n, N_OBS), dtype=np.float32), np.zeros(n),
+                              np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.bool_),
+                              np.zeros((n, N_INFO)))
+        self._refresh(list(range(n)), [d[2] for d in draws])
 
-    def _refresh(self):
-        s = self.sim
-        kernel = env_outputs_parallel if self.n >= PARALLEL_THRESHOLD else env_outputs
-        kernel(s._states, s.params, s._run, s.field.epochs, s.field.g, s.field.h, s.field.nmax,
-               self.config.max_current, DIPOLE_MOMENT_PAPER, self.obs, self.aux)
+    def _outputs(self, active):
+        c = self.config
+        o = self.out
+        step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
+                     c.tumble_penalty, self._goal_col, self.a0, self.steps, self.limits,
+                     o.obs, o.rewards, o.terminated, o.truncated, o.info)
+        if not np.all(np.isfinite(o.rewards)):
+            i = int(np.flatnonzero(~np.isfinite(o.rewards))[0])
+            raise FloatingPointError(f"the reward of episode {i} went non-finite at step "
+                                     f"{int(self.steps[i])}")
+        return o
 
-    def reset(self, indices, rngs, options=None):
-        """New episodes for the given systems, drawn from their generators."""
+    def _refresh(self, indices, environments):
+        self.sim.readout(out=self._after)
+        for i, env in zip(indices, environments):
+            self.steps[i] = 0
+            self.a0[i] = self._after[i, L.O_A_OSC]
+            # An episode that would outlast the field model's span (a late epoch offset
+            # over a whole deorbit) is truncated at the span's end rather than fail there.
+            end = field_end_seconds(env)
+            limit = int(end // self.period) if math.isfinite(end) else np.iinfo(np.int64).max
+            if self.max_episode_steps is not None:
+                limit = min(limit, int(self.max_episode_steps))
+            self.limits[i] = limit
+        self._outputs(self._none_active)
+
+    def reset(self, indices, rngs, options=None) -> StepArrays:
+        """New episodes for the given systems, drawn from their generators. A bad draw
+        or option raises before anything changes."""
         config = self.config.with_options(options)
         draws = [draw_episode(config, rngs[j]) for j in range(len(indices))]
         self.sim.reset_systems(indices, [d[0] for d in draws], [d[1] for d in draws],
                                [d[2] for d in draws])
-        self._refresh()
-        for j, i in enumerate(indices):
-            self.steps[i] = 0
-            self.a0[i] = self.aux[i, X_A_OSC]
-            # An episode that would outlast the field model's span (a late epoch offset
-            # with full_deorbit) is truncated at the span's end rather than fail there.
-            end = field_end_seconds(draws[j][2])
-            span_steps = int(end // self.period) if math.isfinite(end) else config.steps_limit
-            self.limits[i] = min(config.steps_limit, span_steps)
+        self._refresh(indices, [d[2] for d in draws])
+        return self.out
 
-    def step(self, currents, active=None):
-        """Advance the active systems (all if None) with currents (N,) [A]; returns
-        (libration term, deorbit term, tumbled, goal, step limit) arrays, the last three
-        boolean. The arrays are reused by the next call."""
-        self._before, self.aux = self.aux, self._before
+    def step(self, currents, active=None) -> StepArrays:
+        """Advance the active systems (all if None) with currents (N,) [A]."""
+        self._before, self._after = self._after, self._before
         self.sim.step(currents, active)
-        self._refresh()
-        step_terms(self._before, self.aux, currents,
-                   self._all_active if active is None else active, self.config.max_current,
-                   self.config.deorbit_weight, self.period, self.sim._run, self.steps,
-                   self.limits, self.goal_a, self._lib, self._dep, self._flags)
-        f = self._flags
-        return self._lib, self._dep, f[:, 0], f[:, 1], f[:, 2]
+        self.sim.readout(out=self._after)
+        return self._outputs(self._all_active if active is None else active)
 
-    def info(self, i, lib, dep, penalty) -> dict:
-        x = self.aux[i]
-        span = self.a0[i] - self.goal_a
-        return {
-            "libration": float(lib), "deorbit_work": float(dep), "tumble_penalty": float(penalty),
-            "semi_major_axis": float(x[X_A_OSC]), "mean_semi_major_axis": float(x[X_A_MEAN]),
-            "altitude": float(x[X_ALTITUDE]), "current": float(self.sim._run[i, L.R_CURRENT]),
-            "emf": float(x[X_EMF]),
-            "time_days": float(self.sim._run[i, L.R_TIME]) / SECONDS_PER_DAY,
-            "deorbit_progress": float((self.a0[i] - x[X_A_OSC]) / span),
-            "theta": float(self.sim._states[i, L.S_THETA]),
-            "phi": float(self.sim._states[i, L.S_PHI]),
-        }
+    def info(self, i: int) -> dict:
+        """The info dict of episode i (from the last step or reset)."""
+        return dict(zip(INFO_KEYS, self.out.info[i].tolist()))
+
+    def infos(self) -> list[dict]:
+        """The info dicts of all episodes."""
+        return [dict(zip(INFO_KEYS, row)) for row in self.out.info.tolist()]
+
+    def info_arrays(self) -> dict:
+        """Gymnasium's vector info: each key an (N,) array, with its '_key' mask."""
+        mask = np.ones(self.n, dtype=bool)
+        infos = {}
+        for j, key in enumerate(INFO_KEYS):
+            infos[key] = self.out.info[:, j].copy()
+            infos["_" + key] = mask
+        return infos
+
+    # Pickling and branching: the whole batch state through the Simulator's snapshot.
+    def snapshot(self) -> dict:
+        return {"sim": self.sim.snapshot(), "before": self._before.copy(),
+                "after": self._after.copy(), "steps": self.steps.copy(), "a0": self.a0.copy(),
+                "limits": self.limits.copy()}
+
+    def restore(self, state: dict):
+        self.sim.restore(state["sim"])
+        self._before[:] = state["before"]
+        self._after[:] = state["after"]
+        self.steps[:] = state["steps"]
+        self.a0[:] = state["a0"]
+        self.limits[:] = state["limits"]
+        self._outputs(self._none_active)

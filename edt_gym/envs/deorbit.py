@@ -2,16 +2,15 @@
 
 from __future__ import annotations
 
-import math
-
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
+from gymnasium.utils import EzPickle
 
-from edt_gym.core import layout as L
-from edt_gym.core.outputs import X_A_OSC, first_bad_action
 from edt_gym.envs.core import CONFIG_FIELDS, EnvConfig, EpisodeBatch
+from edt_gym.envs.reward import I_A_OSC, I_PHI, I_THETA, I_TIME_DAYS, first_bad_action
 from edt_gym.observation import HIGH, LOW
+from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
 
 
 def check_actions(actions, n):
@@ -27,7 +26,7 @@ def check_actions(actions, n):
     return a
 
 
-class EDTDeorbitEnv(gym.Env):
+class EDTDeorbitEnv(gym.Env, EzPickle):
     """
     ## Description
 
@@ -74,14 +73,24 @@ class EDTDeorbitEnv(gym.Env):
 
     ## Rewards
 
-    Minus the integral over the step of the paper's performance integrand (MODEL.md
-    section 9, `edt_gym.performance.performance_integrand`) on the argument-of-latitude
-    clock nu, by the trapezoid rule:
-    `f_F = theta^2 + phi^2 + w_E (I/I_max)(-E_m/E_0)`, `E_0 = (mu_m/R^3)|v_rel|`,
-    `mu_m = 8e15 T m^3`, `w_E = deorbit_weight` (0.4). `info["libration"]` and
-    `info["deorbit_work"]` are the two terms (the second is positive while the current
-    deorbits); `info["tumble_penalty"]` is `-tumble_penalty` on the step that tumbles,
-    else 0. The reward is their sum.
+    The reward is defined once, in `edt_gym.envs.reward`, from the simulator's
+    performance integrals over the argument-of-latitude clock nu (trapezoid rule over the
+    step; `edt_gym.performance`):
+
+    - `reward="paper"` (default): minus the integral over the step of the paper's
+      performance integrand (MODEL.md section 9, `performance_integrand`)
+      `f_F = theta^2 + phi^2 + w_E (I/I_max)(-E_m/E_0)`, `E_0 = (mu_m/R^3)|v_rel|`,
+      `mu_m = 8e15 T m^3`, `w_E = deorbit_weight` (0.4), minus `tumble_penalty` on the
+      step that tumbles: `info["libration"] + info["deorbit_work"] + info["tumble_penalty"]`.
+    - `reward="hinge"`: the deorbit work and the tumble penalty, and in place of the
+      quadratic libration term a hinge on the libration beyond `hinge_limit_deg`:
+      `info["libration_hinge"]` = minus `hinge_weight` times the integral of
+      `max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2` (angles in rad): deorbit as
+      fast as possible while the libration stays inside the limit.
+
+    `info` carries every term by name whichever reward is chosen (`deorbit_work` is
+    positive while the current deorbits), so the paper's index of an episode is
+    J = -(sum of `libration` + `deorbit_work`).
 
     ## Starting State
 
@@ -89,28 +98,36 @@ class EDTDeorbitEnv(gym.Env):
     rest, epoch 2024-01-01, F10.7 = 70, Ap = 5. Each of inclination, initial libration and
     rates, argument of latitude, Earth rotation phase, epoch offset, F10.7 and Ap can be
     drawn per episode from `self.np_random` (constructor arguments or `reset(options=...)`
-    with the same names, a number or a (low, high) range).
+    with the same names, a number or a (low, high) range). Every drawn epoch must lie in
+    the field model's span (checked at construction).
 
     ## Episode End
 
-    - Termination: the osculating semi-major axis reaches R_E + 450 km (the paper's
-      deorbit definition), or |theta| or |phi| passes 85 deg (tumbled; with the penalty).
-    - Truncation: after `max_episode_steps` steps (4320 = 3 days by default, for training);
-      `full_deorbit=True` sets 365 days (the whole deorbit takes 110-230 days). An episode
-      is also truncated where it would run past the end of the field model's span
-      (2025-01-01 for IGRF-13), e.g. a full deorbit from a late epoch offset.
+    - Termination: the goal is reached (`goal="osculating"`: the osculating semi-major
+      axis at R_E + 450 km, the paper's deorbit definition; `goal="mean"`: its mean over
+      a revolution, 15-40 days later), or |theta| or |phi| passes 85 deg (tumbled; with
+      the penalty). `info["goal_osculating"]` and `info["goal_mean"]` (0 or 1) say which
+      goals have been reached.
+    - Truncation: by Gymnasium's `TimeLimit` at the registered `max_episode_steps`:
+      4320 steps (3 days, for training) for `EDTDeorbit-v0`, 525600 (365 days) for
+      `EDTDeorbitFull-v0` (a whole deorbit takes 110-230 days);
+      `gym.make(..., max_episode_steps=N)` sets another. The env itself truncates only
+      where an episode would run past the end of the field model's span (2025-01-01 for
+      IGRF-13).
 
     ## Arguments
 
     | parameter | type | default | description |
     |---|---|---|---|
     | max_current | float | 0.1 | I_max [A] |
-    | max_episode_steps | int | 4320 | truncation [60 s steps] |
-    | full_deorbit | bool | False | evaluate a whole deorbit (365-day limit) |
     | deorbit_weight | float | 0.4 | w_E of f_F |
-    | initial_altitude | float | 500e3 | initial a - R_E [m] |
+    | reward | str | "paper" | "paper" or "hinge" |
+    | hinge_limit_deg | float | 45 | the hinge reward's libration limit [deg] |
+    | hinge_weight | float | 20 | the hinge reward's weight [1/rad^2] |
     | tumble_penalty | float | 100 | subtracted on tumbling |
-    | inclination_deg | float or (low, high) | 44 | initial inclination [deg] |
+    | goal | str | "osculating" | "osculating" or "mean": which goal terminates |
+    | initial_altitude | float | 500e3 | initial a - R_E [m] |
+    | inclination_deg | float or (low, high) | 44 | initial inclination [deg], 0-175 |
     | libration_deg | float or (low, high) | 0 | initial angle bound [deg] |
     | libration_rate | float or (low, high) | 0 | initial non-dimensional rate bound |
     | arg_latitude_deg | float or (low, high) | 0 | initial argument of latitude [deg] |
@@ -121,52 +138,60 @@ class EDTDeorbitEnv(gym.Env):
     | field_model | str | "igrf13" | "igrf13", "igrf14" or "dipole" |
     | atmosphere | str | "nrlmsise00" | or "none" |
     | epoch | str | "2024-01-01T00:00:00" | UTC epoch |
-    | render_mode | str or None | None | "rgb_array" |
+    | render_mode | str or None | None | "rgb_array" or "human" (a matplotlib window) |
 
     ## Version History
 
-    - v0: first version.
+    - v0: first version. Since its first release, within v0 (no change to the dynamics,
+      observation or paper reward): the horizon moved from a constructor argument to the
+      registration (`max_episode_steps=4320`, Gymnasium's `TimeLimit`) with
+      `EDTDeorbitFull-v0` for whole deorbits in place of `full_deorbit=True`; the hinge
+      reward and the `goal` option became arguments; "human" rendering.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}
 
-    def __init__(self, render_mode: str | None = None, **kwargs):
-        unknown = set(kwargs) - set(CONFIG_FIELDS)
-        if unknown:
-            raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: "
-                             f"{sorted(CONFIG_FIELDS)} and render_mode")
+    def __init__(self, render_mode: str | None = None, *, max_current: float = 0.1,
+                 deorbit_weight: float = DEFAULT_DEORBIT_WEIGHT, reward: str = "paper",
+                 hinge_limit_deg: float = 45.0, hinge_weight: float = 20.0,
+                 tumble_penalty: float = 100.0, goal: str = "osculating",
+                 initial_altitude: float = 500.0e3,
+                 inclination_deg: float | tuple[float, float] = 44.0,
+                 libration_deg: float | tuple[float, float] = 0.0,
+                 libration_rate: float | tuple[float, float] = 0.0,
+                 arg_latitude_deg: float | tuple[float, float] = 0.0,
+                 greenwich_angle_deg: float | tuple[float, float] = 0.0,
+                 epoch_offset_days: float | tuple[float, float] = 0.0,
+                 f107: float | tuple[float, float] = 70.0,
+                 ap: float | tuple[float, float] = 5.0,
+                 field_model: str = "igrf13", atmosphere: str = "nrlmsise00",
+                 epoch: str = "2024-01-01T00:00:00"):
+        kwargs = {k: v for k, v in locals().items() if k in CONFIG_FIELDS}
+        EzPickle.__init__(self, render_mode, **kwargs)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode = {render_mode!r}; valid: None or 'rgb_array'")
+            raise ValueError(f"render_mode = {render_mode!r}; valid: None, "
+                             f"{', '.join(map(repr, self.metadata['render_modes']))}")
         self.config = EnvConfig(**kwargs)
-        self._kwargs = dict(kwargs, render_mode=render_mode)
         self.render_mode = render_mode
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
         self.observation_space = spaces.Box(LOW, HIGH, dtype=np.float32)
         self._batch = EpisodeBatch(self.config, 1)
         self._history: list[tuple[float, float, float, float]] = []
         self._done = True
+        self._window = None
 
-    # Pickling rebuilds the simulator from the constructor arguments and the state.
+    # Pickling: the constructor's arguments (EzPickle) plus the episode's state through
+    # the Simulator's public snapshot, so a clone continues the episode identically.
     def __getstate__(self):
-        sim = self._batch.sim
-        return {"kwargs": self._kwargs, "np_random": self._np_random,
-                "states": sim._states.copy(), "run": sim._run.copy(),
-                "params": sim.params.copy(), "orbits": sim.orbits, "librations": sim.librations,
-                "environments": sim.environments, "steps": self._batch.steps.copy(),
-                "a0": self._batch.a0.copy(), "limits": self._batch.limits.copy(),
-                "history": self._history, "done": self._done}
+        state = EzPickle.__getstate__(self)
+        state.update(np_random=self._np_random, batch=self._batch.snapshot(),
+                     history=self._history, done=self._done)
+        return state
 
     def __setstate__(self, state):
-        self.__init__(**state["kwargs"])
+        EzPickle.__setstate__(self, state)
         self._np_random = state["np_random"]
-        b = self._batch
-        b.sim.reset_systems([0], state["orbits"], state["librations"], state["environments"])
-        b.sim._states[:] = state["states"]
-        b.sim._run[:] = state["run"]
-        b.sim.params[:] = state["params"]
-        b.sim._update_field_slack()
-        b.steps[:], b.a0[:], b.limits[:] = state["steps"], state["a0"], state["limits"]
-        b._refresh()
+        self._batch.restore(state["batch"])
         self._history = state["history"]
         self._done = state["done"]
 
@@ -175,30 +200,29 @@ class EDTDeorbitEnv(gym.Env):
         self._batch.reset([0], [self.np_random], options)
         self._done = False
         self._history = [self._sample()]
-        return self._batch.obs[0].copy(), self._batch.info(0, 0.0, 0.0, 0.0)
+        if self.render_mode == "human":
+            self.render()
+        return self._batch.out.obs[0].copy(), self._batch.info(0)
 
     def _sample(self):
-        s = self._batch.sim._states[0]
-        return (float(self._batch.sim._run[0, L.R_TIME]), float(self._batch.aux[0, X_A_OSC]),
-                float(s[L.S_THETA]), float(s[L.S_PHI]))
+        info = self._batch.out.info[0]
+        return (float(info[I_TIME_DAYS]), float(info[I_A_OSC]), float(info[I_THETA]),
+                float(info[I_PHI]))
 
     def step(self, action):
         if self._done:
             raise RuntimeError("step() called on a finished episode; call reset() first")
         current = check_actions(action, 1) * self.config.max_current
-        b = self._batch
-        lib, dep, tumbled, goal, truncated = b.step(current)
-        penalty = -self.config.tumble_penalty if tumbled[0] else 0.0
-        reward = float(lib[0] + dep[0] + penalty)
-        terminated = bool(tumbled[0] or goal[0])
-        trunc = bool(truncated[0]) and not terminated
-        self._done = terminated or trunc
+        out = self._batch.step(current)
+        terminated = bool(out.terminated[0])
+        truncated = bool(out.truncated[0])
+        self._done = terminated or truncated
         if self.render_mode is not None:
             self._history.append(self._sample())
-        if not math.isfinite(reward):
-            raise FloatingPointError(f"reward went non-finite at step {int(b.steps[0])}")
-        return (b.obs[0].copy(), reward, terminated, trunc,
-                b.info(0, lib[0], dep[0], penalty))
+            if self.render_mode == "human":
+                self.render()
+        return (out.obs[0].copy(), float(out.rewards[0]), terminated, truncated,
+                self._batch.info(0))
 
     @property
     def simulator(self):
@@ -206,8 +230,19 @@ class EDTDeorbitEnv(gym.Env):
         return self._batch.sim
 
     def render(self):
-        if self.render_mode != "rgb_array":
+        if self.render_mode is None:
             return None
-        from edt_gym.envs.render import render_frame
+        from edt_gym.envs.render import HumanWindow, render_frame
 
-        return render_frame(self._batch.sim, self._history)
+        if self.render_mode == "rgb_array":
+            return render_frame(self._batch.sim, self._history)
+        if self._window is None:
+            self._window = HumanWindow()
+        self._window.show(render_frame(self._batch.sim, self._history))
+        return None
+
+    def close(self):
+        if self._window is not None:
+            self._window.close()
+            self._window = None
+        super().close()

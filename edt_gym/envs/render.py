@@ -1,4 +1,5 @@
-"""Off-screen frames of an episode: the tether's attitude and the altitude history."""
+"""Frames of an episode (the tether's attitude and the altitude history), drawn off-screen
+for "rgb_array" and shown in a window for "human"."""
 
 from __future__ import annotations
 
@@ -13,9 +14,6 @@ def render_frame(sim, history, width=720, height=360) -> np.ndarray:
     """(height, width, 3) uint8: left, the tether in the orbital frame (in-plane view x-y
     with the pitch, out-of-plane view x-z with the roll); right, the semi-major axis
     above R_E against days."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -47,3 +45,29 @@ def render_frame(sim, history, width=720, height=360) -> np.ndarray:
     canvas.draw()
     frame = np.asarray(canvas.buffer_rgba())[:, :, :3].copy()
     return frame
+
+
+class HumanWindow:
+    """A matplotlib window that shows the latest frame ("human" render mode), updated
+    without blocking; with a non-interactive backend (no display) it draws off-screen."""
+
+    def __init__(self):
+        import matplotlib.pyplot as plt
+
+        self._plt = plt
+        self.fig, self.ax = plt.subplots(figsize=(7.2, 3.6))
+        self.ax.set_axis_off()
+        self.fig.subplots_adjust(0, 0, 1, 1)
+        self._image = None
+
+    def show(self, frame: np.ndarray):
+        if self._image is None:
+            self._image = self.ax.imshow(frame)
+        else:
+            self._image.set_data(frame)
+        self.fig.canvas.draw_idle()
+        self.fig.canvas.flush_events()
+        self._plt.pause(0.001)
+
+    def close(self):
+        self._plt.close(self.fig)

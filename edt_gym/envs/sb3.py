@@ -13,26 +13,25 @@ from gymnasium import spaces
 from gymnasium.utils.seeding import np_random
 from stable_baselines3.common.vec_env import VecEnv
 
-from edt_gym.envs.core import CONFIG_FIELDS, EnvConfig, EpisodeBatch
-from edt_gym.envs.deorbit import EDTDeorbitEnv, check_actions
+from edt_gym.envs.core import TRAINING_HORIZON, EnvConfig, EpisodeBatch
+from edt_gym.envs.deorbit import check_actions
+from edt_gym.envs.vector import check_env_kwargs, check_num_envs
 from edt_gym.observation import HIGH, LOW
 
 
 class EDTDeorbitSB3VecEnv(VecEnv):
-    """num_envs episodes of EDTDeorbit-v0 for SB3 (see ``EDTDeorbitEnv`` for the manual)."""
+    """num_envs episodes of EDTDeorbit-v0 for SB3 (``EDTDeorbitEnv``'s docstring is the
+    manual; ``**env_kwargs`` are its arguments), truncated after max_episode_steps."""
 
-    def __init__(self, num_envs: int = 8, **kwargs):
-        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
-            raise ValueError(f"num_envs = {num_envs!r} must be an integer >= 1")
-        unknown = set(kwargs) - set(CONFIG_FIELDS)
-        if unknown:
-            raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: "
-                             f"{sorted(CONFIG_FIELDS)}")
-        self.config = EnvConfig(**kwargs)
-        self.kwargs = dict(kwargs)
-        super().__init__(int(num_envs), spaces.Box(LOW, HIGH, dtype=np.float32),
+    def __init__(self, num_envs: int = 8, max_episode_steps: int | None = TRAINING_HORIZON,
+                 **env_kwargs):
+        num_envs = check_num_envs(num_envs)
+        self.config = EnvConfig(**check_env_kwargs(env_kwargs))
+        self.env_kwargs = dict(env_kwargs)
+        self.max_episode_steps = max_episode_steps
+        super().__init__(num_envs, spaces.Box(LOW, HIGH, dtype=np.float32),
                          spaces.Box(-1.0, 1.0, (1,), np.float32))
-        self._batch = EpisodeBatch(self.config, self.num_envs)
+        self._batch = EpisodeBatch(self.config, self.num_envs, max_episode_steps)
         self._rngs = [np_random(None)[0] for _ in range(self.num_envs)]
         self._actions = None
 
@@ -41,31 +40,29 @@ class EDTDeorbitSB3VecEnv(VecEnv):
             if s is not None:
                 self._rngs[i] = np_random(int(s))[0]
         options = self._options[0] if self._options and self._options[0] else None
-        self._batch.reset(list(range(self.num_envs)), self._rngs, options)
+        out = self._batch.reset(list(range(self.num_envs)), self._rngs, options)
         self._reset_seeds()
         self._reset_options()
-        return self._batch.obs.copy()
+        return out.obs.copy()
 
     def step_async(self, actions):
         self._actions = check_actions(actions, self.num_envs)
 
     def step_wait(self):
         b = self._batch
-        lib, dep, tumbled, goal, truncated = b.step(self._actions * self.config.max_current)
-        penalty = np.where(tumbled, -self.config.tumble_penalty, 0.0)
-        terminated = tumbled | goal
-        truncated = truncated & ~terminated
-        rewards = (lib + dep + penalty).astype(np.float32)
-        dones = terminated | truncated
-        obs = b.obs.copy()
-        infos = [b.info(i, lib[i], dep[i], penalty[i]) for i in range(self.num_envs)]
+        out = b.step(self._actions * self.config.max_current)
+        obs = out.obs.copy()
+        rewards = out.rewards.astype(np.float32)
+        truncated = out.truncated.copy()
+        dones = out.terminated | truncated
+        infos = b.infos()
         ended = np.flatnonzero(dones)
         if ended.size:
             for i in ended:
                 infos[i]["terminal_observation"] = obs[i].copy()
                 infos[i]["TimeLimit.truncated"] = bool(truncated[i])
             b.reset(list(ended), [self._rngs[i] for i in ended])
-            obs[ended] = b.obs[ended]
+            obs[ended] = b.out.obs[ended]
         return obs, rewards, dones, infos
 
     def close(self):
@@ -96,7 +93,8 @@ class EDTDeorbitSB3VecEnv(VecEnv):
 
     @property
     def simulator(self):
+        """The underlying ``Simulator`` (read it, do not step it directly)."""
         return self._batch.sim
 
 
-__all__ = ["EDTDeorbitSB3VecEnv", "EDTDeorbitEnv"]
+__all__ = ["EDTDeorbitSB3VecEnv"]

@@ -9,12 +9,12 @@ from gymnasium.utils.seeding import np_random
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from edt_gym.constants import SECONDS_PER_DAY
-from edt_gym.core import layout as L
-from edt_gym.core.outputs import X_A_MEAN, X_A_OSC, X_ALTITUDE, X_EMF
-from edt_gym.envs.core import CONFIG_FIELDS, EnvConfig, EpisodeBatch
+from edt_gym.envs.core import CONFIG_FIELDS, TRAINING_HORIZON, EnvConfig, EpisodeBatch
 from edt_gym.envs.deorbit import check_actions
+from edt_gym.envs.reward import INFO_KEYS
 from edt_gym.observation import HIGH, LOW
+
+AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
 
 def episode_seeds(seed, n):
@@ -29,93 +29,128 @@ def episode_seeds(seed, n):
     return seeds
 
 
-def stack_infos(batch, lib, dep, penalty):
-    """Gymnasium's vector info: each key an (N,) array, with its '_key' mask.
+def check_env_kwargs(kwargs: dict) -> dict:
+    """The env arguments of a batched front-end (EnvConfig's fields), unknown ones refused."""
+    unknown = set(kwargs) - set(CONFIG_FIELDS)
+    if unknown:
+        raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: "
+                         f"{sorted(CONFIG_FIELDS)} (EDTDeorbitEnv's arguments)")
+    return kwargs
 
-    The same keys and values as ``EpisodeBatch.info`` (a test holds them equal), built as
-    arrays here because a dict per environment costs ten times as much on this hot path."""
-    x = batch.aux
-    sim = batch.sim
-    span = batch.a0 - batch.goal_a
-    values = {
-        "libration": np.array(lib, dtype=float), "deorbit_work": np.array(dep, dtype=float),
-        "tumble_penalty": np.array(penalty, dtype=float),
-        "semi_major_axis": x[:, X_A_OSC].copy(), "mean_semi_major_axis": x[:, X_A_MEAN].copy(),
-        "altitude": x[:, X_ALTITUDE].copy(), "current": sim._run[:, L.R_CURRENT].copy(),
-        "emf": x[:, X_EMF].copy(), "time_days": sim._run[:, L.R_TIME] / SECONDS_PER_DAY,
-        "deorbit_progress": (batch.a0 - x[:, X_A_OSC]) / span,
-        "theta": sim._states[:, L.S_THETA].copy(), "phi": sim._states[:, L.S_PHI].copy(),
-    }
-    mask = np.ones(batch.n, dtype=bool)
-    infos = {}
-    for key, value in values.items():
-        infos[key] = value
-        infos["_" + key] = mask
-    return infos
+
+def check_num_envs(num_envs) -> int:
+    if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
+            or num_envs < 1:
+        raise ValueError(f"num_envs = {num_envs!r} must be an integer >= 1")
+    return int(num_envs)
 
 
 class EDTDeorbitVectorEnv(VectorEnv):
-    """num_envs episodes of EDTDeorbit-v0 (see ``EDTDeorbitEnv`` for the manual), with
-    next-step autoreset: the step after an episode ends returns the new episode's first
-    observation, reward 0 and no termination, and ignores that environment's action."""
+    """num_envs episodes of EDTDeorbit-v0 (``EDTDeorbitEnv``'s docstring is the manual;
+    ``**env_kwargs`` are its arguments) with Gymnasium 1.x's autoreset modes:
+
+    - ``AutoresetMode.NEXT_STEP`` (default): the step after an episode ends returns the
+      new episode's first observation, reward 0 and no termination, and ignores that
+      environment's action;
+    - ``AutoresetMode.SAME_STEP``: the step on which an episode ends returns the new
+      episode's first observation, with the last one in ``info["final_obs"]`` and its info
+      in ``info["final_info"]``.
+
+    ``reset(options={"reset_mask": mask})`` resets only the masked environments.
+    max_episode_steps: truncation (``gym.make_vec`` passes the registration's).
+    """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
-    def __init__(self, num_envs: int = 1, **kwargs):
-        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
-            raise ValueError(f"num_envs = {num_envs!r} must be an integer >= 1")
-        unknown = set(kwargs) - set(CONFIG_FIELDS) - {"render_mode"}
-        if unknown:
-            raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: "
-                             f"{sorted(CONFIG_FIELDS)}")
-        if kwargs.pop("render_mode", None) is not None:
+    def __init__(self, num_envs: int = 1, max_episode_steps: int | None = TRAINING_HORIZON,
+                 autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+                 render_mode: str | None = None, **env_kwargs):
+        self.num_envs = check_num_envs(num_envs)
+        if render_mode is not None:
             raise ValueError("the vector env does not render; use EDTDeorbitEnv")
-        self.num_envs = int(num_envs)
-        self.config = EnvConfig(**kwargs)
+        mode = AutoresetMode(autoreset_mode)
+        if mode not in AUTORESET_MODES:
+            raise ValueError(f"autoreset_mode = {autoreset_mode!r}; valid: "
+                             f"{', '.join(m.value for m in AUTORESET_MODES)}")
+        self.autoreset_mode = mode
+        self.metadata = dict(self.metadata, autoreset_mode=mode)
+        self.config = EnvConfig(**check_env_kwargs(env_kwargs))
         self.single_action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
         self.single_observation_space = spaces.Box(LOW, HIGH, dtype=np.float32)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
-        self._batch = EpisodeBatch(self.config, self.num_envs)
+        self._batch = EpisodeBatch(self.config, self.num_envs, max_episode_steps)
         self._rngs = [np_random(None)[0] for _ in range(self.num_envs)]
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
         self._started = False
 
     def reset(self, *, seed=None, options=None):
+        options = dict(options or {})
+        mask = options.pop("reset_mask", None)
+        if mask is None:
+            mask = np.ones(self.num_envs, dtype=bool)
+        else:
+            mask = np.asarray(mask)
+            if mask.shape != (self.num_envs,) or mask.dtype != np.bool_ or not mask.any():
+                raise ValueError(f"options['reset_mask'] must be a bool array of shape "
+                                 f"({self.num_envs},) with at least one True, got {mask!r}")
+            if not self._started:
+                raise RuntimeError("the first reset() resets every environment; pass no "
+                                   "reset_mask")
         for i, s in enumerate(episode_seeds(seed, self.num_envs)):
-            if s is not None or not self._started:
+            if mask[i] and (s is not None or not self._started):
                 self._rngs[i] = np_random(s)[0]
-        self._batch.reset(list(range(self.num_envs)), self._rngs, options)
-        self._autoreset[:] = False
+        indices = np.flatnonzero(mask)
+        self._batch.reset(list(indices), [self._rngs[i] for i in indices], options or None)
+        self._autoreset[mask] = False
         self._started = True
-        zeros = np.zeros(self.num_envs)
-        return self._batch.obs.copy(), stack_infos(self._batch, zeros, zeros, zeros)
+        return self._batch.out.obs.copy(), self._batch.info_arrays()
 
     def step(self, actions):
         if not self._started:
             raise RuntimeError("step() before reset()")
         a = check_actions(actions, self.num_envs)
+        if self.autoreset_mode == AutoresetMode.SAME_STEP:
+            return self._step_same(a)
         b = self._batch
         restart = np.flatnonzero(self._autoreset)
+        active = None
         if restart.size:
             b.reset(list(restart), [self._rngs[i] for i in restart])
+            active = ~self._autoreset
             a = np.where(self._autoreset, 0.0, a)
-        active = None if not restart.size else ~self._autoreset
-        lib, dep, tumbled, goal, truncated = b.step(a * self.config.max_current, active)
-        penalty = np.where(tumbled, -self.config.tumble_penalty, 0.0)
-        terminated = tumbled | goal
-        truncated = truncated & ~terminated
-        if restart.size:
-            penalty[restart] = 0.0
-            terminated[restart] = False
-            truncated[restart] = False
-        rewards = lib + dep + penalty
-        if not np.all(np.isfinite(rewards)):
-            raise FloatingPointError(f"reward went non-finite: {rewards.tolist()}")
-        self._autoreset = terminated | truncated
-        infos = stack_infos(b, lib, dep, penalty)
-        return b.obs.copy(), rewards, terminated, truncated, infos
+        out = b.step(a * self.config.max_current, active)
+        self._autoreset = out.terminated | out.truncated
+        return (out.obs.copy(), out.rewards.copy(), out.terminated.copy(),
+                out.truncated.copy(), b.info_arrays())
+
+    def _step_same(self, a):
+        b = self._batch
+        out = b.step(a * self.config.max_current)
+        obs, rewards = out.obs.copy(), out.rewards.copy()
+        terminated, truncated = out.terminated.copy(), out.truncated.copy()
+        infos = b.info_arrays()
+        ended = np.flatnonzero(terminated | truncated)
+        if ended.size:
+            final_obs = np.full(self.num_envs, None, dtype=object)
+            final_info = {}
+            mask = np.zeros(self.num_envs, dtype=bool)
+            mask[ended] = True
+            for key in INFO_KEYS:
+                final_info[key] = np.where(mask, infos[key], 0.0)
+                final_info["_" + key] = mask
+            for i in ended:
+                final_obs[i] = obs[i].copy()
+            b.reset(list(ended), [self._rngs[i] for i in ended])
+            obs[ended] = b.out.obs[ended]
+            fresh = b.info_arrays()
+            for key in INFO_KEYS:
+                infos[key][ended] = fresh[key][ended]
+            infos.update(final_obs=final_obs, _final_obs=mask, final_info=final_info,
+                         _final_info=mask)
+        return obs, rewards, terminated, truncated, infos
 
     @property
     def simulator(self):
+        """The underlying ``Simulator`` (read it, do not step it directly)."""
         return self._batch.sim

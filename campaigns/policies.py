@@ -1,0 +1,130 @@
+"""Policy specs: the strings that name a campaign's policies, so that tasks can build them
+in any worker, and the families they belong to (for fronts and sweeps).
+
+- ``strategy1:CHI`` / ``strategy2:CHI``: the paper's direct strategies with limit chi
+  [deg] and the literal switch test (``strategy2:25:physical`` for the other);
+  ``strategy2:12,15,18`` expands to one spec per chi;
+- ``strategy3`` or ``strategy3:W_E``: the optimal reference with tracking
+  (``baselines.optimal.OptimalStrategy``, default w_E = 0.25);
+- ``rigid``: the rigid-tether reference (``baselines.reference``);
+- the path of a training run folder (or model .zip), ``PATH@best`` for its best
+  evaluation model: a trained agent (``agents.policy.TrainedAgent``).
+
+Every policy acts through one interface: ``control_row()`` (the compiled loop),
+a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
+env's observations (agents), in that order of preference.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from edt_gym.params import check_range
+
+DIRECT = {"strategy1": ("strategy 1", "constant"), "strategy2": ("strategy 2", "signed")}
+
+
+@dataclass(frozen=True)
+class PolicySpec:
+    """A policy named by its spec, with its family and the family's parameter."""
+
+    spec: str
+    family: str
+    """'strategy 1', 'strategy 2', 'strategy 3', 'rigid tether' or an agent family such as
+    'PPO hinge' (the algorithm and the reward)."""
+    parameter: float | None
+    """chi [deg], w_E, or the agent's hinge limit [deg] (None for the paper's reward)."""
+    label: str
+
+    @property
+    def is_reference(self) -> bool:
+        return self.family == "rigid tether"
+
+
+def expand(specs) -> list[str]:
+    """Specs with comma lists of parameters expanded (``strategy2:12,15`` -> two)."""
+    out = []
+    for spec in specs:
+        head, sep, rest = str(spec).partition(":")
+        if head in (*DIRECT, "strategy3") and "," in rest:
+            value, _, tail = rest.partition(":")
+            out += [f"{head}:{v}{':' + tail if tail else ''}" for v in value.split(",")]
+        else:
+            out.append(str(spec))
+    return out
+
+
+def describe(spec: str) -> PolicySpec:
+    """The family of a spec; raises ``ValueError`` for a spec that names no policy."""
+    s = str(spec)
+    head, _, rest = s.partition(":")
+    if head in DIRECT:
+        parts = rest.split(":") if rest else []
+        if not parts or len(parts) > 2:
+            raise ValueError(f"policy {spec!r}: write {head}:CHI or {head}:CHI:physical")
+        chi = check_range(f"{head} chi", _number(parts[0], spec), 0.0, 90.0, low_open=True,
+                          high_open=True)
+        test = parts[1] if len(parts) > 1 else "literal"
+        if test not in ("literal", "physical"):
+            raise ValueError(f"policy {spec!r}: the switch test is 'literal' or 'physical'")
+        family = DIRECT[head][0] + ("" if test == "literal" else " (physical)")
+        return PolicySpec(s, family, chi, f"{DIRECT[head][0]}, chi {chi:g}" +
+                          ("" if test == "literal" else ", physical"))
+    if head == "strategy3":
+        from baselines.optimal import OPTIMAL_DEORBIT_WEIGHT
+
+        w = _number(rest, spec) if rest else OPTIMAL_DEORBIT_WEIGHT
+        return PolicySpec(s, "strategy 3", w, f"strategy 3, w_E {w:g}")
+    if s == "rigid":
+        return PolicySpec(s, "rigid tether", None, "rigid tether")
+    path = Path(s[:-5] if s.endswith("@best") else s)
+    run_dir = path if path.is_dir() else path.parent
+    config_path = run_dir / "config.json"
+    if not config_path.exists():
+        raise ValueError(f"policy {spec!r}: not strategy1:CHI, strategy2:CHI, strategy3, "
+                         "rigid, or a training run folder (with config.json) / model .zip")
+    config = json.loads(config_path.read_text())
+    kwargs = config["hyperparams"].get("env_kwargs") or {}
+    reward = kwargs.get("reward") or (config["hyperparams"].get("reward") or {}).get("kind",
+                                                                                     "paper")
+    limit = kwargs.get("hinge_limit_deg") or \
+        (config["hyperparams"].get("reward") or {}).get("limit_deg")
+    family = f"{config['algo'].upper()} {reward}"
+    parameter = float(limit if limit is not None else 45.0) if reward == "hinge" else None
+    label = f"{family}" + (f" {parameter:g}" if parameter is not None else "") + \
+        f" ({run_dir.name}{'@best' if s.endswith('@best') else ''})"
+    return PolicySpec(s, family, parameter, label)
+
+
+def _number(text, spec):
+    try:
+        return float(text)
+    except ValueError:
+        raise ValueError(f"policy {spec!r}: {text!r} is not a number") from None
+
+
+def build(spec: str, max_current: float = 0.1):
+    """The policy object of a spec (in the process that runs it), for systems whose I_max
+    is max_current [A] (the direct strategies' I_0 and the reference's current)."""
+    s = str(spec)
+    head, _, rest = s.partition(":")
+    desc = describe(s)
+    if head in DIRECT:
+        from baselines.direct import DirectStrategy
+
+        test = rest.split(":")[1] if ":" in rest else "literal"
+        return DirectStrategy(DIRECT[head][1], max_current, desc.parameter, test, max_current)
+    if head == "strategy3":
+        from baselines.optimal import OptimalStrategy
+
+        return OptimalStrategy(deorbit_weight=desc.parameter, max_current=max_current)
+    if s == "rigid":
+        from baselines.reference import RigidTetherReference
+
+        return RigidTetherReference(max_current)
+    from agents.policy import TrainedAgent
+
+    best = s.endswith("@best")
+    return TrainedAgent.load(Path(s[:-5] if best else s), best=best, name=desc.label)

@@ -1,0 +1,107 @@
+"""The reward, the episode's end and the info of one env step, for a whole batch in one
+compiled call, from the Simulator's readouts before and after the step.
+
+The reward terms are minus the increments over the step of the Simulator's performance
+integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid rule):
+
+- ``libration``: minus the integral of theta^2 + phi^2 (the paper's f_F, libration part);
+- ``deorbit_work``: minus the integral of w_E (I / I_max)(-E_m / E_0) (positive while the
+  current deorbits);
+- ``libration_hinge``: minus ``hinge_weight`` times the integral of
+  max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2;
+- ``tumble_penalty``: minus the penalty on the step that tumbles, else 0.
+
+reward = libration + deorbit_work + tumble_penalty (``"paper"``), or
+libration_hinge + deorbit_work + tumble_penalty (``"hinge"``).
+"""
+
+import numba as nb
+
+from edt_gym.constants import SECONDS_PER_DAY
+from edt_gym.core.layout import (
+    O_A_GOAL,
+    O_A_MEAN,
+    O_A_OSC,
+    O_ALTITUDE,
+    O_CURRENT,
+    O_EMF,
+    O_GOAL_MEAN,
+    O_GOAL_OSC,
+    O_J_DEORBIT,
+    O_J_HINGE,
+    O_J_LIBRATION,
+    O_PHI,
+    O_THETA,
+    O_TIME,
+    O_TUMBLED,
+)
+from edt_gym.observation import observe_readout
+
+REWARDS = ("paper", "hinge")
+GOALS = ("osculating", "mean")
+GOAL_COLUMNS = {"osculating": O_GOAL_OSC, "mean": O_GOAL_MEAN}
+
+INFO_KEYS = ("libration", "deorbit_work", "libration_hinge", "tumble_penalty",
+             "semi_major_axis", "mean_semi_major_axis", "altitude", "current", "emf",
+             "time_days", "deorbit_progress", "theta", "phi", "goal_osculating", "goal_mean")
+"""The info entries of a step, in the columns of the info array (flags are 0.0 or 1.0)."""
+(I_LIBRATION, I_DEORBIT, I_HINGE, I_PENALTY, I_A_OSC, I_A_MEAN, I_ALTITUDE, I_CURRENT,
+ I_EMF, I_TIME_DAYS, I_PROGRESS, I_THETA, I_PHI, I_GOAL_OSC, I_GOAL_MEAN) = range(15)
+N_INFO = len(INFO_KEYS)
+
+
+@nb.njit(cache=True)
+def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, goal_col, a0,
+                 steps, limits, obs, rewards, terminated, truncated, info):
+    """Observations, rewards, end flags and info of a step (or of a reset, with no system
+    active) for every system.
+
+    before, after: (N, N_OUT) readouts around the step; active (N,) bool: the systems that
+    stepped (the others get zero terms and no flags); hinge: the reward kind; goal_col:
+    the readout flag that terminates; a0 (N,): each episode's initial osculating a;
+    steps, limits (N,) int: steps taken (incremented here) and the truncation limit.
+    """
+    observe_readout(after, obs)
+    for i in range(after.shape[0]):
+        x = after[i]
+        row = info[i]
+        if active[i]:
+            steps[i] += 1
+            lib = before[i, O_J_LIBRATION] - x[O_J_LIBRATION]
+            dep = before[i, O_J_DEORBIT] - x[O_J_DEORBIT]
+            hin = hinge_weight * (before[i, O_J_HINGE] - x[O_J_HINGE])
+            tumbled = x[O_TUMBLED] != 0.0
+            pen = -tumble_penalty if tumbled else 0.0
+            rewards[i] = (hin if hinge else lib) + dep + pen
+            terminated[i] = tumbled or x[goal_col] != 0.0
+            truncated[i] = (not terminated[i]) and steps[i] >= limits[i]
+        else:
+            lib = dep = hin = pen = 0.0
+            rewards[i] = 0.0
+            terminated[i] = False
+            truncated[i] = False
+        row[I_LIBRATION] = lib
+        row[I_DEORBIT] = dep
+        row[I_HINGE] = hin
+        row[I_PENALTY] = pen
+        row[I_A_OSC] = x[O_A_OSC]
+        row[I_A_MEAN] = x[O_A_MEAN]
+        row[I_ALTITUDE] = x[O_ALTITUDE]
+        row[I_CURRENT] = x[O_CURRENT]
+        row[I_EMF] = x[O_EMF]
+        row[I_TIME_DAYS] = x[O_TIME] / SECONDS_PER_DAY
+        row[I_PROGRESS] = (a0[i] - x[O_A_OSC]) / (a0[i] - x[O_A_GOAL])
+        row[I_THETA] = x[O_THETA]
+        row[I_PHI] = x[O_PHI]
+        row[I_GOAL_OSC] = x[O_GOAL_OSC]
+        row[I_GOAL_MEAN] = x[O_GOAL_MEAN]
+
+
+@nb.njit(cache=True)
+def first_bad_action(actions):
+    """Index of the first action outside [-1, 1] or non-finite, else -1."""
+    for i in range(actions.shape[0]):
+        x = actions[i]
+        if not (-1.0 <= x <= 1.0):
+            return i
+    return -1
