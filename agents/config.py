@@ -10,7 +10,7 @@ A file (``agents/hyperparams/ALGO.yml``) holds:
   evaluated here the way zoo evaluates them; the observation selection as the
   ``edt_gym.wrappers.SelectObservation`` env wrapper; the reward as env arguments.
 - ``edt-gym``: what zoo ignores: ``eval_freq``, ``eval_envs``, ``eval_episode_steps``,
-  ``checkpoint_freq`` and ``variants`` (name -> keys that override the entry, written
+  ``checkpoint_freq``, ``episode_steps`` and ``variants`` (name -> keys that override the entry, written
   with YAML anchors rather than copied files).
 """
 
@@ -27,7 +27,10 @@ HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
 PROJECT_SECTION = "edt-gym"
 PROJECT_DEFAULTS = {"eval_freq": 100_000, "eval_envs": 8, "eval_episode_steps": 1440,
-                    "checkpoint_freq": 100_000}
+                    "checkpoint_freq": 100_000, "episode_steps": 4320}
+"""edt-gym's own settings: evaluation and checkpoint frequencies [env steps], evaluation
+episodes and their length, and the training episodes' length (4320, EDTDeorbit-v0's
+registered horizon, as zoo trains)."""
 ZOO_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "env_wrapper")
 """The keys of zoo's entry that are zoo's own (the rest go to the algorithm)."""
 UNSUPPORTED_ZOO_KEYS = ("vec_env_wrapper", "frame_stack", "callback", "monitor_kwargs")

@@ -86,12 +86,10 @@ def make_env(config: dict, seed: int | None, n_envs: int | None = None,
              max_episode_steps: int | None = None):
     """The run's VecNormalize'd vector env (n_envs and horizon: the training's unless
     given)."""
-    from edt_gym.envs.core import TRAINING_HORIZON
-
     hp = config["hyperparams"]
     return make_training_env(n_envs or hp["n_envs"], hp["env_kwargs"], seed,
                              observation_indices(hp), normalize_kwargs(hp),
-                             max_episode_steps or TRAINING_HORIZON)
+                             max_episode_steps or config["project"]["episode_steps"])
 
 
 def make_model(config: dict, env, tensorboard_log=None):

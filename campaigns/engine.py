@@ -157,6 +157,9 @@ def start_ray(address: str | None = None):
         return False
     # On Linux Ray would otherwise listen on the machine's network address.
     os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+    # With no address ray.init() would join any cluster `ray start` left registered on
+    # this machine (even a dead one); "local" always starts the embedded instance.
+    address = address or os.environ.get("RAY_ADDRESS") or "local"
     ray.init(address=address, include_dashboard=False, log_to_driver=False,
              runtime_env={"env_vars": dict(WORKER_ENV)}, configure_logging=False)
     return True

@@ -266,7 +266,7 @@ class Simulator:
         if code < 0:
             i = -code - 1
             raise ValueError(
-                f"currents[{i}] = {self._ctrl[i, L.C_CURRENT]!r} is not a finite current "
+                f"currents[{i}] = {float(self._ctrl[i, L.C_CURRENT])!r} is not a finite current "
                 f"within +-TetherSystem.max_current = {self.params[i, L.P_MAX_CURRENT]:g} A")
         i = code - 1
         t = self._run[i, L.R_TIME]
@@ -339,7 +339,7 @@ class Simulator:
         bad = np.flatnonzero(~(np.abs(rows[:, L.C_CURRENT]) <= imax * (1 + 1e-12)))
         if bad.size:
             i = int(bad[0])
-            raise ValueError(f"control law {i}: current {rows[i, L.C_CURRENT]!r} A exceeds "
+            raise ValueError(f"control law {i}: current {float(rows[i, L.C_CURRENT])!r} A exceeds "
                              f"TetherSystem.max_current = {imax[i]:g} A")
         self._ctrl[:] = rows
 

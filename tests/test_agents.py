@@ -1,5 +1,6 @@
-"""Agents: short PPO/SAC trainings end to end, TensorBoard scalars, the evaluation harness on
-a baseline and a saved agent, and resuming a killed training."""
+"""Agents: the zoo-format hyperparameter files, short PPO/SAC trainings end to end,
+TensorBoard scalars, resuming a killed training (with its evaluations rolled back), clear
+errors for broken run folders, and a shipped model on a plain gym.make env."""
 
 from __future__ import annotations
 
@@ -17,45 +18,70 @@ import pytest
 pytest.importorskip("stable_baselines3")
 pytest.importorskip("torch")
 
-from agents.config import load_hyperparams, parse_kwargs  # noqa: E402
+from agents.config import (  # noqa: E402
+    algo_kwargs,
+    load_hyperparams,
+    normalize_kwargs,
+    observation_indices,
+    parse_kwargs,
+)
 from agents.policy import TrainedAgent  # noqa: E402
 from agents.training import build_config, train  # noqa: E402
 
+pytestmark = pytest.mark.rl
+
 ROOT = Path(__file__).resolve().parents[1]
-SHORT_ENV = {"max_episode_steps": 300}
 TINY = {
     "ppo": {"n_envs": 2, "n_steps": 128, "batch_size": 128, "n_epochs": 2,
             "eval_freq": 512, "eval_envs": 2, "eval_episode_steps": 60,
-            "checkpoint_freq": 512},
+            "checkpoint_freq": 512, "episode_steps": 300},
     "sac": {"n_envs": 2, "learning_starts": 200, "buffer_size": 5000, "batch_size": 64,
             "eval_freq": 400, "eval_envs": 2, "eval_episode_steps": 60,
-            "checkpoint_freq": 400},
+            "checkpoint_freq": 400, "episode_steps": 300},
 }
 STEPS = {"ppo": 1024, "sac": 800}
 
 
 @pytest.fixture(scope="module")
 def trained(tmp_path_factory):
-    """One tiny PPO and one tiny SAC run folder."""
+    """One tiny PPO (hinge variant) and one tiny SAC run folder."""
     import torch
 
     torch.set_num_threads(1)
     runs = {}
-    for algo in ("ppo", "sac"):
+    for algo, variant in (("ppo", "hinge45"), ("sac", None)):
         out = tmp_path_factory.mktemp(algo)
-        config = build_config(algo, n_timesteps=STEPS[algo], seed=1, env_kwargs=SHORT_ENV,
+        config = build_config(algo, variant=variant, n_timesteps=STEPS[algo], seed=1,
                               overrides=TINY[algo])
-        summary = train(config, out, verbose=0)
+        summary = train(config, out)
         runs[algo] = (out, summary)
     return runs
 
 
-def test_hyperparams_are_keyed_by_env_id():
+def test_hyperparameter_files_are_zoo_format():
+    """Numbers are numbers (PyYAML reads '4.0e6' as a string), policy_kwargs and normalize
+    are zoo's strings, the selection is the SelectObservation env wrapper, edt-gym's own
+    keys and variants sit where zoo ignores them."""
+    import yaml
+
     for algo in ("ppo", "sac"):
-        hp = load_hyperparams(algo)
-        assert hp["n_timesteps"] > 0 and hp["normalize"]["norm_obs"]
-        assert hp["reward"]["kind"] == "paper"
-    with pytest.raises(KeyError):
+        raw = yaml.safe_load((ROOT / "agents" / "hyperparams" / f"{algo}.yml").read_text())
+        entry = raw["EDTDeorbit-v0"]
+        assert isinstance(entry["n_timesteps"], float)
+        assert isinstance(entry["policy_kwargs"], str) and "nn." in entry["policy_kwargs"]
+        assert "eval_freq" not in entry and "variants" in raw["edt-gym"]
+        hp, project = load_hyperparams(algo)
+        assert hp["n_timesteps"] > 0 and normalize_kwargs(hp)["norm_obs"]
+        assert normalize_kwargs(hp)["gamma"] == hp["gamma"]  # zoo's rule
+        assert observation_indices(hp) == [i for i in range(14) if i != 12]
+        kwargs = algo_kwargs(hp)
+        assert "env_kwargs" not in kwargs and callable(kwargs["policy_kwargs"]["activation_fn"])
+        assert project["eval_freq"] > 0
+    hinge, _ = load_hyperparams("ppo", variant="hinge45")
+    assert hinge["env_kwargs"]["reward"] == "hinge" and hinge["env_kwargs"]["f107"] == [70, 150]
+    with pytest.raises(ValueError, match="variant"):
+        load_hyperparams("ppo", variant="nope")
+    with pytest.raises(ValueError, match="CartPole"):
         load_hyperparams("ppo", env_id="CartPole-v1")
     assert parse_kwargs(["inclination_deg=[40, 70]", "f107=100"]) == \
         {"inclination_deg": [40, 70], "f107": 100}
@@ -69,10 +95,10 @@ def test_short_training_saves_loads_and_predicts(trained, algo):
                  "summary.json", "best_model.zip", "checkpoints/state.json"):
         assert (out / name).exists(), name
     config = json.loads((out / "config.json").read_text())
-    assert config["algo"] == algo and config["hyperparams"]["env_kwargs"]["max_episode_steps"] \
-        == 300
+    assert config["algo"] == algo and config["provenance"]["edt_gym"]
+    assert "git_commit" in config["provenance"]
     evals = json.loads((out / "evaluations.json").read_text())
-    assert evals and evals[-1]["episodes"] == 2
+    assert evals and evals[-1]["episodes"] == 2 and "mean_return_paper" in evals[-1]
     agent = TrainedAgent.load(out)
     slow = TrainedAgent.load(out, fast=False)
     assert agent._layers is not None
@@ -88,6 +114,10 @@ def test_short_training_saves_loads_and_predicts(trained, algo):
         obs, *_ = env.step(action)
     batch, _ = agent.predict(np.stack([obs, obs]))
     assert batch.shape == (2, 1)
+    with pytest.raises(ValueError, match="shape"):
+        agent.predict(obs[:13])
+    with pytest.raises(ValueError, match="non-finite"):
+        agent.predict(np.full(14, np.nan, dtype=np.float32))
 
 
 def test_tensorboard_event_files_hold_custom_scalars(trained):
@@ -104,60 +134,118 @@ def test_tensorboard_event_files_hold_custom_scalars(trained):
             tags |= set(acc.Tags()["scalars"])
         for tag in ("edt/libration_term", "edt/deorbit_work_term", "edt/tumble_penalty_term",
                     "edt/J", "edt/max_libration_deg", "edt/deorbit_rate_km_per_day",
-                    "eval/mean_return_paper"):
+                    "eval/mean_return_paper", "eval/mean_reward"):
             assert tag in tags, (algo, tag, sorted(tags))
 
 
-def test_evaluate_script_on_a_baseline_and_a_saved_agent(trained, tmp_path, capsys):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import evaluate
+def test_callbacks_are_sb3_subclasses_and_shadow_no_sb3_name():
+    import stable_baselines3.common.callbacks as sb3_callbacks
 
-    out, _ = trained["ppo"]
-    # 462 km: the osculating a starts at its orbit maximum, ~5 km above the mean: a deorbit
-    # of a few km (about 10 days), through the same full-deorbit harness.
-    evaluate.main([str(out), "strategy2:25", "--inclinations", "44", "--workers", "1",
-                   "--env-kwargs", "initial_altitude=462000", "--out", str(tmp_path)])
-    text = capsys.readouterr().out
-    assert "strategy 2 (chi=25 deg, literal)" in text and "PPO" in text
-    data = json.loads((tmp_path / "evaluation.json").read_text())
-    assert len(data["results"]) == 2
-    s2 = next(r for r in data["results"] if r["spec"] == "strategy2:25")["metrics"]
-    assert not s2["tumbled"] and 1 < s2["days_osculating"] < 40
-    assert s2["days_mean"] >= s2["days_osculating"] and s2["J"] == pytest.approx(
-        s2["J_libration"] + s2["J_deorbit"])
-    assert (tmp_path / "comparison_44deg.png").exists()
+    from agents import callbacks
+
+    assert issubclass(callbacks.EDTEvalCallback, sb3_callbacks.EvalCallback)
+    assert issubclass(callbacks.EDTCheckpointCallback, sb3_callbacks.CheckpointCallback)
+    ours = {n for n in dir(callbacks) if isinstance(getattr(callbacks, n), type)
+            and getattr(callbacks, n).__module__ == callbacks.__name__}
+    assert not ours & set(dir(sb3_callbacks))
+
+
+def _train_args(out, timesteps):
+    return ["--algo", "ppo", "--seed", "2", "--n-envs", "2", "--out", str(out),
+            "--no-progress", "--timesteps", str(timesteps),
+            "--set", "n_steps=128", "batch_size=128", "n_epochs=1", "eval_freq=256",
+            "eval_envs=1", "eval_episode_steps=20", "checkpoint_freq=512"]
 
 
 def test_killed_training_resumes_from_its_checkpoint(tmp_path):
+    """Killed after its first checkpoint (and possibly after later evaluations), the run
+    resumes from the checkpoint: evaluations after it are rolled back with it."""
     out = tmp_path / "run"
-    args = [sys.executable, str(ROOT / "scripts" / "train.py"), "--algo", "ppo", "--seed", "2",
-            "--n-envs", "2", "--out", str(out), "--no-progress", "--env-kwargs",
-            "max_episode_steps=200", "--set", "n_steps=128", "batch_size=128", "n_epochs=1",
-            "eval_freq=100000", "checkpoint_freq=256"]
-    env = dict(os.environ, EDT_TORCH_THREADS="1")
-    proc = subprocess.Popen(args + ["--timesteps", "1000000"], env=env,
+    proc = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "train.py"),
+                             *_train_args(out, 1_000_000)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     state = out / "checkpoints" / "state.json"
-    deadline = time.time() + 60
+    deadline = time.time() + 90
     try:
         while not state.exists():
             assert proc.poll() is None, proc.stderr.read().decode()
-            assert time.time() < deadline, "no checkpoint within 60 s"
+            assert time.time() < deadline, "no checkpoint within 90 s"
             time.sleep(0.2)
+        time.sleep(1.0)  # let it run on past the checkpoint
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.wait()
     done = json.loads(state.read_text())["num_timesteps"]
-    assert 256 <= done < 1_000_000 and not (out / "model.zip").exists()
+    assert 512 <= done < 1_000_000 and not (out / "model.zip").exists()
     target = done + 512
-    res = subprocess.run(args + ["--timesteps", str(target)], env=env, capture_output=True,
-                         text=True, timeout=120)
+    res = subprocess.run([sys.executable, "-m", "edt_gym.cli", "-v", "train",
+                          *_train_args(out, target)], capture_output=True, text=True,
+                         timeout=180)
     assert res.returncode == 0, res.stderr
-    assert f"resuming from the checkpoint at {done} steps" in res.stdout
+    assert f"resuming from the checkpoint at {done} steps" in res.stderr
     summary = json.loads((out / "summary.json").read_text())
     assert summary["resumed_from"] == done and summary["num_timesteps"] >= target
-    # The TensorBoard log continues in the same run folder.
+    evals = json.loads((out / "evaluations.json").read_text())
+    steps = [e["timesteps"] for e in evals]
+    assert steps == sorted(set(steps))  # nothing of the killed part left behind
     assert len([p for p in (out / "tb").iterdir() if p.is_dir()]) == 1
+
+
+def test_broken_run_folders_give_clear_errors(trained, tmp_path):
+    import shutil
+
+    src, _ = trained["ppo"]
+    run = tmp_path / "copy"
+    shutil.copytree(src, run)
+    (run / "summary.json").unlink()  # not finished: a resume would read the checkpoint
+    config = json.loads((run / "config.json").read_text())
+    config["hyperparams"]["n_timesteps"] = 10**9
+    state = run / "checkpoints" / "state.json"
+    state.write_text("{not json")
+    with pytest.raises(ValueError, match=r"checkpoint state .*state.json is not valid JSON"):
+        train(config, run)
+    state.write_text(json.dumps({"num_timesteps": 999, "files": {"model": "x"}}))
+    with pytest.raises(ValueError, match=r"model_999_steps.zip is missing.*--fresh"):
+        train(config, run)
+    (run / "model.zip").write_bytes(b"not a zip")
+    with pytest.raises(ValueError, match=r"model file .*model.zip cannot be read"):
+        TrainedAgent.load(run)
+    (run / "config.json").unlink()
+    with pytest.raises(ValueError, match=r"run configuration .*config.json does not exist"):
+        TrainedAgent.load(run)
+
+
+def test_shipped_model_on_a_plain_gym_make_env():
+    """A shipped v0 agent (13 observations) loads with PPO.load and acts on a plain
+    gym.make env through the documented SelectObservation wrapper and its VecNormalize."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    import edt_gym  # noqa: F401
+    from edt_gym.wrappers import SHIPPED_OBSERVATION, SelectObservation
+
+    run = ROOT / "results" / "agents" / "ppo_hinge"
+    if not (run / "model.zip").exists():
+        pytest.skip("no shipped model in this checkout")
+    venv = DummyVecEnv([lambda: SelectObservation(gym.make("EDTDeorbit-v0"),
+                                                  SHIPPED_OBSERVATION)])
+    venv = VecNormalize.load(str(run / "vecnormalize.pkl"), venv)
+    venv.training, venv.norm_reward = False, False
+    model = PPO.load(run / "model.zip", device="cpu")
+    obs = venv.reset()
+    assert obs.shape == (1, 13)
+    agent = TrainedAgent.load(run)
+    raw = gym.make("EDTDeorbit-v0")
+    raw_obs, _ = raw.reset(seed=0)
+    venv.seed(0)
+    obs = venv.reset()
+    for _ in range(5):
+        action, _ = model.predict(obs, deterministic=True)
+        ref, _ = agent.predict(raw_obs)
+        np.testing.assert_allclose(np.clip(action[0], -1, 1), ref, atol=1e-5)
+        obs, *_ = venv.step(action)
+        raw_obs, *_ = raw.step(np.clip(action[0], -1, 1))
 
 
 def test_ppo_throughput_reports_steps_and_env_share():
@@ -167,21 +255,24 @@ def test_ppo_throughput_reports_steps_and_env_share():
     assert r["steps"] > 0 and r["env_steps_per_s"] > 0 and 0 < r["env_time_share"] < 1
 
 
-def test_hinge_reward_replaces_the_libration_term_by_a_hinge():
-    import math
-
-    from agents.envs import D_NU, make_vec_env
-
-    env = make_vec_env(2, {"max_episode_steps": 50, "libration_deg": 60.0}, 0, None,
-                       {"kind": "hinge", "limit_deg": 30.0, "weight": 5.0})
-    env.reset()
-    for _ in range(3):
-        _, rewards, _, infos = env.step(np.ones((2, 1), dtype=np.float32))
-    for r, info in zip(rewards, infos):
-        lim = math.radians(30.0)
-        hinge = -5.0 * D_NU * (max(0.0, abs(info["theta"]) - lim) ** 2
-                               + max(0.0, abs(info["phi"]) - lim) ** 2)
-        assert r == pytest.approx(info["deorbit_work"] + info["tumble_penalty"] + hinge,
-                                  rel=1e-5, abs=1e-7)
-    with pytest.raises(ValueError):
-        make_vec_env(1, {}, 0, None, {"kind": "hinge", "limit": 3})
+@pytest.mark.slow
+def test_rl_zoo3_trains_and_enjoys_with_the_project_files(tmp_path):
+    """rl-zoo3's own train and enjoy, with agents/hyperparams/ppo.yml unchanged (a few
+    hundred steps, 2 envs)."""
+    pytest.importorskip("rl_zoo3")
+    logs = tmp_path / "logs"
+    common = ["--algo", "ppo", "--env", "EDTDeorbit-v0", "--gym-packages", "edt_gym",
+              "-f", str(logs)]
+    train_cmd = [sys.executable, "-m", "rl_zoo3.train", *common, "--conf-file",
+                 str(ROOT / "agents" / "hyperparams" / "ppo.yml"), "-n", "256",
+                 "--eval-freq", "-1", "--hyperparams", "n_envs:2", "n_steps:128",
+                 "batch_size:128", "--seed", "0", "--device", "cpu"]
+    res = subprocess.run(train_cmd, capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, OMP_NUM_THREADS="1"))
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    assert list(logs.rglob("EDTDeorbit-v0.zip")) and list(logs.rglob("vecnormalize.pkl"))
+    enjoy = [sys.executable, "-m", "rl_zoo3.enjoy", *common, "-n", "50", "--no-render",
+             "--device", "cpu", "--exp-id", "1", "--deterministic"]
+    res = subprocess.run(enjoy, capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, OMP_NUM_THREADS="1"))
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]

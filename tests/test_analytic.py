@@ -154,3 +154,30 @@ def test_constant_current_decay_rate():
     assert decay_expected > 500.0
     assert abs(decay - decay_expected) / decay_expected < 0.01
     assert np.max(np.abs(sim.libration[0, :2])) < 1e-3
+
+
+def test_rigid_tether_reference_decay_rate():
+    """The rigid-tether reference (Settings(rigid_tether=True), baselines.reference): from a
+    librating start the tether is held on the local vertical, the current is +-I_max with
+    the sign of E_m; with B = (0, 0, -3e-5 T) along the orbit normal E_m < 0, so I = -0.1 A
+    and the along-track force -I l B_z = -0.1 l |B_z| is a drag. The paper's unequal masses
+    (a Lorentz torque that would pump the libration) do not matter: a after one day matches
+    a(t) = (a0^-1/2 - D t / sqrt(mu))^-2 within 1 % of the decay, and the libration stays 0."""
+    from baselines.reference import RigidTetherReference
+    from edt_gym import TetherSystem
+
+    system = TetherSystem()
+    bz = -3e-5
+    sim = Simulator(system=system, environment=QUIET, fixed_field_orbital=(0.0, 0.0, bz),
+                    libration=InitialLibration(pitch_deg=20.0, roll_deg=-10.0, pitch_rate=1e-4),
+                    settings=Settings(rigid_tether=True))
+    assert np.all(sim.libration == 0.0)
+    a0 = sim.semi_major_axis[0]
+    result = sim.run_deorbit(RigidTetherReference(), max_days=1.0, progress=False)
+    d_y = -0.1 * system.tether_length * abs(bz) / system.total_mass
+    a_expected = (a0**-0.5 - d_y * 86400.0 / math.sqrt(MU_EARTH)) ** -2
+    decay, decay_expected = a0 - sim.semi_major_axis[0], a0 - a_expected
+    assert decay_expected > 500.0
+    assert abs(decay - decay_expected) / decay_expected < 0.01
+    assert np.all(sim.libration == 0.0) and result.on_fraction[0] == 1.0
+    assert np.all(result.history[0]["current"] == -0.1)

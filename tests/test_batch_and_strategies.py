@@ -97,7 +97,7 @@ def test_policy_from_observation_matches_compiled_loop():
         sim = Simulator()
         currents = []
         for _ in range(360):
-            action, _ = strategy.predict(observe(sim, strategy.max_current)[0])
+            action, _ = strategy.predict(observe(sim)[0])
             currents.append(float(action[0]) * strategy.max_current)
             sim.step(currents[-1])
         np.testing.assert_allclose(currents, res.history[0]["current"], rtol=1e-6, atol=0)

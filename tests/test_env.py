@@ -10,6 +10,7 @@ import pytest
 
 import edt_gym  # noqa: F401  (registers the env)
 from baselines.direct import strategy_1, strategy_2
+from edt_gym.core import layout as L
 from edt_gym.envs import EDTDeorbitEnv, EDTDeorbitVectorEnv
 
 RANDOM = dict(libration_deg=10.0, libration_rate=0.2, arg_latitude_deg=(0.0, 360.0),
@@ -35,22 +36,57 @@ def test_gymnasium_and_sb3_checkers():
 
     _checked(lambda: check_env(gym.make("EDTDeorbit-v0", **RANDOM).unwrapped))
     _checked(lambda: check_env(gym.make("EDTDeorbit-v0", render_mode="rgb_array").unwrapped))
-    sb3 = pytest.importorskip("stable_baselines3")
+    _checked(lambda: check_env(gym.make("EDTDeorbit-v0", reward="hinge", goal="mean").unwrapped))
+    pytest.importorskip("stable_baselines3")
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
-    from stable_baselines3.common.vec_env.util import obs_space_info  # noqa: F401
 
     _checked(lambda: sb3_check_env(EDTDeorbitEnv(**RANDOM), warn=True))
-    assert sb3
 
 
 def test_registration_and_make_vec():
     env = gym.make("edt_gym:EDTDeorbit-v0")
     assert isinstance(env.unwrapped, EDTDeorbitEnv)
+    assert env.spec.max_episode_steps == 4320
+    assert gym.make("EDTDeorbitFull-v0").spec.max_episode_steps == 365 * 1440
     venv = gym.make_vec("EDTDeorbit-v0", num_envs=3)
     assert isinstance(venv.unwrapped, EDTDeorbitVectorEnv)
     obs, info = venv.reset(seed=0)
     assert obs.shape == (3, 14) and info["semi_major_axis"].shape == (3,)
     assert venv.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
+    import edt_gym
+
+    assert "EDTDeorbit-v0" in edt_gym.__doc__ and "EDTDeorbitEnv" in edt_gym.__doc__
+
+
+def _episode_length(env, action, limit=10_000):
+    env.reset(seed=0)
+    for n in range(1, limit + 1):
+        out = env.step(action)
+        if np.any(out[2]) or np.any(out[3]):
+            return n, out
+    raise AssertionError("no episode end")
+
+
+@pytest.mark.parametrize("mode", ["single", "vector", "sync", "async"])
+def test_max_episode_steps_reaches_every_front_end(mode):
+    """gym.make(..., max_episode_steps=N) truncates after N steps (TimeLimit), and so do
+    the native, sync and async vector envs; TimeAwareObservation reads the horizon. N is
+    small here; the horizon passed is the argument, not the env's own default."""
+    n = 40
+    if mode == "single":
+        env = gym.make("EDTDeorbit-v0", max_episode_steps=n)
+        action = np.zeros(1, dtype=np.float32)
+    else:
+        env = gym.make_vec("EDTDeorbit-v0", num_envs=2, max_episode_steps=n,
+                           vectorization_mode={"vector": "vector_entry_point"}.get(mode, mode))
+        action = np.zeros((2, 1), dtype=np.float32)
+    length, out = _episode_length(env, action)
+    assert length == n and np.all(out[3]) and not np.any(out[2])
+    env.close()
+    from gymnasium.wrappers import TimeAwareObservation
+
+    timed = TimeAwareObservation(gym.make("EDTDeorbit-v0"))
+    assert timed.reset(seed=0)[0].shape == (15,)
 
 
 def _rollout(env, seed, actions):
@@ -88,6 +124,76 @@ def test_pickle_round_trip_continues_identically():
     assert clone.reset(seed=4)[0].shape == (14,)
 
 
+def test_reward_is_minus_the_integral_of_the_performance_integrand():
+    """The env's reward over a 60 s step against minus the integral of
+    edt_gym.performance.performance_integrand over nu, by Simpson's rule on 5 s samples of
+    the same trajectory (a twin simulator stepped at a 5 s control period with the same
+    current held: RK4 at 5 s against the env's 10 s, the states within 1e-6 here).
+    Tolerance 2e-3 relative: the env's trapezoid rule over the step is second order, and a
+    step is 0.067 rad of the orbit, so its error is about 0.067^2 / 12 = 4e-4 of the
+    integrand's curvature; the same rule on the twin's two end samples matches to 1e-6."""
+    from edt_gym import Settings, Simulator
+    from edt_gym.constants import DIPOLE_MOMENT_PAPER
+    from edt_gym.performance import performance_integrand, reference_emf
+
+    env = EDTDeorbitEnv(libration_deg=15.0, libration_rate=0.3)
+    env.reset(seed=2)
+    twin = Simulator(libration=env.simulator.librations[0], environment=env.simulator.environments[0],
+                     orbit=env.simulator.orbits[0], settings=Settings(step=5.0, control_period=5.0))
+    for k in range(5):
+        current = 0.1 * (0.8 if k % 2 else -0.6)
+        _, reward, *_ = env.step(np.array([current / 0.1], dtype=np.float32))
+        f, nu = [], []
+        for j in range(13):
+            x = twin.readout()[0]
+            e0 = reference_emf(x[L.O_RADIUS], x[L.O_VREL], DIPOLE_MOMENT_PAPER)
+            f.append(performance_integrand.py_func(x[L.O_THETA], x[L.O_PHI], current, 0.1,
+                                                   x[L.O_EMF], e0, 0.4))
+            nu.append(x[L.O_OMEGA_ORBIT])
+            if j < 12:
+                twin.step(current)
+        # d nu = omega_O dt: integrate f omega_O over time by Simpson's rule.
+        from scipy.integrate import simpson
+
+        g = np.array(f) * np.array(nu)
+        integral = simpson(g, dx=5.0)
+        assert reward == pytest.approx(-integral, rel=2e-3)
+        trapezoid = 0.5 * (nu[0] + nu[-1]) * 60.0 * 0.5 * (f[0] + f[-1])
+        assert reward == pytest.approx(-trapezoid, rel=1e-6)
+        np.testing.assert_allclose(twin.states, env.simulator.states, rtol=1e-6, atol=1e-7)
+
+
+def test_hinge_reward_and_goal_options():
+    """reward='hinge': the deorbit work plus minus hinge_weight times the integral of the
+    libration beyond the limit (zero inside it), computed by the same kernel; the paper's
+    libration term stays in info. goal='mean' runs past the osculating goal."""
+    paper = EDTDeorbitEnv(libration_deg=30.0)
+    hinge = EDTDeorbitEnv(libration_deg=30.0, reward="hinge", hinge_limit_deg=20.0,
+                          hinge_weight=5.0)
+    loose = EDTDeorbitEnv(libration_deg=30.0, reward="hinge", hinge_limit_deg=80.0)
+    for env in (paper, hinge, loose):
+        env.reset(seed=3)
+    seen_hinge = False
+    for _ in range(60):
+        a = np.array([0.3], dtype=np.float32)
+        _, rp, *_, ip = paper.step(a)
+        _, rh, *_, ih = hinge.step(a)
+        _, rl, *_, il = loose.step(a)
+        assert ip["libration"] == pytest.approx(ih["libration"], rel=1e-12)
+        assert rp == pytest.approx(ip["libration"] + ip["deorbit_work"], abs=1e-15)
+        assert rh == pytest.approx(ih["libration_hinge"] + ih["deorbit_work"], abs=1e-15)
+        assert il["libration_hinge"] == 0.0 and rl == pytest.approx(il["deorbit_work"])
+        seen_hinge |= ih["libration_hinge"] < 0.0
+    assert seen_hinge
+    env = EDTDeorbitEnv(initial_altitude=452e3, goal="mean")
+    env.reset(seed=0)
+    for n in range(1, 3000):
+        _, _, te, tr, info = env.step(np.array([0.0], dtype=np.float32))
+        if te:
+            break
+    assert te and info["goal_mean"] == 1.0 and info["goal_osculating"] == 1.0 and n > 30
+
+
 def test_reward_is_sum_of_terms_and_terms_have_their_meaning():
     """reward = libration + deorbit_work + tumble_penalty; the libration term is <= 0 and
     the deorbit term has the sign of I (E_m,start + E_m,end) (trapezoid rule), positive
@@ -108,14 +214,18 @@ def test_reward_is_sum_of_terms_and_terms_have_their_meaning():
 
 
 def test_truncation_tumble_and_goal():
-    env = EDTDeorbitEnv(max_episode_steps=5)
+    env = gym.make("EDTDeorbit-v0", max_episode_steps=5)
     env.reset(seed=0)
     flags = [env.step(np.array([0.0], dtype=np.float32))[2:4] for _ in range(5)]
     assert flags[-1] == (False, True) and all(f == (False, False) for f in flags[:-1])
+    raw = EDTDeorbitEnv()
+    raw.reset(seed=0)
+    raw.step(np.array([0.0], dtype=np.float32))
+    raw._done = True  # as after an episode end
     with pytest.raises(RuntimeError, match="reset"):
-        env.step(np.array([0.0], dtype=np.float32))
+        raw.step(np.array([0.0], dtype=np.float32))
     # A constant full current with no switch tumbles within hours (MODEL.md section 10).
-    env = EDTDeorbitEnv(max_episode_steps=2000)
+    env = EDTDeorbitEnv()
     env.reset(seed=0)
     for _ in range(2000):
         _, reward, te, tr, info = env.step(np.array([1.0], dtype=np.float32))
@@ -142,9 +252,8 @@ def test_vector_env_equals_single_envs():
     vector env builds its info arrays apart from the single env's dicts, for speed; this
     keeps the two in step.)"""
     n, seed = 3, 11
-    kwargs = dict(RANDOM, max_episode_steps=8)
-    venv = EDTDeorbitVectorEnv(num_envs=n, **kwargs)
-    singles = [EDTDeorbitEnv(**kwargs) for _ in range(n)]
+    venv = EDTDeorbitVectorEnv(num_envs=n, max_episode_steps=8, **RANDOM)
+    singles = [gym.make("EDTDeorbit-v0", max_episode_steps=8, **RANDOM) for _ in range(n)]
     vobs, _ = venv.reset(seed=seed)
     sobs = [s.reset(seed=seed + i)[0] for i, s in enumerate(singles)]
     np.testing.assert_allclose(vobs, np.array(sobs), rtol=1e-6, atol=1e-6)
@@ -169,6 +278,40 @@ def test_vector_env_equals_single_envs():
             assert vrew[i] == pytest.approx(r, rel=1e-9, abs=1e-15)
             assert (vte[i], vtr[i]) == (te, tr)
     assert resets == 2 * n  # truncated at steps 8 and 17, reset at 9 and 18
+
+
+def test_vector_env_same_step_autoreset_and_reset_mask():
+    """AutoresetMode.SAME_STEP: the step that ends an episode returns the next episode's
+    first observation, the last one in info['final_obs'] (as SyncVectorEnv does); the
+    next-step env's observation at that step equals final_obs. reset(options=
+    {'reset_mask': m}) resets only the masked envs."""
+    from gymnasium.vector import AutoresetMode
+
+    same = gym.make_vec("EDTDeorbit-v0", num_envs=2, max_episode_steps=4,
+                        autoreset_mode=AutoresetMode.SAME_STEP, **RANDOM)
+    nxt = gym.make_vec("EDTDeorbit-v0", num_envs=2, max_episode_steps=4, **RANDOM)
+    same.reset(seed=1)
+    nxt.reset(seed=1)
+    zeros = np.zeros((2, 1), dtype=np.float32)
+    for _ in range(3):
+        same.step(zeros)
+        nxt.step(zeros)
+    obs_s, _, _, tr_s, info_s = same.step(zeros)
+    obs_n, _, _, tr_n, _ = nxt.step(zeros)
+    assert tr_s.all() and tr_n.all() and info_s["_final_obs"].all()
+    np.testing.assert_array_equal(info_s["final_obs"][0], obs_n[0])
+    np.testing.assert_array_equal(obs_s, nxt.step(zeros)[0])  # next-step: reset obs now
+    assert "final_info" in info_s and info_s["final_info"]["_time_days"].all()
+    # reset_mask: only env 1 restarts.
+    venv = EDTDeorbitVectorEnv(num_envs=2, **RANDOM)
+    obs0, _ = venv.reset(seed=4)
+    venv.step(zeros)
+    moved = venv.step(zeros)[0]
+    obs, info = venv.reset(options={"reset_mask": np.array([False, True])})
+    np.testing.assert_array_equal(obs[0], moved[0])
+    assert info["time_days"][1] == 0.0 and info["time_days"][0] > 0.0
+    with pytest.raises(ValueError, match="reset_mask"):
+        venv.reset(options={"reset_mask": np.array([False, False])})
 
 
 @pytest.mark.parametrize("strategy", [strategy_1(15), strategy_2(18)],
@@ -198,7 +341,7 @@ def test_observation_kernel_matches_numpy_observe():
     obs, _ = env.reset(seed=5)
     for _ in range(10):
         obs, *_ = env.step(np.array([0.4], dtype=np.float32))
-    np.testing.assert_allclose(obs, observe(env.simulator, 0.1)[0], rtol=1e-6, atol=1e-7)
+    np.testing.assert_allclose(obs, observe(env.simulator)[0], rtol=1e-6, atol=1e-7)
 
 
 def test_bad_input():
@@ -206,8 +349,20 @@ def test_bad_input():
         EDTDeorbitEnv(max_current=-1.0)
     with pytest.raises(ValueError, match="inclination_deg"):
         EDTDeorbitEnv(inclination_deg=(50.0, 200.0))
-    with pytest.raises(ValueError, match="unknown argument"):
+    with pytest.raises(TypeError, match="gravity"):
         EDTDeorbitEnv(gravity=9.8)
+    with pytest.raises(ValueError, match="unknown argument"):
+        EDTDeorbitVectorEnv(num_envs=2, gravity=9.8)
+    with pytest.raises(ValueError, match="reward"):
+        EDTDeorbitEnv(reward="fast")
+    with pytest.raises(ValueError, match="goal"):
+        EDTDeorbitEnv(goal="apogee")
+    # Epoch offsets that would draw starts past IGRF-13's span (2025-01-01) are refused
+    # at construction, not at a random reset in the middle of a training.
+    with pytest.raises(ValueError, match="epoch_offset_days.*span"):
+        EDTDeorbitEnv(epoch_offset_days=(0.0, 400.0))
+    with pytest.raises(ValueError, match="epoch"):
+        EDTDeorbitEnv(epoch=2024)
     with pytest.raises(ValueError, match="render_mode"):
         EDTDeorbitEnv(render_mode="human3d")
     env = EDTDeorbitEnv()
@@ -216,6 +371,13 @@ def test_bad_input():
         env.reset(options={"wind": 3})
     with pytest.raises(ValueError, match="libration_deg"):
         env.reset(options={"libration_deg": -5.0})
+    # A failing reset leaves a vector batch as it was.
+    venv = EDTDeorbitVectorEnv(num_envs=2)
+    obs_before, _ = venv.reset(seed=0)
+    with pytest.raises(ValueError, match="inclination_deg"):
+        venv.reset(options={"inclination_deg": 180.0})
+    np.testing.assert_array_equal(venv.simulator.states[:, 6:], 0.0)
+    np.testing.assert_array_equal(venv.reset(seed=0)[0], obs_before)
     env.reset(seed=0)
     with pytest.raises(ValueError, match="outside"):
         env.step(np.array([1.5], dtype=np.float32))
@@ -229,7 +391,7 @@ def test_bad_input():
         venv.step(np.array([[0.0], [2.0]], dtype=np.float32))
 
 
-def test_render_rgb_array():
+def test_render_rgb_array_and_human():
     env = EDTDeorbitEnv(render_mode="rgb_array", libration_deg=20.0)
     env.reset(seed=1)
     for _ in range(30):
@@ -237,6 +399,16 @@ def test_render_rgb_array():
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
     assert frame.std() > 5  # something was drawn
+    import matplotlib
+
+    matplotlib.use("Agg")  # no display here: the window draws off-screen
+    human = EDTDeorbitEnv(render_mode="human")
+    human.reset(seed=1)
+    human.step(np.array([0.0], dtype=np.float32))
+    window = human._window
+    assert window is not None and window._image.get_array().shape == frame.shape
+    human.close()
+    assert human._window is None
 
 
 def test_sb3_vec_env_adapter():
@@ -246,7 +418,7 @@ def test_sb3_vec_env_adapter():
     venv = EDTDeorbitSB3VecEnv(num_envs=2, max_episode_steps=3, **RANDOM)
     venv.seed(5)
     obs = venv.reset()
-    single = EDTDeorbitEnv(max_episode_steps=3, **RANDOM)
+    single = EDTDeorbitEnv(**RANDOM)
     np.testing.assert_allclose(obs[1], single.reset(seed=6)[0], rtol=1e-6, atol=1e-7)
     for _ in range(3):
         obs, rewards, dones, infos = venv.step(np.zeros((2, 1), dtype=np.float32))
@@ -259,7 +431,7 @@ def test_full_deorbit_truncates_at_the_field_span():
     """A full-deorbit episode from 2024-12-30 (IGRF-13 ends 2025-01-01) is truncated after
     the 2 days = 2880 steps left, instead of failing; a batch whose systems have different
     epochs checks each system's own span."""
-    env = EDTDeorbitEnv(full_deorbit=True, epoch_offset_days=364.0)
+    env = gym.make("EDTDeorbitFull-v0", epoch_offset_days=364.0)
     env.reset(seed=0)
     n, te, tr = 0, False, False
     while not (te or tr):

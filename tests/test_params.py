@@ -48,6 +48,19 @@ INVALID = [
     (Settings, {"control_period": -60.0}, "control_period"),
     (Settings, {"goal_altitude": -1.0}, "goal_altitude"),
     (Settings, {"tumble_angle_deg": 90.0}, "tumble_angle_deg"),
+    # Found by trying the public API with bad values (issue 8, section 5):
+    (Environment, {"epoch": 2024}, "epoch"),  # numpy would read microseconds after 1970
+    (Environment, {"epoch": 2024.5}, "epoch"),
+    (InitialOrbit, {"inclination_deg": 180.0}, "inclination_deg"),  # singular elements
+    (InitialOrbit, {"inclination_deg": True}, "inclination_deg"),  # not 1 deg
+    (TetherSystem, {"main_mass": "600"}, "main_mass"),  # not coerced
+    (TetherSystem, {"max_current": "0.1"}, "max_current"),
+    (TetherSystem, {"max_current": math.inf}, "max_current"),
+    (TetherSystem, {"tether_length": 1e-6}, "tether_length"),
+    (TetherSystem, {"tether_length": 1e6}, "tether_length"),
+    (Settings, {"step": 1e-6}, "step"),
+    (Settings, {"rigid_tether": 1}, "rigid_tether"),
+    (Settings, {"deorbit_weight": -0.1}, "deorbit_weight"),
 ]
 
 
@@ -60,8 +73,25 @@ def test_invalid_parameter_names_itself(cls, kwargs, name):
 
 def test_range_is_stated():
     with pytest.raises(ValueError, match=r"inclination_deg = 200.0 is outside the valid range "
-                                         r"\[0.0, 180.0\]"):
+                                         r"\[0.0, 175.0\]"):
         InitialOrbit(inclination_deg=200.0)
+
+
+def test_numbers_are_stored_as_floats_and_epochs_as_iso_strings():
+    import datetime
+
+    assert TetherSystem(main_mass=600).main_mass == 600.0
+    assert isinstance(TetherSystem(main_mass=np.int64(600)).main_mass, float)
+    assert Environment(epoch=datetime.datetime(2024, 3, 1, 12)).epoch == \
+        "2024-03-01T12:00:00.000000"
+    assert Environment(epoch=np.datetime64("2024-03-01")).epoch == "2024-03-01T00:00:00.000000"
+
+
+def test_retrograde_orbit_runs():
+    """Up to 175 deg the elements stay regular: a step is finite."""
+    sim = Simulator(orbit=InitialOrbit(inclination_deg=175.0))
+    sim.step(0.05)
+    assert np.all(np.isfinite(sim.states)) and abs(math.degrees(sim.inclination[0]) - 175) < 0.1
 
 
 def test_cross_parameter_checks():
@@ -79,6 +109,23 @@ def test_cross_parameter_checks():
         Simulator(orbit=[InitialOrbit()] * 2, libration=[InitialLibration()] * 3)
     with pytest.raises(ValueError, match="n_systems"):
         Simulator(n_systems=0)
+    # A tether whose end would reach below the atmosphere model's floor at perigee.
+    with pytest.raises(ValueError, match="tether_length.*floor"):
+        Simulator(system=TetherSystem(tether_length=90e3),
+                  orbit=InitialOrbit(altitude=200e3))
+
+
+def test_reset_systems_checks_everything_before_changing_anything():
+    sim = Simulator(n_systems=3)
+    sim.step(0.05)
+    before = sim.snapshot()
+    good = InitialOrbit(inclination_deg=50.0)
+    bad = InitialOrbit(altitude=500e3, eccentricity=0.06)  # perigee below the floor
+    with pytest.raises(ValueError, match="perigee"):
+        sim.reset_systems([0, 1], orbits=[good, bad])
+    np.testing.assert_array_equal(sim.states, before.states)
+    np.testing.assert_array_equal(sim.time, before.run[:, 0])
+    assert sim.orbits[0] == InitialOrbit()
 
 
 def test_run_and_step_errors():
@@ -87,6 +134,11 @@ def test_run_and_step_errors():
         sim.step([0.1, 0.2])
     with pytest.raises(ValueError, match=r"currents\[0\]"):
         sim.step(math.nan)
+    with pytest.raises(ValueError, match=r"currents\[0\] = 0.2.*max_current = 0.1"):
+        sim.step(0.2)
+    weak = Simulator(system=TetherSystem(max_current=0.05))
+    with pytest.raises(ValueError, match="exceeds TetherSystem.max_current = 0.05"):
+        weak.run_deorbit(strategy_2(18, current=0.1), max_days=1.0, progress=False)
     with pytest.raises(ValueError, match="max_days"):
         sim.run_deorbit(strategy_2(), max_days=-1.0)
     # IGRF-13 ends at 2025.0: 2024 is a leap year, so at most 366 days from the epoch.

@@ -1,0 +1,227 @@
+"""``edt-gym``: the commands users run, thin over the packages' functions.
+
+    edt-gym evaluate [POLICY ...]     a campaign: policies x inclinations x K paired starts
+    edt-gym train --algo ppo          one training run (a resumable run folder)
+    edt-gym reproduce                 the paper's Tables 3 and 4
+    edt-gym benchmark [SECTION ...]   speed figures (medians after compilation)
+
+Every command writes under ``runs/`` (relative to the current folder, ignored by git) unless
+``--out`` names another folder; committed results are written only when asked for by path.
+``edt-gym COMMAND --help`` lists each command's options.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+SHIPPED_AGENTS = ("results/agents/ppo", "results/agents/ppo_hinge", "results/agents/sac@best")
+"""The shipped agents the default campaign evaluates (relative to the source tree)."""
+DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
+
+
+def default_policies() -> list[str]:
+    agents = [str(REPO / p) for p in SHIPPED_AGENTS
+              if (REPO / p.split("@")[0] / "model.zip").exists()]
+    return agents + list(DEFAULT_BASELINES)
+
+
+# ---------------------------------------------------------------- evaluate
+
+
+def add_evaluate(sub):
+    p = sub.add_parser("evaluate", help="a campaign over paired random starts",
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       description="""\
+Evaluate policies as distributions over paired starts: every policy flies the same K
+starts of each inclination, in batches on Ray (an embedded local instance bound to
+127.0.0.1; --address or RAY_ADDRESS for a cluster). Writes runs.parquet, summary.json and
+figures into runs/NAME/ (or --out) and prints the table. Exits 1 if any run failed.
+
+Policies: strategy1:CHI, strategy2:CHI (comma lists sweep chi: strategy2:12,15,18),
+strategy3[:W_E], rigid (the rigid-tether reference), or a training run folder (PATH@best
+for its best evaluation model). With none: the shipped agents, strategies 1 (chi 18) and
+2 (chi 18, 25) and the rigid reference, at 44 and 65 deg, K = 16 random starts.""")
+    p.add_argument("policies", nargs="*", help="policy specs (see above)")
+    p.add_argument("--inclinations", nargs="+", type=float, default=[44.0, 65.0])
+    p.add_argument("--starts", choices=("random", "paper"), default="random",
+                   help="the start distribution (paper: the paper's single start)")
+    p.add_argument("-k", "--count", type=int, default=None,
+                   help="K starts per policy and inclination (16; 1 for --starts paper)")
+    p.add_argument("--seed", type=int, default=0, help="the starts' seed")
+    p.add_argument("--reference", default=None,
+                   help="the policy the paired ratios are against (default: strategy2:18 "
+                        "if it is among the policies)")
+    p.add_argument("--name", default="evaluation", help="the campaign's name (runs/NAME)")
+    p.add_argument("--out", type=Path, default=None, help="output folder (runs/NAME)")
+    p.add_argument("--address", default=None, help="a Ray cluster's address")
+    p.add_argument("--executor", choices=("ray", "inline"), default="ray",
+                   help="inline: in this process, one task after the other (no Ray)")
+    p.add_argument("--chunk-size", type=int, default=16, help="starts per task")
+    p.add_argument("--max-days", type=float, default=365.0)
+    p.add_argument("--field-model", default=None, help="igrf13 (default), igrf14, dipole")
+    p.add_argument("--no-figures", action="store_true")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=run_evaluate)
+
+
+def run_evaluate(args) -> int:
+    from campaigns import CampaignSpec, Case, run_campaign
+    from campaigns.report import markdown_table
+
+    policies = args.policies or default_policies()
+    count = args.count if args.count is not None else (1 if args.starts == "paper" else 16)
+    env = {"field_model": args.field_model} if args.field_model else {}
+    spec = CampaignSpec(policies, [Case(inc, env=env) for inc in args.inclinations], count,
+                        args.starts, args.seed, None, args.max_days, args.chunk_size,
+                        args.name)
+    spec.reference = args.reference or ("strategy2:18" if "strategy2:18" in spec.policies
+                                        else None)
+    spec.__post_init__()
+    out = args.out or Path("runs") / args.name
+    n = len(spec.policies) * len(spec.cases) * spec.starts
+    print(f"{args.name}: {len(spec.policies)} policies x {len(spec.cases)} cases x "
+          f"K = {spec.starts} starts = {n} full deorbits ({args.executor}) -> {out}")
+    result = run_campaign(spec, out, args.executor, args.address, not args.quiet,
+                          not args.no_figures)
+    print()
+    print(markdown_table(result.summary, spec.starts, spec.reference))
+    print(f"wall time {result.wall_seconds:.0f} s; wrote {out}/runs.parquet, summary.json"
+          + ("" if args.no_figures else " and figures"))
+    if result.failed:
+        print(f"{result.failed} run(s) failed: see the 'error' column of runs.parquet",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+# ---------------------------------------------------------------- train
+
+
+def add_train(sub):
+    p = sub.add_parser("train", help="train a PPO or SAC agent (a resumable run folder)",
+                       description="Train an agent on EDTDeorbit-v0's batched simulator with "
+                       "a zoo-format hyperparameter file (agents/hyperparams/ALGO.yml); run "
+                       "the same command after a kill and it resumes from the last "
+                       "checkpoint.")
+    p.add_argument("--algo", choices=("ppo", "sac"), required=True)
+    p.add_argument("--variant", default=None,
+                   help="a variant of the file's edt-gym section (e.g. hinge45)")
+    p.add_argument("--timesteps", type=float, default=None,
+                   help="total env steps (default: the file's n_timesteps)")
+    p.add_argument("--n-envs", type=int, default=None)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE",
+                   help="EDTDeorbit-v0 arguments over the file's, values as YAML")
+    p.add_argument("--hyperparams", type=Path, default=None)
+    p.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
+                   help="override hyperparameters, e.g. learning_rate=1e-4")
+    p.add_argument("--out", type=Path, default=None,
+                   help="the run folder (default runs/train/ALGO-VARIANT-seedN)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--fresh", action="store_true",
+                   help="start over: the folder's checkpoints, evaluations and models go")
+    p.set_defaults(run=run_train)
+
+
+def run_train(args) -> int:
+    import torch
+
+    from agents.config import parse_kwargs
+    from agents.training import build_config, train
+
+    torch.set_num_threads(args.threads)
+    config = build_config(args.algo, args.hyperparams, args.variant,
+                          None if args.timesteps is None else int(args.timesteps),
+                          args.n_envs, args.seed, parse_kwargs(args.env_kwargs),
+                          parse_kwargs(args.set))
+    out = args.out or Path("runs") / "train" / \
+        f"{args.algo}-{args.variant or 'default'}-seed{args.seed}"
+    summary = train(config, out, progress_bar=not args.no_progress, resume=not args.fresh)
+    ev = summary["final_evaluation"]
+    print(f"{args.algo}: {summary['num_timesteps']} steps in "
+          f"{summary['wall_seconds_total']:.0f} s; final evaluation: reward "
+          f"{ev['mean_reward']:.3f}, tumbles {ev['tumbles']}/{ev['episodes']}, max libration "
+          f"{ev['max_max_libration_deg']} deg; wrote {out}")
+    return 0
+
+
+# ---------------------------------------------------------------- reproduce
+
+
+def add_reproduce(sub):
+    p = sub.add_parser("reproduce", help="the paper's Tables 3 and 4",
+                       description="Strategies 1 and 2 over chi at 44 and 65 deg from the "
+                       "paper's start, beside the paper's deorbit days.")
+    p.add_argument("--switch-test", choices=("literal", "physical"), default="literal")
+    p.add_argument("--max-days", type=float, default=365.0)
+    p.add_argument("--out", type=Path, default=Path("runs") / "reproduction")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(run=run_reproduce)
+
+
+def run_reproduce(args) -> int:
+    from baselines.reproduction import figure, run, table
+    from edt_gym.io import prepare_output_dir, provenance, write_json
+
+    out = prepare_output_dir(args.out)
+    rows, wall, _ = run(args.switch_test, args.max_days, not args.no_progress)
+    print(table(rows))
+    verdicts = sum(r["verdict_matches"] for r in rows)
+    errors = [abs(r["error_percent"]) for r in rows if r["error_percent"] is not None]
+    print(f"\nstability verdicts matching the paper: {verdicts}/{len(rows)}; "
+          f"deorbit times within 3 %: {sum(e <= 3 for e in errors)}/{len(errors)} "
+          f"(max {max(errors) if errors else float('nan'):.2f} %); wall time {wall:.1f} s")
+    stem = f"reproduction_{args.switch_test}"
+    write_json(out / f"{stem}.json", {"switch_test": args.switch_test, "wall_seconds": wall,
+                                      "provenance": provenance(), "rows": rows})
+    figure(rows, out / f"{stem}.png")
+    print(f"wrote {out / (stem + '.json')} and {out / (stem + '.png')}")
+    return 0
+
+
+# ---------------------------------------------------------------- benchmark
+
+
+def add_benchmark(sub):
+    from edt_gym.benchmark import add_arguments
+
+    p = sub.add_parser("benchmark", help="speed figures (medians after compilation)")
+    add_arguments(p)
+    p.set_defaults(run=run_benchmark)
+
+
+def run_benchmark(args) -> int:
+    from edt_gym.benchmark import run
+
+    return run(args)
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="edt-gym", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
+    sub = ap.add_subparsers(dest="command", required=True)
+    for add in (add_evaluate, add_train, add_reproduce):
+        add(sub)
+    return ap
+
+
+def main(argv=None) -> int:
+    args = parser().parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
+                        format="%(levelname)s %(name)s: %(message)s")
+    try:
+        return args.run(args)
+    except ValueError as exc:
+        print(f"edt-gym {args.command}: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,217 @@
+"""Campaigns: a tiny campaign on local Ray writes its table, JSON and figures; the same seed
+gives the same table; every policy flies the same starts; a separately started local
+cluster gives the same table; the batched agent evaluation equals the single-env harness
+step for step; failed tasks become failed rows; the statistics against hand-computed
+cases."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from campaigns import CampaignSpec, Case, run_campaign
+from campaigns.engine import read_runs
+from campaigns.stats import paired_bootstrap, mean_ratio, stratified_bootstrap_iqm, \
+    wilson_interval
+
+pytestmark = pytest.mark.campaign
+
+ROOT = Path(__file__).resolve().parents[1]
+AGENT = ROOT / "results" / "agents" / "ppo_hinge"
+
+
+def _tiny(name, **kw):
+    return CampaignSpec(["strategy2:18", "rigid"], [Case(44.0), Case(65.0)], starts=4,
+                        max_days=0.5, chunk_size=2, reference="strategy2:18", name=name, **kw)
+
+
+def _table(rows):
+    keys = ("policy", "case", "start", "days_simulated", "J", "peak_libration_deg",
+            "pitch0_deg", "f107")
+    return sorted(tuple(r[k] for k in keys) for r in rows)
+
+
+@pytest.fixture(scope="module")
+def embedded(tmp_path_factory):
+    out = tmp_path_factory.mktemp("embedded")
+    return run_campaign(_tiny("embedded"), out, executor="ray", progress=False), out
+
+
+def test_tiny_campaign_on_local_ray_writes_its_outputs(embedded):
+    result, out = embedded
+    assert result.failed == 0 and len(result.rows) == 2 * 2 * 4
+    for name in ("runs.parquet", "runs.jsonl", "summary.json", "ecdf_days.png", "front.png",
+                 "tumble_probability.png", "paired_ratios.png"):
+        assert (out / name).exists(), name
+    summary = json.loads((out / "summary.json").read_text(),
+                         parse_constant=lambda c: pytest.fail(f"bare {c} in JSON"))
+    stats = summary["statistics"]["44 deg"]
+    assert stats["strategy2:18"]["runs"] == 4 and "paired" in stats["rigid"]
+    assert summary["provenance"]["edt_gym"]
+    rows = read_runs(out / "runs.parquet")
+    assert _table(rows) == _table(result.rows)
+
+
+def test_starts_are_paired_and_the_seed_fixes_the_table(embedded, tmp_path):
+    result, _ = embedded
+    starts = {}
+    for r in result.rows:
+        key = (r["case"], r["start"])
+        drawn = (r["pitch0_deg"], r["roll0_deg"], r["arg_latitude0_deg"],
+                 r["greenwich_angle0_deg"], r["epoch_offset_days"], r["f107"])
+        assert starts.setdefault(key, drawn) == drawn  # the same start for every policy
+    assert len({v for v in starts.values()}) == 4  # and the 4 starts differ
+    again = run_campaign(_tiny("again"), tmp_path / "a", executor="inline", progress=False,
+                         figures=False)
+    assert _table(again.rows) == _table(result.rows)
+    other = run_campaign(_tiny("other", seed=1), tmp_path / "b", executor="inline",
+                         progress=False, figures=False)
+    assert _table(other.rows) != _table(result.rows)
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.slow
+def test_a_separately_started_local_cluster_gives_the_same_table(embedded, tmp_path):
+    """`ray start --head` on 127.0.0.1 (a cluster of this machine), then --address; the
+    cluster is stopped by its own process group at the end."""
+    port = _free_port()
+    env = dict(os.environ, RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER="0", NUMBA_NUM_THREADS="1")
+    ray_bin = str(Path(sys.executable).with_name("ray"))
+    head = subprocess.Popen([ray_bin, "start", "--head", "--node-ip-address=127.0.0.1",
+                             f"--port={port}", "--num-cpus=2", "--include-dashboard=false",
+                             "--disable-usage-stats", "--block"], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    try:
+        address = f"127.0.0.1:{port}"
+        cmd = [sys.executable, "-m", "edt_gym.cli", "evaluate", "strategy2:18", "rigid",
+               "--inclinations", "44", "65", "-k", "4", "--max-days", "0.5",
+               "--chunk-size", "2", "--reference", "strategy2:18", "--address", address,
+               "--out", str(tmp_path / "cluster"), "--quiet", "--no-figures"]
+        deadline = time.time() + 60
+        while True:
+            probe = subprocess.run([ray_bin, "status", f"--address={address}"], env=env,
+                                   capture_output=True, text=True)
+            if probe.returncode == 0:
+                break
+            assert head.poll() is None and time.time() < deadline, "the head did not start"
+            time.sleep(1.0)
+        res = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
+        assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
+        summary = json.loads((tmp_path / "cluster" / "summary.json").read_text())
+        assert summary["address"] == address
+    finally:
+        os.killpg(head.pid, 15)
+        head.wait(timeout=60)
+    rows = read_runs(tmp_path / "cluster" / "runs.parquet")
+    assert _table(rows) == _table(embedded[0].rows)
+
+
+def test_batched_agent_evaluation_equals_the_single_env_harness():
+    """A trained agent on 3 starts in one batch (one predict on (3, 14) per period) against
+    each start flown alone through gym.make('EDTDeorbitFull-v0') and predict: the same
+    currents and states at every step over 6 hours, and the same J."""
+    if not (AGENT / "model.zip").exists():
+        pytest.skip("no shipped agent in this checkout")
+    from campaigns.env_runner import run_in_env
+    from campaigns.execute import PredictPolicy
+    from campaigns.policies import build
+    from campaigns.starts import draw_starts
+    from edt_gym import Simulator
+
+    case = Case(65.0)
+    starts = draw_starts("random", 3, [0, 1, 2], case)
+    sim = Simulator(orbit=[s.orbit for s in starts], libration=[s.libration for s in starts],
+                    environment=[s.environment for s in starts])
+    result = sim.run_deorbit(PredictPolicy(build(str(AGENT)), 3), max_days=0.25,
+                             record_interval=60.0, progress=False)
+    for j in range(3):
+        ref = run_in_env(str(AGENT), case, "random", 3, j, 0.25)
+        h = result.history[j]
+        # The batch records each period's start state and the current decided there; the
+        # env's info after a step carries that step's current.
+        samples = ref["samples"][:-1]
+        assert len(h["time_days"]) == len(samples) == 360
+        np.testing.assert_allclose(h["current"], ref["samples"][1:, 4], rtol=1e-6, atol=1e-9)
+        np.testing.assert_allclose(h["theta"], samples[:, 2], rtol=1e-6, atol=1e-9)
+        np.testing.assert_allclose(h["a_osc"], samples[:, 1], rtol=1e-12)
+        assert result.j_libration[j] == pytest.approx(ref["J_libration"], rel=1e-6)
+        assert result.j_deorbit[j] == pytest.approx(ref["J_deorbit"], rel=1e-6)
+
+
+def test_a_failing_task_becomes_failed_rows(tmp_path):
+    """A policy that fails in its worker (a run folder whose model is corrupt) is retried,
+    then recorded as failed rows naming the error; the other policy's rows are there."""
+    run = tmp_path / "broken"
+    run.mkdir()
+    (run / "config.json").write_text(json.dumps(
+        {"algo": "ppo", "hyperparams": {"env_kwargs": {}}}))
+    (run / "model.zip").write_bytes(b"not a zip")
+    spec = CampaignSpec(["strategy2:18", str(run)], [Case(44.0)], starts=2, max_days=0.1,
+                        name="failing")
+    result = run_campaign(spec, tmp_path / "out", executor="ray", progress=False,
+                          figures=False)
+    failed = [r for r in result.rows if r["status"] == "failed"]
+    assert len(failed) == 2 and all("cannot be read" in r["error"] for r in failed)
+    assert sum(r["status"] == "ok" for r in result.rows) == 2
+    res = subprocess.run([sys.executable, "-m", "edt_gym.cli", "evaluate", str(run),
+                          "--inclinations", "44", "-k", "1", "--max-days", "0.05",
+                          "--executor", "inline", "--out", str(tmp_path / "cli"), "--quiet",
+                          "--no-figures"], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 1 and "failed" in res.stderr
+
+
+def test_unwritable_output_is_refused_before_the_runs(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    with pytest.raises(ValueError, match="not writable"):
+        run_campaign(_tiny("x"), blocker / "sub", executor="inline", progress=False)
+
+
+def test_wilson_interval_against_hand_computed_values():
+    """p = k/n, z = 1.959964: center (p + z^2/2n)/(1 + z^2/n), half-width
+    z sqrt(p(1-p)/n + z^2/4n^2)/(1 + z^2/n); 0 of 16 gives [0, 0.1936]."""
+    z = 1.959963984540054
+    for k, n in ((0, 16), (3, 20), (64, 64)):
+        p = k / n
+        center = (p + z * z / (2 * n)) / (1 + z * z / n)
+        half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+        lo, hi = wilson_interval(k, n)
+        assert lo == pytest.approx(center - half, abs=1e-12)
+        assert hi == pytest.approx(center + half, abs=1e-12)
+    assert wilson_interval(0, 16)[1] == pytest.approx(0.19361, abs=1e-5)
+
+
+def test_paired_bootstrap_against_a_hand_computed_case():
+    """Ratios a/b that are all 0.9 give 0.9 exactly; ratios 0.8, 0.9, 1.0, 1.1 (mean 0.95)
+    give an interval that holds the mean and lies within the sample's range; with two pairs
+    no interval is claimed."""
+    b = np.array([100.0, 120.0, 140.0, 160.0])
+    value, lo, hi = paired_bootstrap(0.9 * b, b, mean_ratio)
+    assert value == pytest.approx(0.9)
+    value, lo, hi = paired_bootstrap(np.array([0.8, 0.9, 1.0, 1.1]) * b, b, mean_ratio)
+    assert value == pytest.approx(0.95) and 0.8 <= lo < 0.95 < hi <= 1.1
+    value, lo, hi = paired_bootstrap(b[:2], b[:2], mean_ratio)
+    assert value == 1.0 and math.isnan(lo) and math.isnan(hi)
+
+
+def test_interquartile_mean_and_its_stratified_bootstrap():
+    """IQM of 1..8 is the mean of 3..6 = 4.5 (scipy's trim_mean at 25 %); the bootstrap over
+    seeds within tasks keeps the interval inside the scores' range and around the IQM."""
+    scores = np.arange(1.0, 9.0).reshape(4, 2)
+    value, lo, hi = stratified_bootstrap_iqm(scores)
+    assert value == pytest.approx(4.5) and 1.0 <= lo <= 4.5 <= hi <= 8.0
