@@ -6,12 +6,13 @@ A file (``agents/hyperparams/ALGO.yml``) holds:
 
 - ``EDTDeorbit-v0``: zoo's entry. zoo's own keys (``n_envs``, ``n_timesteps``, ``policy``,
   ``normalize``, ``env_kwargs``, ``env_wrapper``) and the algorithm's arguments;
-  ``policy_kwargs`` and ``normalize`` as zoo's strings (``"dict(..., activation_fn=nn.Tanh)"``),
+  ``policy_kwargs`` and ``normalize`` as zoo's strings
+  (``"dict(..., activation_fn=nn.Tanh)"``),
   evaluated here the way zoo evaluates them; the observation selection as the
   ``edt_gym.wrappers.SelectObservation`` env wrapper; the reward as env arguments.
 - ``edt-gym``: what zoo ignores: ``eval_freq``, ``eval_envs``, ``eval_episode_steps``,
-  ``checkpoint_freq``, ``episode_steps`` and ``variants`` (name -> keys that override the entry, written
-  with YAML anchors rather than copied files).
+  ``checkpoint_freq``, ``episode_steps`` and ``variants`` (name -> keys that override the
+  entry, written with YAML anchors rather than copied files).
 """
 
 from __future__ import annotations
@@ -38,12 +39,14 @@ SELECT_WRAPPER = "edt_gym.wrappers.SelectObservation"
 
 
 def check_algo(algo: str) -> str:
+    """algo if it is one of ALGOS, else ValueError."""
     if algo not in ALGOS:
         raise ValueError(f"algo = {algo!r}; valid: {', '.join(ALGOS)}")
     return algo
 
 
 def default_hyperparams_file(algo: str) -> Path:
+    """agents/hyperparams/ALGO.yml."""
     return HYPERPARAMS_DIR / f"{check_algo(algo)}.yml"
 
 
@@ -112,6 +115,7 @@ def normalize_kwargs(hp: dict) -> dict | None:
 
 
 def policy_kwargs(hp: dict) -> dict:
+    """The policy's keyword arguments from zoo's ``policy_kwargs`` (dict or string)."""
     value = hp.get("policy_kwargs") or {}
     if isinstance(value, str):
         value = _zoo_eval(value, "policy_kwargs")

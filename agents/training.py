@@ -49,6 +49,7 @@ FRESH_HINT = "delete the run folder or train with --fresh to start over"
 
 
 def algo_class(algo: str):
+    """The SB3 class of 'ppo' or 'sac'."""
     from stable_baselines3 import PPO, SAC
 
     return {"ppo": PPO, "sac": SAC}[check_algo(algo)]

@@ -102,8 +102,10 @@ class DirectStrategy:
 
 
 def strategy_1(chi_deg: float = 18.0, current: float = 0.1, switch_test: str = "literal"):
+    """The paper's strategy 1 (17): I_c = I_0 under the energy switch with limit chi."""
     return DirectStrategy("constant", current, chi_deg, switch_test)
 
 
 def strategy_2(chi_deg: float = 18.0, current: float = 0.1, switch_test: str = "literal"):
+    """The paper's strategy 2 (19): I_c = |I_0| sgn(E_m) under the energy switch."""
     return DirectStrategy("signed", current, chi_deg, switch_test)

@@ -96,6 +96,8 @@ class CampaignSpec:
 
 @dataclass
 class CampaignResult:
+    """A finished campaign: its spec, every run's row, the statistics and the folder."""
+
     spec: CampaignSpec
     rows: list = field(default_factory=list)
     summary: dict = field(default_factory=dict)

@@ -40,6 +40,7 @@ def _by_case(rows):
 
 
 def ecdf_figure(rows, policies, path, starts):
+    """The ECDF of deorbit days per policy, one panel per case."""
     cases, sel = _by_case(rows)
     plt, fig, axes = _axes(len(cases))
     for ax, case in zip(axes, cases):
@@ -62,6 +63,8 @@ def ecdf_figure(rows, policies, path, starts):
 
 
 def front_figure(result, path):
+    """Median deorbit days against the 95th percentile of peak libration: each family a
+    front over its parameter, the rigid-tether reference a star."""
     summary = result.summary
     cases = list(summary)
     plt, fig, axes = _axes(len(cases), 6.5, 4.8)
@@ -100,6 +103,7 @@ def front_figure(result, path):
 
 
 def tumble_figure(result, path):
+    """The tumble probability of each policy with its Wilson 95 % interval."""
     summary = result.summary
     cases = list(summary)
     plt, fig, axes = _axes(len(cases), 6.5, 0.9 + 0.32 * max(len(v) for v in summary.values()))
@@ -121,6 +125,8 @@ def tumble_figure(result, path):
 
 
 def ratio_figure(result, path):
+    """The paired ratios of deorbit days to the reference's, per policy (None without a
+    reference)."""
     ref = result.spec.reference
     if ref is None:
         return None
@@ -151,6 +157,7 @@ def ratio_figure(result, path):
 
 
 def campaign_figures(result, out_dir) -> list[Path]:
+    """Every figure of a campaign into out_dir; returns their paths."""
     out_dir = Path(out_dir)
     paths = [ecdf_figure(result.rows, result.spec.policies, out_dir / "ecdf_days.png",
                          result.spec.starts),

@@ -69,6 +69,7 @@ class Start:
 
 
 def check_distribution(name: str) -> dict:
+    """The env arguments of a named start distribution, or ValueError."""
     if name not in START_DISTRIBUTIONS:
         raise ValueError(f"start distribution {name!r}; valid: "
                          f"{', '.join(START_DISTRIBUTIONS)}")

@@ -51,10 +51,12 @@ def paired_bootstrap(a, b, statistic, confidence: float = CONFIDENCE, n_resample
 
 
 def mean_ratio(a, b, axis=-1):
+    """The mean of the paired ratios a / b."""
     return np.mean(a / b, axis=axis)
 
 
 def mean_difference(a, b, axis=-1):
+    """The mean of the paired differences a - b."""
     return np.mean(a - b, axis=axis)
 
 

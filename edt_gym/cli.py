@@ -25,6 +25,7 @@ DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
 def default_policies() -> list[str]:
+    """The default campaign's policies: the shipped agents present and the baselines."""
     agents = [str(REPO / p) for p in SHIPPED_AGENTS
               if (REPO / p.split("@")[0] / "model.zip").exists()]
     return agents + list(DEFAULT_BASELINES)
@@ -33,7 +34,7 @@ def default_policies() -> list[str]:
 # ---------------------------------------------------------------- evaluate
 
 
-def add_evaluate(sub):
+def _add_evaluate(sub):
     p = sub.add_parser("evaluate", help="a campaign over paired random starts",
                        formatter_class=argparse.RawDescriptionHelpFormatter,
                        description="""\
@@ -66,10 +67,10 @@ for its best evaluation model). With none: the shipped agents, strategies 1 (chi
     p.add_argument("--field-model", default=None, help="igrf13 (default), igrf14, dipole")
     p.add_argument("--no-figures", action="store_true")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(run=run_evaluate)
+    p.set_defaults(run=_run_evaluate)
 
 
-def run_evaluate(args) -> int:
+def _run_evaluate(args) -> int:
     from campaigns import CampaignSpec, Case, run_campaign
     from campaigns.report import markdown_table
 
@@ -102,7 +103,7 @@ def run_evaluate(args) -> int:
 # ---------------------------------------------------------------- train
 
 
-def add_train(sub):
+def _add_train(sub):
     p = sub.add_parser("train", help="train a PPO or SAC agent (a resumable run folder)",
                        description="Train an agent on EDTDeorbit-v0's batched simulator with "
                        "a zoo-format hyperparameter file (agents/hyperparams/ALGO.yml); run "
@@ -126,10 +127,10 @@ def add_train(sub):
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--fresh", action="store_true",
                    help="start over: the folder's checkpoints, evaluations and models go")
-    p.set_defaults(run=run_train)
+    p.set_defaults(run=_run_train)
 
 
-def run_train(args) -> int:
+def _run_train(args) -> int:
     import torch
 
     from agents.config import parse_kwargs
@@ -154,7 +155,7 @@ def run_train(args) -> int:
 # ---------------------------------------------------------------- reproduce
 
 
-def add_reproduce(sub):
+def _add_reproduce(sub):
     p = sub.add_parser("reproduce", help="the paper's Tables 3 and 4",
                        description="Strategies 1 and 2 over chi at 44 and 65 deg from the "
                        "paper's start, beside the paper's deorbit days.")
@@ -162,10 +163,10 @@ def add_reproduce(sub):
     p.add_argument("--max-days", type=float, default=365.0)
     p.add_argument("--out", type=Path, default=Path("runs") / "reproduction")
     p.add_argument("--no-progress", action="store_true")
-    p.set_defaults(run=run_reproduce)
+    p.set_defaults(run=_run_reproduce)
 
 
-def run_reproduce(args) -> int:
+def _run_reproduce(args) -> int:
     from baselines.reproduction import figure, run, table
     from edt_gym.io import prepare_output_dir, provenance, write_json
 
@@ -188,31 +189,33 @@ def run_reproduce(args) -> int:
 # ---------------------------------------------------------------- benchmark
 
 
-def add_benchmark(sub):
+def _add_benchmark(sub):
     from edt_gym.benchmark import add_arguments
 
     p = sub.add_parser("benchmark", help="speed figures (medians after compilation)")
     add_arguments(p)
-    p.set_defaults(run=run_benchmark)
+    p.set_defaults(run=_run_benchmark)
 
 
-def run_benchmark(args) -> int:
+def _run_benchmark(args) -> int:
     from edt_gym.benchmark import run
 
     return run(args)
 
 
 def parser() -> argparse.ArgumentParser:
+    """The command line of edt-gym and its subcommands."""
     ap = argparse.ArgumentParser(prog="edt-gym", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (add_evaluate, add_train, add_reproduce):
+    for add in (_add_evaluate, _add_train, _add_reproduce):
         add(sub)
     return ap
 
 
 def main(argv=None) -> int:
+    """Run one edt-gym command; returns its exit status (2 for bad input)."""
     args = parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")

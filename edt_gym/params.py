@@ -56,6 +56,7 @@ def check_range(name, value, low=-math.inf, high=math.inf, *, low_open=False, hi
 
 
 def check_choice(name, value, choices):
+    """value if it is one of choices, else ValueError naming them."""
     if value not in choices:
         raise ValueError(f"{name} = {value!r} is not one of {', '.join(map(repr, choices))}")
     return value
@@ -72,6 +73,7 @@ def check_integer(name, value, low, high=None) -> int:
 
 
 def check_bool(name, value) -> bool:
+    """value if it is a boolean (not a number), else ValueError."""
     if not isinstance(value, (bool, np.bool_)):
         raise ValueError(f"{name} = {value!r} must be True or False")
     return bool(value)

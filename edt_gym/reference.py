@@ -14,8 +14,8 @@ import numpy as np
 
 from edt_gym.constants import J2, MU_EARTH, OMEGA_EARTH, R_EARTH, SECONDS_PER_DAY
 from edt_gym.core.igrf import decimal_year, igrf_field_spherical
-from edt_gym.params import Environment, TetherSystem
 from edt_gym.packing import field_model
+from edt_gym.params import Environment, TetherSystem
 
 WGS84_A = 6378137.0
 WGS84_F = 1.0 / 298.257223563

@@ -36,6 +36,7 @@ def check_indices(indices, n_obs: int = N_OBS) -> list[int]:
 
 
 def selected_space(space: spaces.Box, indices) -> spaces.Box:
+    """The Box of the selected entries of a Box."""
     idx = np.asarray(indices, dtype=np.int64)
     return spaces.Box(space.low[idx], space.high[idx], dtype=space.dtype)
 

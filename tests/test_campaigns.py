@@ -20,8 +20,7 @@ import pytest
 
 from campaigns import CampaignSpec, Case, run_campaign
 from campaigns.engine import read_runs
-from campaigns.stats import paired_bootstrap, mean_ratio, stratified_bootstrap_iqm, \
-    wilson_interval
+from campaigns.stats import mean_ratio, paired_bootstrap, stratified_bootstrap_iqm, wilson_interval
 
 pytestmark = pytest.mark.campaign
 

@@ -53,7 +53,6 @@ def test_registration_and_make_vec():
     obs, info = venv.reset(seed=0)
     assert obs.shape == (3, 14) and info["semi_major_axis"].shape == (3,)
     assert venv.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
-    import edt_gym
 
     assert "EDTDeorbit-v0" in edt_gym.__doc__ and "EDTDeorbitEnv" in edt_gym.__doc__
 
@@ -138,8 +137,9 @@ def test_reward_is_minus_the_integral_of_the_performance_integrand():
 
     env = EDTDeorbitEnv(libration_deg=15.0, libration_rate=0.3)
     env.reset(seed=2)
-    twin = Simulator(libration=env.simulator.librations[0], environment=env.simulator.environments[0],
-                     orbit=env.simulator.orbits[0], settings=Settings(step=5.0, control_period=5.0))
+    sim = env.simulator
+    twin = Simulator(libration=sim.librations[0], environment=sim.environments[0],
+                     orbit=sim.orbits[0], settings=Settings(step=5.0, control_period=5.0))
     for k in range(5):
         current = 0.1 * (0.8 if k % 2 else -0.6)
         _, reward, *_ = env.step(np.array([current / 0.1], dtype=np.float32))
@@ -187,8 +187,10 @@ def test_hinge_reward_and_goal_options():
     assert seen_hinge
     env = EDTDeorbitEnv(initial_altitude=452e3, goal="mean")
     env.reset(seed=0)
-    for n in range(1, 3000):
+    n = 0
+    while n < 3000:
         _, _, te, tr, info = env.step(np.array([0.0], dtype=np.float32))
+        n += 1
         if te:
             break
     assert te and info["goal_mean"] == 1.0 and info["goal_osculating"] == 1.0 and n > 30

@@ -47,6 +47,7 @@ from edt_gym.core.layout import (
 
 @nb.njit(cache=True)
 def greenwich_angle(t, prm):
+    """theta_g(t) = theta_g0 + omega_E t [rad]."""
     return prm[P_THETA_G0] + OMEGA_EARTH * t
 
 

@@ -12,6 +12,7 @@ import numba as nb
 
 @nb.njit(cache=True)
 def classical_to_mee(a, e, i, raan, argp, nu):
+    """(p, f, g, h, k, L) of classical elements (MODEL.md section 3)."""
     p = a * (1.0 - e * e)
     f = e * math.cos(argp + raan)
     g = e * math.sin(argp + raan)

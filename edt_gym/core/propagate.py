@@ -46,7 +46,6 @@ from edt_gym.core.dynamics import (
 )
 from edt_gym.core.elements import mee_to_rv
 from edt_gym.core.igrf import igrf_coefficients_at
-from edt_gym.performance import libration_hinge, performance_integrand, reference_emf
 from edt_gym.core.layout import (
     C_CHI,
     C_CURRENT,
@@ -108,6 +107,7 @@ from edt_gym.core.layout import (
     STATUS_TUMBLED,
     TEST_LITERAL,
 )
+from edt_gym.performance import libration_hinge, performance_integrand, reference_emf
 
 TWO_PI = 2.0 * math.pi
 SEGMENT_SECONDS = 60.0  # [s] longest stretch the environment sampling spans
@@ -211,6 +211,7 @@ def field_at(bn, tau, seg):
 
 @nb.njit(cache=True)
 def segment_steps(h):
+    """RK4 steps of h in one environment-sampling segment."""
     return max(1, int(SEGMENT_SECONDS / h + 1e-9))
 
 
@@ -258,12 +259,14 @@ def rk4_period(t, y, current, prm, h, nsteps, gc, hc, nmax, work, bn, rho_first)
 
 @nb.njit(cache=True)
 def coefficients_at(t, prm, field, gc, hc):
+    """The Gauss coefficients at time t into gc, hc (linear secular variation)."""
     year = prm[P_EPOCH_YEAR] + t * prm[P_YEARS_PER_SECOND]
     igrf_coefficients_at(year, field.epochs, field.g, field.h, gc, hc)
 
 
 @nb.njit(cache=True)
 def osculating_a(y):
+    """a = p / (1 - f^2 - g^2) [m]."""
     return y[0] / (1.0 - y[1] * y[1] - y[2] * y[2])
 
 

@@ -39,6 +39,7 @@ def check_env_kwargs(kwargs: dict) -> dict:
 
 
 def check_num_envs(num_envs) -> int:
+    """num_envs as an int if it is an integer >= 1, else ValueError."""
     if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
             or num_envs < 1:
         raise ValueError(f"num_envs = {num_envs!r} must be an integer >= 1")
