@@ -127,8 +127,10 @@ class EDTEvalCallback(EvalCallback):
     """
 
     def __init__(self, eval_env, run_dir, n_envs_training: int, eval_freq: int,
-                 seed: int = 10_000, max_current: float = 0.1, verbose: int = 0):
+                 seed: int = 10_000, max_current: float = 0.1, verbose: int = 0,
+                 report=None):
         self.run_dir = Path(run_dir)
+        self.report = report
         self.seed = int(seed)
         self.path = self.run_dir / "evaluations.json"
         self.history = read_json(self.path, "evaluations") if self.path.exists() else []
@@ -179,6 +181,8 @@ class EDTEvalCallback(EvalCallback):
                                              default=None)
         self.history.append(entry)
         write_json(self.path, self.history)
+        if self.report is not None:
+            self.report(entry)
         for key, value in entry.items():
             if key not in ("timesteps", "wall_seconds") and value is not None:
                 self.logger.record(f"eval/{key}", value)

@@ -169,9 +169,11 @@ def _clear(run_dir: Path):
         (run_dir / name).unlink(missing_ok=True)
 
 
-def train(config: dict, run_dir, progress_bar: bool = False, resume: bool = True) -> dict:
+def train(config: dict, run_dir, progress_bar: bool = False, resume: bool = True,
+          report=None) -> dict:
     """Train (or resume) the run in run_dir; returns the summary. resume=False starts over
-    (the folder's earlier checkpoints, evaluations and models are removed)."""
+    (the folder's earlier checkpoints, evaluations and models are removed). report: called
+    with each evaluation's entry (a sweep's trial reports it to Ray Tune)."""
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     hp, project = config["hyperparams"], config["project"]
@@ -215,7 +217,7 @@ def train(config: dict, run_dir, progress_bar: bool = False, resume: bool = True
     checkpoint = EDTCheckpointCallback(run_dir, project["checkpoint_freq"], hp["n_envs"],
                                        state["wall_seconds"] if state else 0.0)
     evaluation = EDTEvalCallback(eval_env, run_dir, hp["n_envs"], project["eval_freq"],
-                                 max_current=max_current)
+                                 max_current=max_current, report=report)
     callbacks = [EDTScalarsCallback(max_current), evaluation, checkpoint]
     start_steps = model.num_timesteps
     t0 = time.perf_counter()

@@ -162,8 +162,11 @@ def start_ray(address: str | None = None):
     # With no address ray.init() would join any cluster `ray start` left registered on
     # this machine (even a dead one); "local" always starts the embedded instance.
     address = address or os.environ.get("RAY_ADDRESS") or "local"
+    env = dict(WORKER_ENV)
+    if "PYTHONPATH" in os.environ:  # a source tree the driver runs from, not the installed one
+        env["PYTHONPATH"] = os.environ["PYTHONPATH"]
     ray.init(address=address, include_dashboard=False, log_to_driver=False,
-             runtime_env={"env_vars": dict(WORKER_ENV)}, configure_logging=False)
+             runtime_env={"env_vars": env}, configure_logging=False)
     return True
 
 

@@ -2,6 +2,7 @@
 
     edt-gym evaluate [POLICY ...]     a campaign: policies x inclinations x K paired starts
     edt-gym train --algo ppo          one training run (a resumable run folder)
+    edt-gym sweep ppo:hinge40 ...     training sweeps on Ray Tune (algo x variant x seed)
     edt-gym reproduce                 the paper's Tables 3 and 4
     edt-gym benchmark [SECTION ...]   speed figures (medians after compilation)
 
@@ -152,6 +153,51 @@ def _run_train(args) -> int:
     return 0
 
 
+# ---------------------------------------------------------------- sweep
+
+
+def _add_sweep(sub):
+    p = sub.add_parser("sweep", help="training sweeps on Ray Tune (algo x variant x seed)",
+                       description="Train every ALGO:VARIANT with every seed on Ray Tune "
+                       "(embedded local Ray, or --address); the same command resumes a "
+                       "killed sweep. Each trial is a run folder under runs/sweeps/NAME/runs.")
+    p.add_argument("configurations", nargs="+", metavar="ALGO:VARIANT",
+                   help="e.g. ppo:hinge40 sac:hinge40 (variants of agents/hyperparams)")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--timesteps", type=float, default=None,
+                   help="env steps per trial (default: the files' n_timesteps)")
+    p.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
+                   help="override hyperparameters of every trial")
+    p.add_argument("--name", default="sweep")
+    p.add_argument("--out", type=Path, default=None, help="sweep folder (runs/sweeps/NAME)")
+    p.add_argument("--address", default=None, help="a Ray cluster's address")
+    p.add_argument("--max-concurrent", type=int, default=None)
+    p.set_defaults(run=_run_sweep)
+
+
+def _run_sweep(args) -> int:
+    from agents.config import parse_kwargs
+    from agents.sweep import run_sweep, select_shipped, tensorboard_hint
+
+    configs = []
+    for item in args.configurations:
+        algo, _, variant = item.partition(":")
+        configs.append((algo, variant or None))
+    out = args.out or Path("runs") / "sweeps" / args.name
+    trials = run_sweep(out, configs, args.seeds,
+                       None if args.timesteps is None else int(args.timesteps),
+                       parse_kwargs(args.set), args.address, args.max_concurrent)
+    for t in trials:
+        ev = t["final_evaluation"]
+        print(f"{t['algo']} {t['variant']} seed {t['seed']}: {t['num_timesteps']} steps, "
+              f"{t['wall_seconds']:.0f} s, final evaluation reward {ev['mean_reward']:.3f}, "
+              f"tumbles {ev['tumbles']}/{ev['episodes']}")
+    for (algo, variant), t in select_shipped(trials).items():
+        print(f"selected for {algo} {variant}: seed {t['seed']} ({t['run']})")
+    print(tensorboard_hint(out))
+    return 0
+
+
 # ---------------------------------------------------------------- reproduce
 
 
@@ -209,7 +255,7 @@ def parser() -> argparse.ArgumentParser:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (_add_evaluate, _add_train, _add_reproduce):
+    for add in (_add_evaluate, _add_train, _add_sweep, _add_reproduce):
         add(sub)
     return ap
 

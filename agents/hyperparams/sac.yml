@@ -38,5 +38,12 @@ edt-gym:
   checkpoint_freq: 100000
   variants:
     paper: {}
+    # The hinge family along the speed-libration trade-off (hinge45: the first generation's).
+    hinge30:
+      env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 30.0, hinge_weight: 20.0}
+    hinge40:
+      env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 40.0, hinge_weight: 20.0}
     hinge45:
       env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 45.0, hinge_weight: 20.0}
+    hinge50:
+      env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 50.0, hinge_weight: 20.0}
