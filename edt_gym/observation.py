@@ -40,7 +40,9 @@ from edt_gym.core.layout import (
     O_BY,
     O_BZ,
     O_CURRENT,
+    O_ECC,
     O_EMF,
+    O_INC,
     O_MAX_CURRENT,
     O_OMEGA_ORBIT,
     O_PHI,
@@ -138,3 +140,67 @@ def physical(obs: np.ndarray) -> dict:
         "b_theta": o[:, 8] * FIELD_SCALE,
         "b_phi": o[:, 9] * FIELD_SCALE,
     }
+
+
+# ----------------------------------------------------------------------------- v1
+# EDTDeorbit-v1 appends what a policy needs to act on a system it never saw, each of
+# order one, and measures index 12 against the episode's own drop to the goal:
+#
+# | index | name               | meaning                                               | bounds |
+# |-------|--------------------|-------------------------------------------------------|--------|
+# | 12    | altitude_to_go     | (a - a_goal) / the drop from the start to the goal    | +-20   |
+# | 14    | control_authority  | C_u I_max, the Lorentz torque per gravity-gradient    | +-50   |
+# |       |                    | stiffness at full current (paper's system: 0.88)      |        |
+# | 15    | max_current        | I_max / 0.1 A                                         | 0-100  |
+# | 16    | deorbit_authority  | I_max l / m over the paper system's (0.1 A km/602 kg) | 0-100  |
+# | 17    | cos_inclination    | cos i                                                 | +-1    |
+# | 18    | orbit_rate         | omega_O over the circular rate at 500 km              | 0-5    |
+# | 19    | f107               | F10.7 / 150 sfu                                       | 0-3    |
+# | 20    | eccentricity       | e / 0.01                                              | 0-100  |
+NAMES_V1 = NAMES + ("control_authority", "max_current", "deorbit_authority",
+                    "cos_inclination", "orbit_rate", "f107", "eccentricity")
+N_OBS_V1 = len(NAMES_V1)
+HIGH_V1 = np.concatenate((HIGH, np.array([50, 100, 100, 1, 5, 3, 100], dtype=np.float32)))
+LOW_V1 = np.concatenate((LOW, np.array([-50, 0, 0, -1, 0, 0, 0], dtype=np.float32)))
+
+PAPER_DEORBIT_AUTHORITY = 0.1 * 1000.0 / 601.8  # [A m / kg] the paper's I_max l / m
+ORBIT_RATE_500 = math.sqrt(3.986004418e14 / (6378.137e3 + 500.0e3) ** 3)  # [rad/s]
+F107_SCALE = 150.0  # [sfu]
+ECCENTRICITY_SCALE = 0.01
+(F_DROP, F_CONTROL, F_CURRENT, F_DEORBIT, F_F107) = range(5)
+N_FEATURES = 5
+
+
+def static_features(system, environment, goal_drop: float) -> np.ndarray:
+    """The per-episode entries of a v1 observation (N_FEATURES,): the drop to the goal
+    [m] (for index 12), C_u I_max, I_max / 0.1 A, the deorbit authority and F10.7 / 150."""
+    from edt_gym.constants import DIPOLE_MOMENT_PAPER, MU_EARTH
+
+    c_u = DIPOLE_MOMENT_PAPER * (system.main_mass - system.sub_mass) / (
+        2.0 * system.total_mass * system.reduced_mass * MU_EARTH)
+    out = np.empty(N_FEATURES)
+    out[F_DROP] = goal_drop
+    out[F_CONTROL] = c_u * system.max_current
+    out[F_CURRENT] = system.max_current / 0.1
+    out[F_DEORBIT] = system.max_current * system.tether_length / system.total_mass / \
+        PAPER_DEORBIT_AUTHORITY
+    out[F_F107] = environment.f107 / F107_SCALE
+    return out
+
+
+@nb.njit(cache=True)
+def observe_features(readout, static, obs):
+    """The v1 entries of obs (N, N_OBS_V1) from the readout and the static features
+    (N, N_FEATURES); indices 0-11 and 13 are v0's (observe_readout)."""
+    for i in range(readout.shape[0]):
+        x = readout[i]
+        s = static[i]
+        o = obs[i]
+        o[12] = (x[O_A_OSC] - x[O_A_GOAL]) / s[F_DROP]
+        o[14] = s[F_CONTROL]
+        o[15] = s[F_CURRENT]
+        o[16] = s[F_DEORBIT]
+        o[17] = math.cos(x[O_INC])
+        o[18] = x[O_OMEGA_ORBIT] / ORBIT_RATE_500
+        o[19] = s[F_F107]
+        o[20] = x[O_ECC] / ECCENTRICITY_SCALE

@@ -53,11 +53,12 @@ def _epoch_numbers(environment: Environment):
 
 
 def parameter_row(system: TetherSystem, environment: Environment, settings: Settings,
-                  fixed_field_orbital=None) -> np.ndarray:
+                  fixed_field_orbital=None, goal_altitude: float | None = None) -> np.ndarray:
     """The kernels' per-system parameter vector (layout P_*).
 
     fixed_field_orbital: a field (B_x, B_y, B_z) [T] held in the orbital frame instead
-    of the field model, for analytic tests.
+    of the field model, for analytic tests. goal_altitude [m]: this system's goal in place
+    of Settings.goal_altitude.
     """
     prm = np.zeros(L.N_PARAM)
     prm[L.P_MASS_M] = system.main_mass
@@ -90,7 +91,8 @@ def parameter_row(system: TetherSystem, environment: Environment, settings: Sett
     if fixed_field_orbital is not None:
         prm[L.P_FIELD_FIXED] = 1.0
         prm[L.P_BFIX_X:L.P_BFIX_Z + 1] = fixed_field_orbital
-    prm[L.P_GOAL_A] = R_EARTH + settings.goal_altitude
+    prm[L.P_GOAL_A] = R_EARTH + (settings.goal_altitude if goal_altitude is None
+                                 else goal_altitude)
     prm[L.P_TUMBLE_ANGLE] = math.radians(settings.tumble_angle_deg)
     prm[L.P_DEORBIT_WEIGHT] = settings.deorbit_weight
     prm[L.P_HINGE_LIMIT] = math.radians(settings.hinge_limit_deg)

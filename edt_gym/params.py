@@ -337,8 +337,9 @@ def parse_epoch(name, value) -> str:
 
 
 def validate_combination(system: TetherSystem, orbit: InitialOrbit, environment: Environment,
-                         settings: Settings):
-    """Checks that involve more than one parameter object."""
+                         settings: Settings, goal_altitude: float | None = None):
+    """Checks that involve more than one parameter object (goal_altitude: a system's own
+    goal in place of Settings.goal_altitude)."""
     floor = ATMOSPHERE_FLOOR[environment.atmosphere]
     if orbit.perigee_altitude < floor:
         raise ValueError(
@@ -355,9 +356,11 @@ def validate_combination(system: TetherSystem, orbit: InitialOrbit, environment:
             f"{(orbit.perigee_altitude - reach) / 1e3:.1f} km at perigee, below the floor of "
             f"atmosphere model {environment.atmosphere!r} ({floor / 1e3:.0f} km); valid: "
             f"perigee altitude - {reach / 1e3:.1f} km >= {floor / 1e3:.0f} km")
-    if settings.goal_altitude >= orbit.a - R_EARTH:
+    goal = settings.goal_altitude if goal_altitude is None else check_range(
+        "goal_altitude", goal_altitude, 0.0, 4.0e7, low_open=True)
+    if goal >= orbit.a - R_EARTH:
         raise ValueError(
-            f"Settings.goal_altitude = {settings.goal_altitude:.1f} m must be below the "
+            f"Settings.goal_altitude = {goal:.1f} m must be below the "
             f"initial altitude of the semi-major axis ({orbit.a - R_EARTH:.1f} m)")
     if environment.field_model.startswith("igrf"):
         from edt_gym.core.igrf import decimal_year, load_igrf

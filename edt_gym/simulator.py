@@ -76,6 +76,7 @@ class SimulatorSnapshot:
     orbits: tuple
     librations: tuple
     environments: tuple
+    goal_altitudes: tuple
     field_end: np.ndarray
 
 
@@ -84,16 +85,17 @@ class Simulator:
 
     Each of ``system``, ``orbit``, ``libration`` and ``environment`` is one object for
     the whole batch or a sequence of ``n_systems`` of them; the field model must be the
-    same across the batch. ``settings`` is shared.
+    same across the batch. ``settings`` is shared; ``goal_altitude`` [m] (a number or one
+    per system) overrides its goal per system.
     """
 
     def __init__(self, system=None, orbit=None, libration=None, environment=None,
                  settings: Settings | None = None, n_systems: int | None = None,
-                 fixed_field_orbital: Sequence[float] | None = None):
+                 fixed_field_orbital: Sequence[float] | None = None, goal_altitude=None):
         if n_systems is not None and (isinstance(n_systems, bool) or not isinstance(
                 n_systems, (int, np.integer)) or n_systems < 1):
             raise ValueError(f"n_systems = {n_systems!r} must be an integer >= 1")
-        lengths = {len(v) for v in (system, orbit, libration, environment)
+        lengths = {len(v) for v in (system, orbit, libration, environment, goal_altitude)
                    if isinstance(v, (list, tuple))}
         if len(lengths) > 1:
             raise ValueError(f"system/orbit/libration/environment sequences differ in length "
@@ -106,6 +108,9 @@ class Simulator:
         self.orbits = _broadcast("orbit", orbit, InitialOrbit(), n)
         self.librations = _broadcast("libration", libration, InitialLibration(), n)
         self.environments = _broadcast("environment", environment, Environment(), n)
+        self.goal_altitudes = _broadcast("goal_altitude", goal_altitude,
+                                         self.settings.goal_altitude, n)
+        """Each system's goal altitude [m] (Settings.goal_altitude unless given)."""
         for j in range(n):
             self._check_types(self.systems[j], self.orbits[j], self.librations[j],
                               self.environments[j])
@@ -113,8 +118,9 @@ class Simulator:
         if len(models) > 1:
             raise ValueError(f"Environment.field_model must be the same for the whole batch, "
                              f"got {sorted(models)}")
-        for sy, orb, env in zip(self.systems, self.orbits, self.environments):
-            validate_combination(sy, orb, env, self.settings)
+        for sy, orb, env, goal in zip(self.systems, self.orbits, self.environments,
+                                      self.goal_altitudes):
+            validate_combination(sy, orb, env, self.settings, goal)
         if fixed_field_orbital is not None:
             fixed_field_orbital = np.asarray(fixed_field_orbital, dtype=float)
             if fixed_field_orbital.shape != (3,) or not np.all(np.isfinite(fixed_field_orbital)):
@@ -122,8 +128,9 @@ class Simulator:
         self.n = n
         self.field = field_model(self.environments[0])
         """The field model's coefficient table (``edt_gym.core.propagate.FieldModel``)."""
-        self.params = np.array([parameter_row(s, e, self.settings, fixed_field_orbital)
-                                for s, e in zip(self.systems, self.environments)])
+        self.params = np.array([parameter_row(s, e, self.settings, fixed_field_orbital, g)
+                                for s, e, g in zip(self.systems, self.environments,
+                                                   self.goal_altitudes)])
         self._fixed_field = fixed_field_orbital
         self._states = np.zeros((n, L.N_STATE))
         self._run = _fresh_run(n, 0.0)
@@ -181,14 +188,16 @@ class Simulator:
         self._changed()
 
     def reset_systems(self, indices, orbits=None, librations=None, environments=None,
-                      systems=None):
+                      systems=None, goal_altitudes=None):
         """Re-initialise some systems in place, at time 0, optionally with new initial
-        orbits, librations, environments and tether systems (one per index; the field
-        model must stay the batch's). The others are untouched. Everything is checked
-        before anything changes: a bad entry leaves the batch as it was."""
+        orbits, librations, environments, tether systems and goal altitudes (one per
+        index; the field model must stay the batch's). The others are untouched.
+        Everything is checked before anything changes: a bad entry leaves the batch as
+        it was."""
         indices = [int(i) for i in np.atleast_1d(indices)]
         for name, seq in (("orbits", orbits), ("librations", librations),
-                          ("environments", environments), ("systems", systems)):
+                          ("environments", environments), ("systems", systems),
+                          ("goal_altitudes", goal_altitudes)):
             if seq is not None and len(seq) != len(indices):
                 raise ValueError(f"{name} has {len(seq)} entries for {len(indices)} indices")
         plan = []
@@ -199,17 +208,18 @@ class Simulator:
             orbit = orbits[j] if orbits is not None else self.orbits[i]
             lib = librations[j] if librations is not None else self.librations[i]
             env = environments[j] if environments is not None else self.environments[i]
+            goal = goal_altitudes[j] if goal_altitudes is not None else self.goal_altitudes[i]
             self._check_types(system, orbit, lib, env)
             if env.field_model != self.environments[0].field_model:
                 raise ValueError(f"Environment.field_model = {env.field_model!r} must stay "
                                  f"the batch's {self.environments[0].field_model!r}")
-            validate_combination(system, orbit, env, self.settings)
-            plan.append((i, system, orbit, lib, env,
-                         parameter_row(system, env, self.settings, self._fixed_field),
+            validate_combination(system, orbit, env, self.settings, goal)
+            plan.append((i, system, orbit, lib, env, goal,
+                         parameter_row(system, env, self.settings, self._fixed_field, goal),
                          initial_state(orbit, lib, self.settings.rigid_tether),
                          field_end_seconds(env)))
-        for i, system, orbit, lib, env, prm, y, end in plan:
-            self.systems[i], self.orbits[i] = system, orbit
+        for i, system, orbit, lib, env, goal, prm, y, end in plan:
+            self.systems[i], self.orbits[i], self.goal_altitudes[i] = system, orbit, goal
             self.librations[i], self.environments[i] = lib, env
             self.params[i] = prm
             self._states[i] = y
@@ -225,7 +235,7 @@ class Simulator:
         return SimulatorSnapshot(self._states.copy(), self._run.copy(), self.params.copy(),
                                  self._ctrl.copy(), tuple(self.systems), tuple(self.orbits),
                                  tuple(self.librations), tuple(self.environments),
-                                 self.field_end.copy())
+                                 tuple(self.goal_altitudes), self.field_end.copy())
 
     def restore(self, snapshot: SimulatorSnapshot):
         """Put a :meth:`snapshot` of a batch of the same size and field model back."""
@@ -245,6 +255,7 @@ class Simulator:
         self.orbits[:] = list(snapshot.orbits)
         self.librations[:] = list(snapshot.librations)
         self.environments[:] = list(snapshot.environments)
+        self.goal_altitudes[:] = list(snapshot.goal_altitudes)
         self.field_end[:] = snapshot.field_end
         self._changed()
 

@@ -17,10 +17,9 @@ RANDOM = dict(libration_deg=10.0, libration_rate=0.2, arg_latitude_deg=(0.0, 360
               greenwich_angle_deg=(0.0, 360.0), inclination_deg=(40.0, 70.0),
               epoch_offset_days=(0.0, 100.0), f107=(70.0, 150.0), ap=(3.0, 15.0))
 
-# Warnings we accept from the checkers, by name: Gymnasium warns that the observation
-# bounds are not infinite-free only for Box spaces without bounds (not ours), so none so
-# far; SB3's checker suggests normalising unbounded spaces (ours are bounded).
-ALLOWED_WARNINGS: tuple = ()
+# Warnings we accept, by name: Gymnasium's make warns that EDTDeorbit-v0 "is out of date"
+# since EDTDeorbit-v1 is registered (v1 is the generalist's env; v0 stays the paper's).
+ALLOWED_WARNINGS: tuple = ("is out of date. You should consider upgrading to version `v1`",)
 
 
 def _checked(fn):

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields, replace
+from typing import ClassVar
 
 import numpy as np
 
@@ -25,7 +26,7 @@ from edt_gym.envs.reward import (
     REWARDS,
     step_outputs,
 )
-from edt_gym.observation import N_OBS
+from edt_gym.observation import N_OBS, observe_features
 from edt_gym.packing import field_end_seconds
 from edt_gym.params import (
     ATMOSPHERE_MODELS,
@@ -48,9 +49,22 @@ TRAINING_HORIZON = 3 * STEPS_PER_DAY
 FULL_DEORBIT_HORIZON = 365 * STEPS_PER_DAY
 """EDTDeorbitFull-v0's (365 days; whole deorbits take 110-230 days)."""
 
-RANGE_FIELDS = ("inclination_deg", "libration_deg", "libration_rate", "arg_latitude_deg",
-                "greenwich_angle_deg", "epoch_offset_days", "f107", "ap")
-"""The arguments that may be ranges drawn per episode (also reset options)."""
+GOAL_ALTITUDE = 450.0e3
+"""[m] v0's goal: the semi-major axis down to R_E + 450 km."""
+
+
+@dataclass(frozen=True)
+class EpisodeDraw:
+    """What an episode starts from."""
+
+    system: TetherSystem
+    orbit: InitialOrbit
+    libration: InitialLibration
+    environment: Environment
+    goal_altitude: float
+    """[m] the goal: the semi-major axis down to R_E + goal_altitude."""
+    drop: float | None = None
+    """[m] the drop from the nominal start to the goal (v1's observation scale)."""
 
 
 def _pair(name, value, low, high):
@@ -113,12 +127,20 @@ class EnvConfig:
     epoch: str = "2024-01-01T00:00:00"
     """[UTC] the epoch before the offset."""
 
+    # The arguments that are numbers, with their valid range (low, high, low open), and
+    # those that may be (low, high) ranges drawn per episode (also reset options).
+    NUMBERS: ClassVar[dict] = {
+        "max_current": (0.0, 100.0, True), "deorbit_weight": (0.0, 1e3, False),
+        "hinge_weight": (0.0, 1e6, False), "tumble_penalty": (0.0, 1e9, False),
+        "initial_altitude": (450.0e3, 2000.0e3, True)}
+    PAIRS: ClassVar[dict] = {
+        "inclination_deg": (0.0, InitialOrbit.MAX_INCLINATION_DEG),
+        "libration_deg": (0.0, 80.0), "libration_rate": (0.0, 5.0),
+        "arg_latitude_deg": (-360.0, 360.0), "greenwich_angle_deg": (-360.0, 360.0),
+        "epoch_offset_days": (0.0, 3650.0), "f107": (60.0, 300.0), "ap": (0.0, 300.0)}
+
     def __post_init__(self):
-        for name, low, high, low_open in (("max_current", 0.0, 100.0, True),
-                                          ("deorbit_weight", 0.0, 1e3, False),
-                                          ("hinge_weight", 0.0, 1e6, False),
-                                          ("tumble_penalty", 0.0, 1e9, False),
-                                          ("initial_altitude", 450.0e3, 2000.0e3, True)):
+        for name, (low, high, low_open) in self.NUMBERS.items():
             object.__setattr__(self, name, check_range(name, getattr(self, name), low, high,
                                                        low_open=low_open))
         object.__setattr__(self, "hinge_limit_deg", check_range(
@@ -128,14 +150,14 @@ class EnvConfig:
         check_choice("field_model", self.field_model, FIELD_MODELS)
         check_choice("atmosphere", self.atmosphere, ATMOSPHERE_MODELS)
         object.__setattr__(self, "epoch", parse_epoch("epoch", self.epoch))
-        for name, lo, hi in (("inclination_deg", 0.0, InitialOrbit.MAX_INCLINATION_DEG),
-                             ("libration_deg", 0.0, 80.0), ("libration_rate", 0.0, 5.0),
-                             ("arg_latitude_deg", -360.0, 360.0),
-                             ("greenwich_angle_deg", -360.0, 360.0),
-                             ("epoch_offset_days", 0.0, 3650.0), ("f107", 60.0, 300.0),
-                             ("ap", 0.0, 300.0)):
+        for name, (lo, hi) in self.PAIRS.items():
             object.__setattr__(self, name, _pair(name, getattr(self, name), lo, hi))
         self._check_epochs()
+
+    @property
+    def n_obs(self) -> int:
+        """The observation's length."""
+        return N_OBS
 
     def _check_epochs(self):
         """Every drawn epoch must lie inside the field model's span (episodes are
@@ -163,10 +185,10 @@ class EnvConfig:
         options = {k: v for k, v in (options or {}).items() if k != "reset_mask"}
         if not options:
             return self
-        unknown = set(options) - set(RANGE_FIELDS)
+        unknown = set(options) - set(self.PAIRS)
         if unknown:
             raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: "
-                             f"{sorted(RANGE_FIELDS)}")
+                             f"{sorted(self.PAIRS)}")
         return replace(self, **options)
 
     def system(self) -> TetherSystem:
@@ -176,32 +198,55 @@ class EnvConfig:
         return Settings(deorbit_weight=self.deorbit_weight,
                         hinge_limit_deg=self.hinge_limit_deg)
 
+    def draw(self, rng: np.random.Generator) -> EpisodeDraw:
+        """One episode's start: the paper's system, the drawn orbit, libration and
+        environment, the goal at 450 km."""
+        orbit, libration, environment = draw_episode(self, rng)
+        return EpisodeDraw(self.system(), orbit, libration, environment, GOAL_ALTITUDE)
+
+    def static_features(self, draws) -> np.ndarray | None:
+        """The per-episode observation entries (none in v0)."""
+        return None
+
 
 CONFIG_FIELDS = tuple(f.name for f in fields(EnvConfig))
 
 
-def draw_episode(config: EnvConfig, rng: np.random.Generator):
-    """The initial orbit, libration and environment of one episode."""
+def uniform(pair, rng: np.random.Generator) -> float:
+    """A draw from a (low, high) range (the number itself when low == high, drawing
+    nothing)."""
+    lo, hi = pair
+    return float(lo) + 0.0 if lo == hi else float(rng.uniform(lo, hi))
 
-    def u(pair):
-        lo, hi = pair
-        return float(lo) + 0.0 if lo == hi else float(rng.uniform(lo, hi))
 
+def draw_libration(config: EnvConfig, rng: np.random.Generator, altitude: float):
+    """The initial libration: angles and rates (over the circular orbital rate at the
+    altitude) uniform within their bounds."""
     lib = config.libration_deg[1]
     rate = config.libration_rate[1]
-    n = math.sqrt(MU_EARTH / (R_EARTH + config.initial_altitude) ** 3)
-    libration = InitialLibration(
-        pitch_deg=u((-lib, lib)), roll_deg=u((-lib, lib)),
-        pitch_rate=u((-rate, rate)) * n, roll_rate=u((-rate, rate)) * n)
+    n = math.sqrt(MU_EARTH / (R_EARTH + altitude) ** 3)
+    return InitialLibration(
+        pitch_deg=uniform((-lib, lib), rng), roll_deg=uniform((-lib, lib), rng),
+        pitch_rate=uniform((-rate, rate), rng) * n, roll_rate=uniform((-rate, rate), rng) * n)
+
+
+def draw_environment(config: EnvConfig, rng: np.random.Generator) -> Environment:
+    """The epoch (with its offset), solar activity and Earth rotation phase."""
+    epoch = config._epoch_at(uniform(config.epoch_offset_days, rng))
+    f107 = uniform(config.f107, rng)
+    return Environment(epoch=str(epoch), field_model=config.field_model,
+                       atmosphere=config.atmosphere, f107=f107, f107a=f107,
+                       ap=uniform(config.ap, rng),
+                       greenwich_angle_deg=uniform(config.greenwich_angle_deg, rng))
+
+
+def draw_episode(config: EnvConfig, rng: np.random.Generator):
+    """The initial orbit, libration and environment of one v0 episode."""
+    libration = draw_libration(config, rng, config.initial_altitude)
     orbit = InitialOrbit(altitude=config.initial_altitude,
-                         inclination_deg=u(config.inclination_deg),
-                         true_anomaly_deg=u(config.arg_latitude_deg))
-    epoch = config._epoch_at(u(config.epoch_offset_days))
-    f107 = u(config.f107)
-    environment = Environment(epoch=str(epoch), field_model=config.field_model,
-                              atmosphere=config.atmosphere, f107=f107, f107a=f107,
-                              ap=u(config.ap), greenwich_angle_deg=u(config.greenwich_angle_deg))
-    return orbit, libration, environment
+                         inclination_deg=uniform(config.inclination_deg, rng),
+                         true_anomaly_deg=uniform(config.arg_latitude_deg, rng))
+    return orbit, libration, draw_environment(config, rng)
 
 
 @dataclass(frozen=True)
@@ -233,10 +278,12 @@ class EpisodeBatch:
         self.n = n
         self.max_episode_steps = max_episode_steps
         rng = np.random.default_rng(0)
-        draws = [draw_episode(config, rng) for _ in range(n)]
-        self.sim = Simulator(system=config.system(), orbit=[d[0] for d in draws],
-                             libration=[d[1] for d in draws],
-                             environment=[d[2] for d in draws], settings=config.settings())
+        draws = [config.draw(rng) for _ in range(n)]
+        self.sim = Simulator(system=[d.system for d in draws], orbit=[d.orbit for d in draws],
+                             libration=[d.libration for d in draws],
+                             environment=[d.environment for d in draws],
+                             settings=config.settings(),
+                             goal_altitude=[d.goal_altitude for d in draws])
         self.period = self.sim.settings.control_period
         self._before = np.zeros((n, L.N_OUT))
         self._after = np.zeros((n, L.N_OUT))
@@ -247,10 +294,13 @@ class EpisodeBatch:
         self.limits = np.zeros(n, dtype=np.int64)
         self._hinge = config.reward == "hinge"
         self._goal_col = GOAL_COLUMNS[config.goal]
-        self.out = StepArrays(np.zeros((n, N_OBS), dtype=np.float32), np.zeros(n),
+        self.out = StepArrays(np.zeros((n, config.n_obs), dtype=np.float32), np.zeros(n),
                               np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.bool_),
                               np.zeros((n, N_INFO)))
-        self._refresh(list(range(n)), [d[2] for d in draws])
+        self.max_currents = self.sim.max_current
+        """(N,) each episode's I_max [A]: actions are currents over it."""
+        self._static = None
+        self._refresh(list(range(n)), draws)
 
     def _outputs(self, active):
         c = self.config
@@ -258,20 +308,28 @@ class EpisodeBatch:
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
                      c.tumble_penalty, self._goal_col, self.a0, self.steps, self.limits,
                      o.obs, o.rewards, o.terminated, o.truncated, o.info)
+        if self._static is not None:
+            observe_features(self._after, self._static, o.obs)
         if not np.all(np.isfinite(o.rewards)):
             i = int(np.flatnonzero(~np.isfinite(o.rewards))[0])
             raise FloatingPointError(f"the reward of episode {i} went non-finite at step "
                                      f"{int(self.steps[i])}")
         return o
 
-    def _refresh(self, indices, environments):
+    def _refresh(self, indices, draws):
         self.sim.readout(out=self._after)
-        for i, env in zip(indices, environments):
+        static = self.config.static_features(draws)
+        if static is not None:
+            if self._static is None:
+                self._static = np.zeros((self.n, static.shape[1]))
+            self._static[indices] = static
+        for i, d in zip(indices, draws):
             self.steps[i] = 0
             self.a0[i] = self._after[i, L.O_A_OSC]
+            self.max_currents[i] = d.system.max_current
             # An episode that would outlast the field model's span (a late epoch offset
             # over a whole deorbit) is truncated at the span's end rather than fail there.
-            end = field_end_seconds(env)
+            end = field_end_seconds(d.environment)
             limit = int(end // self.period) if math.isfinite(end) else np.iinfo(np.int64).max
             if self.max_episode_steps is not None:
                 limit = min(limit, int(self.max_episode_steps))
@@ -282,11 +340,17 @@ class EpisodeBatch:
         """New episodes for the given systems, drawn from their generators. A bad draw
         or option raises before anything changes."""
         config = self.config.with_options(options)
-        draws = [draw_episode(config, rngs[j]) for j in range(len(indices))]
-        self.sim.reset_systems(indices, [d[0] for d in draws], [d[1] for d in draws],
-                               [d[2] for d in draws])
-        self._refresh(indices, [d[2] for d in draws])
+        draws = [config.draw(rngs[j]) for j in range(len(indices))]
+        self.sim.reset_systems(indices, [d.orbit for d in draws], [d.libration for d in draws],
+                               [d.environment for d in draws], [d.system for d in draws],
+                               [d.goal_altitude for d in draws])
+        self._refresh(indices, draws)
         return self.out
+
+    def step_actions(self, actions, active=None) -> StepArrays:
+        """Advance the active systems with actions (N,) in [-1, 1] (currents over each
+        episode's I_max)."""
+        return self.step(actions * self.max_currents, active)
 
     def step(self, currents, active=None) -> StepArrays:
         """Advance the active systems (all if None) with currents (N,) [A]."""
@@ -316,7 +380,8 @@ class EpisodeBatch:
     def snapshot(self) -> dict:
         return {"sim": self.sim.snapshot(), "before": self._before.copy(),
                 "after": self._after.copy(), "steps": self.steps.copy(), "a0": self.a0.copy(),
-                "limits": self.limits.copy()}
+                "limits": self.limits.copy(), "max_currents": self.max_currents.copy(),
+                "static": None if self._static is None else self._static.copy()}
 
     def restore(self, state: dict):
         self.sim.restore(state["sim"])
@@ -325,4 +390,6 @@ class EpisodeBatch:
         self.steps[:] = state["steps"]
         self.a0[:] = state["a0"]
         self.limits[:] = state["limits"]
+        self.max_currents[:] = state["max_currents"]
+        self._static = None if state["static"] is None else state["static"].copy()
         self._outputs(self._none_active)

@@ -166,15 +166,18 @@ class EDTDeorbitEnv(gym.Env, EzPickle):
                  ap: float | tuple[float, float] = 5.0,
                  field_model: str = "igrf13", atmosphere: str = "nrlmsise00",
                  epoch: str = "2024-01-01T00:00:00"):
-        kwargs = {k: v for k, v in locals().items() if k in CONFIG_FIELDS}
+        self._setup(render_mode, EnvConfig,
+                    {k: v for k, v in locals().items() if k in CONFIG_FIELDS}, LOW, HIGH)
+
+    def _setup(self, render_mode, config_class, kwargs, low, high):
         EzPickle.__init__(self, render_mode, **kwargs)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode = {render_mode!r}; valid: None, "
                              f"{', '.join(map(repr, self.metadata['render_modes']))}")
-        self.config = EnvConfig(**kwargs)
+        self.config = config_class(**kwargs)
         self.render_mode = render_mode
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
-        self.observation_space = spaces.Box(LOW, HIGH, dtype=np.float32)
+        self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self._batch = EpisodeBatch(self.config, 1)
         self._history: list[tuple[float, float, float, float]] = []
         self._done = True
@@ -212,8 +215,7 @@ class EDTDeorbitEnv(gym.Env, EzPickle):
     def step(self, action):
         if self._done:
             raise RuntimeError("step() called on a finished episode; call reset() first")
-        current = check_actions(action, 1) * self.config.max_current
-        out = self._batch.step(current)
+        out = self._batch.step_actions(check_actions(action, 1))
         terminated = bool(out.terminated[0])
         truncated = bool(out.truncated[0])
         self._done = terminated or truncated

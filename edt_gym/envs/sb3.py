@@ -13,23 +13,26 @@ from gymnasium import spaces
 from gymnasium.utils.seeding import np_random
 from stable_baselines3.common.vec_env import VecEnv
 
-from edt_gym.envs.core import TRAINING_HORIZON, EnvConfig, EpisodeBatch
+from edt_gym.envs.core import TRAINING_HORIZON, EpisodeBatch
 from edt_gym.envs.deorbit import check_actions
-from edt_gym.envs.vector import check_env_kwargs, check_num_envs
-from edt_gym.observation import HIGH, LOW
+from edt_gym.envs.vector import check_num_envs
+from edt_gym.envs.versions import make_config, version_parts
 
 
 class EDTDeorbitSB3VecEnv(VecEnv):
-    """num_envs episodes of EDTDeorbit-v0 for SB3 (``EDTDeorbitEnv``'s docstring is the
-    manual; ``**env_kwargs`` are its arguments), truncated after max_episode_steps."""
+    """num_envs episodes of EDTDeorbit-v0 (or v1) for SB3 (``EDTDeorbitEnv``'s and
+    ``EDTDeorbitEnvV1``'s docstrings are the manuals; ``**env_kwargs`` are their
+    arguments), truncated after max_episode_steps."""
 
     def __init__(self, num_envs: int = 8, max_episode_steps: int | None = TRAINING_HORIZON,
-                 **env_kwargs):
+                 version: int = 0, **env_kwargs):
         num_envs = check_num_envs(num_envs)
-        self.config = EnvConfig(**check_env_kwargs(env_kwargs))
+        self.config = make_config(version, env_kwargs)
+        self.version = version
         self.env_kwargs = dict(env_kwargs)
         self.max_episode_steps = max_episode_steps
-        super().__init__(num_envs, spaces.Box(LOW, HIGH, dtype=np.float32),
+        _, low, high = version_parts(version)
+        super().__init__(num_envs, spaces.Box(low, high, dtype=np.float32),
                          spaces.Box(-1.0, 1.0, (1,), np.float32))
         self._batch = EpisodeBatch(self.config, self.num_envs, max_episode_steps)
         self._rngs = [np_random(None)[0] for _ in range(self.num_envs)]
@@ -50,7 +53,7 @@ class EDTDeorbitSB3VecEnv(VecEnv):
 
     def step_wait(self):
         b = self._batch
-        out = b.step(self._actions * self.config.max_current)
+        out = b.step_actions(self._actions)
         obs = out.obs.copy()
         rewards = out.rewards.astype(np.float32)
         truncated = out.truncated.copy()

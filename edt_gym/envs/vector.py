@@ -9,10 +9,10 @@ from gymnasium.utils.seeding import np_random
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from edt_gym.envs.core import CONFIG_FIELDS, TRAINING_HORIZON, EnvConfig, EpisodeBatch
+from edt_gym.envs.core import TRAINING_HORIZON, EpisodeBatch
 from edt_gym.envs.deorbit import check_actions
 from edt_gym.envs.reward import INFO_KEYS
-from edt_gym.observation import HIGH, LOW
+from edt_gym.envs.versions import make_config, version_parts
 
 AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
@@ -27,15 +27,6 @@ def episode_seeds(seed, n):
     if len(seeds) != n:
         raise ValueError(f"seed has {len(seeds)} entries for {n} environments")
     return seeds
-
-
-def check_env_kwargs(kwargs: dict) -> dict:
-    """The env arguments of a batched front-end (EnvConfig's fields), unknown ones refused."""
-    unknown = set(kwargs) - set(CONFIG_FIELDS)
-    if unknown:
-        raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: "
-                         f"{sorted(CONFIG_FIELDS)} (EDTDeorbitEnv's arguments)")
-    return kwargs
 
 
 def check_num_envs(num_envs) -> int:
@@ -62,6 +53,7 @@ class EDTDeorbitVectorEnv(VectorEnv):
     """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
+    version = 0
 
     def __init__(self, num_envs: int = 1, max_episode_steps: int | None = TRAINING_HORIZON,
                  autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
@@ -75,9 +67,10 @@ class EDTDeorbitVectorEnv(VectorEnv):
                              f"{', '.join(m.value for m in AUTORESET_MODES)}")
         self.autoreset_mode = mode
         self.metadata = dict(self.metadata, autoreset_mode=mode)
-        self.config = EnvConfig(**check_env_kwargs(env_kwargs))
+        self.config = make_config(self.version, env_kwargs)
+        _, low, high = version_parts(self.version)
         self.single_action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
-        self.single_observation_space = spaces.Box(LOW, HIGH, dtype=np.float32)
+        self.single_observation_space = spaces.Box(low, high, dtype=np.float32)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self._batch = EpisodeBatch(self.config, self.num_envs, max_episode_steps)
@@ -120,14 +113,14 @@ class EDTDeorbitVectorEnv(VectorEnv):
             b.reset(list(restart), [self._rngs[i] for i in restart])
             active = ~self._autoreset
             a = np.where(self._autoreset, 0.0, a)
-        out = b.step(a * self.config.max_current, active)
+        out = b.step_actions(a, active)
         self._autoreset = out.terminated | out.truncated
         return (out.obs.copy(), out.rewards.copy(), out.terminated.copy(),
                 out.truncated.copy(), b.info_arrays())
 
     def _step_same(self, a):
         b = self._batch
-        out = b.step(a * self.config.max_current)
+        out = b.step_actions(a)
         obs, rewards = out.obs.copy(), out.rewards.copy()
         terminated, truncated = out.terminated.copy(), out.truncated.copy()
         infos = b.info_arrays()
@@ -155,3 +148,9 @@ class EDTDeorbitVectorEnv(VectorEnv):
     def simulator(self):
         """The underlying ``Simulator`` (read it, do not step it directly)."""
         return self._batch.sim
+
+
+class EDTDeorbitVectorEnvV1(EDTDeorbitVectorEnv):
+    """num_envs episodes of EDTDeorbit-v1 (``EDTDeorbitEnvV1``'s docstring is the manual)."""
+
+    version = 1

@@ -1,0 +1,106 @@
+"""EDTDeorbit-v1's configuration: v0's arguments plus the whole system, each a number or a
+(low, high) range drawn per episode from the env's generator, checked against physics at
+construction (the tether's end above the atmosphere model's floor down to the lowest goal,
+masses positive, the goal below the start)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from edt_gym.constants import R_EARTH
+from edt_gym.envs.core import (
+    EnvConfig,
+    EpisodeDraw,
+    draw_environment,
+    draw_libration,
+    uniform,
+)
+from edt_gym.observation import N_OBS_V1, static_features
+from edt_gym.params import ATMOSPHERE_FLOOR, InitialOrbit, TetherSystem
+
+
+@dataclass(frozen=True)
+class EnvConfigV1(EnvConfig):
+    """Every tunable of EDTDeorbit-v1 (``EDTDeorbitEnvV1``'s docstring is the manual)."""
+
+    max_current: float | tuple = 0.1
+    """[A] I_max, or a (low, high) range."""
+    initial_altitude: float | tuple = 500.0e3
+    """[m] the start: semi-major axis minus R_E, or a range."""
+    main_mass: float | tuple = 600.0
+    """[kg] m_M, or a range."""
+    sub_mass: float | tuple = 0.8
+    """[kg] m_S, or a range."""
+    tether_length: float | tuple = 1000.0
+    """[m] l, or a range."""
+    tether_linear_density: float | tuple = 1.0e-3
+    """[kg/m], or a range."""
+    tether_diameter: float | tuple = 0.69e-3
+    """[m], or a range."""
+    goal_drop: float | tuple = 50.0e3
+    """[m] the goal below the start (the goal's semi-major axis is the start's minus it)."""
+    eccentricity: float | tuple = 0.0
+    """[-] of the initial orbit, or a range."""
+    arg_perigee_deg: float | tuple = 0.0
+    """[deg] argument of perigee, or a range."""
+    start_progress: float | tuple = 0.0
+    """[-] fraction of the drop already flown at the start (training episodes of a few
+    days see the whole way down when it is drawn in [0, 0.9]); 0 at evaluation."""
+
+    NUMBERS: ClassVar[dict] = {k: v for k, v in EnvConfig.NUMBERS.items()
+                               if k not in ("max_current", "initial_altitude")}
+    PAIRS: ClassVar[dict] = dict(
+        EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
+        main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
+        tether_linear_density=(1.0e-5, 1.0), tether_diameter=(1.0e-5, 0.1),
+        goal_drop=(1.0e3, 1.0e6), eccentricity=(0.0, 0.1), arg_perigee_deg=(-360.0, 360.0),
+        start_progress=(0.0, 0.95), epoch_offset_days=(0.0, 60000.0))
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.max_current[0] <= 0.0:
+            raise ValueError(f"max_current = {self.max_current!r}: I_max must be > 0")
+        floor = ATMOSPHERE_FLOOR[self.atmosphere]
+        # The lowest point any draw can reach: the lowest goal's perigee with the most
+        # eccentric orbit, less the longest tether (either end may swing below).
+        lowest = (R_EARTH + self.initial_altitude[0] - self.goal_drop[1]) * \
+            (1.0 - self.eccentricity[1]) - R_EARTH - self.tether_length[1]
+        if lowest < floor:
+            raise ValueError(
+                f"initial_altitude {self.initial_altitude}, goal_drop {self.goal_drop}, "
+                f"eccentricity {self.eccentricity} and tether_length {self.tether_length} "
+                f"can take the tether's end to {lowest / 1e3:.0f} km, below the floor of "
+                f"atmosphere model {self.atmosphere!r} ({floor / 1e3:.0f} km); valid: "
+                "(R_E + lowest start - largest drop)(1 - largest e) - R_E - longest tether "
+                f">= {floor / 1e3:.0f} km")
+
+    @property
+    def n_obs(self) -> int:
+        return N_OBS_V1
+
+    def draw(self, rng: np.random.Generator) -> EpisodeDraw:
+        """One episode: the system, orbit, libration, environment and goal, all drawn."""
+        system = TetherSystem(main_mass=uniform(self.main_mass, rng),
+                              sub_mass=uniform(self.sub_mass, rng),
+                              tether_length=uniform(self.tether_length, rng),
+                              tether_linear_density=uniform(self.tether_linear_density, rng),
+                              tether_diameter=uniform(self.tether_diameter, rng),
+                              max_current=uniform(self.max_current, rng))
+        start = uniform(self.initial_altitude, rng)
+        drop = uniform(self.goal_drop, rng)
+        altitude = start - uniform(self.start_progress, rng) * drop
+        argp = uniform(self.arg_perigee_deg, rng)
+        orbit = InitialOrbit(altitude=altitude, eccentricity=uniform(self.eccentricity, rng),
+                             inclination_deg=uniform(self.inclination_deg, rng),
+                             arg_perigee_deg=argp,
+                             true_anomaly_deg=uniform(self.arg_latitude_deg, rng) - argp)
+        libration = draw_libration(self, rng, altitude)
+        return EpisodeDraw(system, orbit, libration, draw_environment(self, rng), start - drop,
+                           drop)
+
+    def static_features(self, draws) -> np.ndarray:
+        """(len(draws), N_FEATURES) the per-episode observation entries."""
+        return np.array([static_features(d.system, d.environment, d.drop) for d in draws])

@@ -1,0 +1,116 @@
+"""EDTDeorbit-v1: any tether, orbit and launch date, drawn per episode; the observation
+carries what a policy needs to act on a system it never saw."""
+
+from __future__ import annotations
+
+from dataclasses import fields
+
+from edt_gym.envs.config_v1 import EnvConfigV1
+from edt_gym.envs.deorbit import EDTDeorbitEnv
+from edt_gym.observation import HIGH_V1, LOW_V1
+from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
+
+CONFIG_FIELDS_V1 = tuple(f.name for f in fields(EnvConfigV1))
+
+Range = float | tuple[float, float]
+
+
+class EDTDeorbitEnvV1(EDTDeorbitEnv):
+    """
+    ## Description
+
+    EDTDeorbit-v0's problem (the full model of docs/model.md; the agent sets the tether
+    current every 60 s to bring the semi-major axis down to a goal without tumbling) for
+    any electrodynamic tether: the main and sub-satellite masses, the tether's length,
+    linear density and diameter, the largest current I_max, the start altitude and the
+    goal below it, the inclination (0-175 deg, retrograde included), the eccentricity, the
+    epoch (any date of the field model's span) and the solar activity are each a number or
+    a (low, high) range drawn per episode from `self.np_random`. A single policy trained
+    over these ranges (domain randomisation) is meant for designs it never saw.
+
+    ## Action Space
+
+    `Box(-1, 1, (1,), float32)`: the current over the episode's I_max, held for the 60 s
+    step. Outside [-1, 1] or non-finite raises `ValueError`.
+
+    ## Observation Space
+
+    `Box(low, high, (21,), float32)`: v0's 14 entries (`EDTDeorbitEnv`'s table), with
+    index 12 measured against this episode's drop, and seven more
+    (`edt_gym.observation`, each of order one):
+
+    | index | meaning | min | max |
+    |---|---|---|---|
+    | 0-11, 13 | as v0 (libration, rates, field, E_m, switch terms, u, last current) | | |
+    | 12 | (a - a_goal) / (the drop from start to goal): 1 at the start, 0 at the goal | -20 | 20 |
+    | 14 | C_u I_max: the Lorentz torque at full current per gravity-gradient stiffness, C_u = mu_m (m_M - m_S) / (2 m m* mu) (paper's system: 0.88) | -50 | 50 |
+    | 15 | I_max / 0.1 A | 0 | 100 |
+    | 16 | I_max l / m over the paper system's (the deorbit authority) | 0 | 100 |
+    | 17 | cos i | -1 | 1 |
+    | 18 | omega_O over the circular orbital rate at 500 km | 0 | 5 |
+    | 19 | F10.7 / 150 sfu | 0 | 3 |
+    | 20 | e / 0.01 | 0 | 100 |
+
+    ## Rewards
+
+    As v0 (`reward="paper"` or `"hinge"`, every term in `info`); the deorbit term is
+    scaled by the episode's own I_max.
+
+    ## Starting State
+
+    The system, orbit and environment drawn from the ranges; the libration as v0's
+    (`libration_deg`, `libration_rate`). `start_progress` (a range, for training) starts
+    that fraction of the drop lower, so that short episodes see the whole way down.
+
+    ## Episode End
+
+    As v0: terminated at the goal (R_E + initial altitude - goal drop, by `goal`'s
+    definition) or on a tumble; truncated by the registration's `max_episode_steps`
+    (EDTDeorbit-v1: 4320; EDTDeorbitFull-v1: 525600) and at the field model's span.
+
+    ## Arguments
+
+    v0's arguments (`max_current` and `initial_altitude` may now be ranges) and:
+
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | main_mass | float or (low, high) | 600 | m_M [kg] |
+    | sub_mass | float or (low, high) | 0.8 | m_S [kg] |
+    | tether_length | float or (low, high) | 1000 | l [m] |
+    | tether_linear_density | float or (low, high) | 1e-3 | [kg/m] |
+    | tether_diameter | float or (low, high) | 0.69e-3 | [m] |
+    | goal_drop | float or (low, high) | 50e3 | the goal below the start [m] |
+    | eccentricity | float or (low, high) | 0 | initial eccentricity, up to 0.1 |
+    | arg_perigee_deg | float or (low, high) | 0 | argument of perigee [deg] |
+    | start_progress | float or (low, high) | 0 | fraction of the drop flown at the start |
+
+    Every range is checked against physics at construction: positive masses, the goal
+    below the start, and the tether's end above the atmosphere model's floor down to the
+    lowest goal (the lowest start less the largest drop, at the largest eccentricity, less
+    the longest tether).
+
+    ## Version History
+
+    - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
+      observation entries appended (14-20) and index 12 measured against the episode's
+      drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
+    - v0: the paper's system (`EDTDeorbitEnv`).
+    """
+
+    def __init__(self, render_mode: str | None = None, *, max_current: Range = 0.1,
+                 deorbit_weight: float = DEFAULT_DEORBIT_WEIGHT, reward: str = "paper",
+                 hinge_limit_deg: float = 45.0, hinge_weight: float = 20.0,
+                 tumble_penalty: float = 100.0, goal: str = "osculating",
+                 initial_altitude: Range = 500.0e3, inclination_deg: Range = 44.0,
+                 libration_deg: Range = 0.0, libration_rate: Range = 0.0,
+                 arg_latitude_deg: Range = 0.0, greenwich_angle_deg: Range = 0.0,
+                 epoch_offset_days: Range = 0.0, f107: Range = 70.0, ap: Range = 5.0,
+                 field_model: str = "igrf13", atmosphere: str = "nrlmsise00",
+                 epoch: str = "2024-01-01T00:00:00", main_mass: Range = 600.0,
+                 sub_mass: Range = 0.8, tether_length: Range = 1000.0,
+                 tether_linear_density: Range = 1.0e-3, tether_diameter: Range = 0.69e-3,
+                 goal_drop: Range = 50.0e3, eccentricity: Range = 0.0,
+                 arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0):
+        self._setup(render_mode, EnvConfigV1,
+                    {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
+                    HIGH_V1)

@@ -1,0 +1,30 @@
+"""The env versions: each one's configuration class and observation bounds, for the
+batched front-ends (the native vector env and the SB3 adapter)."""
+
+from __future__ import annotations
+
+from dataclasses import fields
+
+from edt_gym.envs.config_v1 import EnvConfigV1
+from edt_gym.envs.core import EnvConfig
+from edt_gym.observation import HIGH, HIGH_V1, LOW, LOW_V1
+
+VERSIONS = {0: (EnvConfig, LOW, HIGH), 1: (EnvConfigV1, LOW_V1, HIGH_V1)}
+
+
+def version_parts(version: int):
+    """(config class, observation low, high) of an env version."""
+    if version not in VERSIONS:
+        raise ValueError(f"version = {version!r}; valid: {sorted(VERSIONS)}")
+    return VERSIONS[version]
+
+
+def make_config(version: int, kwargs: dict):
+    """The version's configuration from env arguments (unknown ones refused)."""
+    config_class = version_parts(version)[0]
+    names = {f.name for f in fields(config_class)}
+    unknown = set(kwargs) - names
+    if unknown:
+        raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: {sorted(names)} "
+                         f"(EDTDeorbit-v{version}'s arguments)")
+    return config_class(**kwargs)

@@ -1,0 +1,130 @@
+"""EDTDeorbit-v1 and v0's stability: v0's observations and rewards against values recorded
+with the landed code before the env redesign; every new v1 argument validated (against
+physics too), drawn from np_random reproducibly and passed through gym.make, make_vec and
+the SB3 adapter; the new observation entries against hand-computed values."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import edt_gym  # noqa: F401  (registers the envs)
+from edt_gym.envs import EDTDeorbitEnv, EDTDeorbitEnvV1
+
+DATA = Path(__file__).resolve().parent / "data" / "v0_reference.json"
+SYSTEMS = dict(main_mass=(200.0, 1500.0), sub_mass=(0.5, 20.0), tether_length=(300.0, 5000.0),
+               tether_linear_density=(5e-4, 3e-3), tether_diameter=(4e-4, 1.5e-3),
+               max_current=(0.03, 0.5), initial_altitude=(450e3, 800e3),
+               goal_drop=(30e3, 100e3), eccentricity=(0.0, 0.02), inclination_deg=(0.0, 98.0),
+               arg_perigee_deg=(0.0, 360.0), f107=(70.0, 250.0), ap=(0.0, 50.0),
+               field_model="igrf14", epoch_offset_days=(0.0, 1500.0),
+               start_progress=(0.0, 0.9), libration_deg=10.0, libration_rate=0.2)
+
+
+def test_v0_observations_and_rewards_are_unchanged():
+    """Recorded with commit c9cfc81 (before the redesign of the env contract): the same
+    observations (float32: 1e-6) and rewards (1e-9 relative: the reward is now the
+    difference of the simulator's running integrals) step for step, tumble included."""
+    ref = json.loads(DATA.read_text())
+    kwargs = {k: tuple(v) if isinstance(v, list) else v for k, v in ref["kwargs"].items()}
+    for ep in ref["episodes"]:
+        env = EDTDeorbitEnv(**kwargs)
+        obs, _ = env.reset(seed=ep["seed"])
+        np.testing.assert_allclose(obs, ep["obs"][0], rtol=1e-6, atol=1e-6)
+        for k, (r_ref, lib_ref) in enumerate(zip(ep["rewards"], ep["libration"])):
+            a = np.array([0.9 * np.sin(0.05 * k + ep["seed"])], dtype=np.float32)
+            obs, r, te, tr, info = env.step(a)
+            np.testing.assert_allclose(obs, ep["obs"][k + 1], rtol=1e-6, atol=1e-6)
+            assert r == pytest.approx(r_ref, rel=1e-9, abs=1e-13)
+            assert info["libration"] == pytest.approx(lib_ref, rel=1e-9, abs=1e-13)
+        assert [te, tr] == ep["end"]
+
+
+BAD = [
+    ({"main_mass": (0.0, 10.0)}, "main_mass"),
+    ({"sub_mass": -1.0}, "sub_mass"),
+    ({"tether_length": (5.0, 100.0)}, "tether_length"),
+    ({"tether_linear_density": "1e-3"}, "tether_linear_density"),
+    ({"tether_diameter": (2e-3, 1e-3)}, "tether_diameter"),
+    ({"max_current": (0.0, 0.1)}, "max_current"),
+    ({"goal_drop": 0.0}, "goal_drop"),
+    ({"eccentricity": 0.3}, "eccentricity"),
+    ({"start_progress": 1.0}, "start_progress"),
+    ({"inclination_deg": (0.0, 180.0)}, "inclination_deg"),
+    ({"initial_altitude": (100e3, 500e3)}, "initial_altitude"),
+    # Physics: a 60 km tether from 250 km with a 50 km drop reaches below the 150 km floor.
+    ({"initial_altitude": 250e3, "tether_length": 60e3}, "below the floor"),
+    ({"epoch_offset_days": (0.0, 400.0)}, "span"),  # IGRF-13 ends 2025-01-01
+]
+
+
+@pytest.mark.parametrize("kwargs,match", BAD, ids=[m for _, m in BAD])
+def test_v1_arguments_are_validated(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        EDTDeorbitEnvV1(**kwargs)
+
+
+def _first(env_or_vec, seed):
+    out = env_or_vec.reset(seed=seed)
+    return out[0] if isinstance(out, tuple) else out
+
+
+def test_v1_draws_are_reproducible_and_reach_every_front_end():
+    """Same seed, same system (masses, tether, I_max, orbit, epoch, solar activity) through
+    gym.make, the native vector env and the SB3 adapter; another seed, another system."""
+    single = gym.make("EDTDeorbit-v1", **SYSTEMS)
+    obs_a = _first(single, 7)
+    sim = single.unwrapped.simulator
+    drawn = (sim.systems[0], sim.orbits[0], sim.environments[0], sim.goal_altitudes[0])
+    assert drawn[0].main_mass != 600.0 and drawn[2].field_model == "igrf14"
+    assert 450e3 - 100e3 <= drawn[3] <= 800e3 - 30e3
+    again = gym.make("EDTDeorbit-v1", **SYSTEMS)
+    np.testing.assert_array_equal(_first(again, 7), obs_a)
+    assert again.unwrapped.simulator.systems[0] == drawn[0]
+    other = gym.make("EDTDeorbit-v1", **SYSTEMS)
+    assert not np.allclose(_first(other, 8), obs_a)
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **SYSTEMS)
+    vobs, _ = vec.reset(seed=7)
+    np.testing.assert_allclose(vobs[0], obs_a, rtol=1e-6)
+    assert vobs.shape == (2, 21) and vec.unwrapped.simulator.systems[0] == drawn[0]
+    pytest.importorskip("stable_baselines3")
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **SYSTEMS)
+    sb3.seed(7)
+    np.testing.assert_allclose(sb3.reset()[0], obs_a, rtol=1e-6)
+    obs, rewards, dones, infos = sb3.step(np.full((2, 1), 0.5, dtype=np.float32))
+    # The action is a fraction of each episode's own I_max.
+    assert infos[0]["current"] == pytest.approx(0.5 * drawn[0].max_current)
+
+
+def test_v1_observation_entries_for_the_papers_system():
+    """With the defaults (the paper's system at 500 km, goal 50 km below, F10.7 = 70):
+    C_u I_max = 8e15 (600 - 0.8) 0.1 / (2 m m* mu) = 0.88; I_max / 0.1 A = 1; the deorbit
+    authority 1; cos 44 deg; the orbital rate over 500 km's = 1; F10.7/150; e = 0; the
+    altitude to go 1 at the start. Entries 0-11 and 13 and the rewards are v0's."""
+    v1 = EDTDeorbitEnvV1()
+    v0 = EDTDeorbitEnv()
+    o1, _ = v1.reset(seed=0)
+    o0, _ = v0.reset(seed=0)
+    m = 601.8
+    mstar = (600.5 * 1.3) / m - 1.0 / 6
+    assert o1[14] == pytest.approx(8e15 * 599.2 * 0.1 / (2 * m * mstar * 3.986004418e14),
+                                   rel=1e-6)
+    assert o1[14] == pytest.approx(0.88, abs=0.01)
+    np.testing.assert_allclose(o1[15:], [1.0, 1.0, math.cos(math.radians(44.0)), 1.0,
+                                         70.0 / 150.0, 0.0], rtol=1e-6, atol=1e-6)
+    assert o1[12] == pytest.approx(1.0, rel=1e-6) and o0[12] == pytest.approx(0.5, rel=1e-6)
+    keep = [i for i in range(14) if i != 12]
+    for _ in range(30):
+        a = np.array([0.4], dtype=np.float32)
+        o1, r1, *_ = v1.step(a)
+        o0, r0, *_ = v0.step(a)
+        np.testing.assert_array_equal(o1[keep], o0[keep])
+        assert r1 == r0
+    assert o1[12] == pytest.approx((o0[12] * 100e3) / 50e3, rel=1e-6)
