@@ -9,7 +9,6 @@ from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 
 from edt_gym.envs.core import TRAINING_HORIZON
 from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
-from edt_gym.observation import N_OBS
 from edt_gym.wrappers import check_indices, selected_space
 
 
@@ -34,21 +33,23 @@ class SelectObservationVec(VecEnvWrapper):
 
 
 def make_vec_env(n_envs: int, env_kwargs: dict | None = None, seed: int | None = 0,
-                 obs_indices=None, max_episode_steps: int = TRAINING_HORIZON):
-    """The un-normalised training vector env: the SB3 adapter and the selection."""
-    venv = EDTDeorbitSB3VecEnv(int(n_envs), max_episode_steps, **(env_kwargs or {}))
+                 obs_indices=None, max_episode_steps: int = TRAINING_HORIZON, version: int = 0):
+    """The un-normalised training vector env: the SB3 adapter (EDTDeorbit-v0 or v1) and
+    the selection."""
+    venv = EDTDeorbitSB3VecEnv(int(n_envs), max_episode_steps, version, **(env_kwargs or {}))
     if seed is not None:
         venv.seed(int(seed))
-    if obs_indices is not None and list(obs_indices) != list(range(N_OBS)):
+    if obs_indices is not None and \
+            list(obs_indices) != list(range(venv.observation_space.shape[0])):
         venv = SelectObservationVec(venv, obs_indices)
     return venv
 
 
 def make_training_env(n_envs: int, env_kwargs: dict | None = None, seed: int | None = 0,
                       obs_indices=None, normalize: dict | None = None,
-                      max_episode_steps: int = TRAINING_HORIZON):
+                      max_episode_steps: int = TRAINING_HORIZON, version: int = 0):
     """``make_vec_env`` wrapped in a fresh ``VecNormalize(**normalize)`` (none if None)."""
-    venv = make_vec_env(n_envs, env_kwargs, seed, obs_indices, max_episode_steps)
+    venv = make_vec_env(n_envs, env_kwargs, seed, obs_indices, max_episode_steps, version)
     return venv if normalize is None else VecNormalize(venv, **normalize)
 
 

@@ -20,6 +20,8 @@ import numpy as np
 
 from agents.config import observation_indices
 from agents.envs import normalize_observation
+from edt_gym import ENV_ID
+from edt_gym.envs.versions import env_observation_size
 from edt_gym.io import read_json
 from edt_gym.observation import N_OBS, check_observations
 from edt_gym.wrappers import check_indices
@@ -61,12 +63,15 @@ class TrainedAgent:
     """An SB3 model plus its normalisation, acting on raw EDTDeorbit-v0 observations."""
 
     def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
-                 obs_indices=None, name: str = "agent", fast: bool = True):
+                 obs_indices=None, name: str = "agent", fast: bool = True,
+                 n_obs: int = N_OBS):
         self.model = model
         self.obs_rms = obs_rms
         self.clip_obs = float(clip_obs)
         self.epsilon = float(epsilon)
-        self.indices = np.asarray(check_indices(obs_indices), dtype=np.int64)
+        self.n_obs = int(n_obs)
+        """The raw observation's length: 14 (EDTDeorbit-v0) or 21 (v1)."""
+        self.indices = np.asarray(check_indices(obs_indices, self.n_obs), dtype=np.int64)
         self.name = name
         self._layers = self._extract() if fast else None
 
@@ -107,7 +112,8 @@ class TrainedAgent:
         hp = config["hyperparams"]
         # Runs made before the zoo format kept the selection as obs_indices.
         indices = hp["obs_indices"] if "obs_indices" in hp else observation_indices(hp)
-        return cls(model, obs_rms, clip_obs, eps, indices, label, fast)
+        return cls(model, obs_rms, clip_obs, eps, indices, label, fast,
+                   env_observation_size(config.get("env_id", ENV_ID)))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC
@@ -141,7 +147,7 @@ class TrainedAgent:
 
         A wrong shape or a non-finite observation raises ``ValueError``; so does a
         non-finite action (a broken model), rather than reaching the env."""
-        batch, single = check_observations(observation, N_OBS)
+        batch, single = check_observations(observation, self.n_obs)
         x = self.normalize(batch)
         if deterministic and self._layers is not None:
             kind, layers = self._layers

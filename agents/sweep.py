@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+from edt_gym import ENV_ID
 from edt_gym.io import read_json, write_json
 
 log = logging.getLogger(__name__)
@@ -44,7 +45,7 @@ def _trainable(cfg: dict):
     torch.set_num_threads(1)
     config = build_config(cfg["algo"], cfg.get("hyperparams_file"), cfg.get("variant"),
                           cfg.get("n_timesteps"), None, cfg["seed"],
-                          overrides=cfg.get("overrides"))
+                          overrides=cfg.get("overrides"), env_id=cfg.get("env_id", ENV_ID))
     run_dir = Path(cfg["sweep_dir"]) / "runs" / trial_name(cfg["algo"], cfg.get("variant"),
                                                            cfg["seed"])
 
@@ -58,7 +59,8 @@ def _trainable(cfg: dict):
 
 
 def run_sweep(sweep_dir, configurations, seeds, n_timesteps=None, overrides=None,
-              address=None, max_concurrent: int | None = None) -> list[dict]:
+              address=None, max_concurrent: int | None = None,
+              env_id: str = ENV_ID) -> list[dict]:
     """Train every (algo, variant) of ``configurations`` with every seed; a killed sweep
     resumes when called again with the same folder. Returns the trials' summaries."""
     from ray import tune
@@ -69,10 +71,11 @@ def run_sweep(sweep_dir, configurations, seeds, n_timesteps=None, overrides=None
     sweep_dir.mkdir(parents=True, exist_ok=True)
     grid = [{"algo": algo, "variant": variant} for algo, variant in configurations]
     meta = {"configurations": grid, "seeds": list(seeds), "n_timesteps": n_timesteps,
-            "overrides": overrides or {}, "selection_rule": SELECTION_RULE}
+            "overrides": overrides or {}, "env_id": env_id, "selection_rule": SELECTION_RULE}
     meta_path = sweep_dir / "sweep.json"
     if meta_path.exists():
         old = read_json(meta_path, "sweep description")
+        old.setdefault("env_id", ENV_ID)  # sweeps described before v1 existed
         if {k: old.get(k) for k in meta} != meta:
             raise ValueError(f"{sweep_dir} holds another sweep ({old['configurations']}, "
                              f"seeds {old['seeds']}); use a new folder")
@@ -81,7 +84,7 @@ def run_sweep(sweep_dir, configurations, seeds, n_timesteps=None, overrides=None
     try:
         space = {"config": tune.grid_search(grid), "seed": tune.grid_search(list(seeds)),
                  "sweep_dir": str(sweep_dir), "n_timesteps": n_timesteps,
-                 "overrides": overrides or {}}
+                 "overrides": overrides or {}, "env_id": env_id}
         trainable = tune.with_resources(_flat, {"cpu": 1})
         storage = sweep_dir / "tune"
         if (storage / "sweep").exists() and tune.Tuner.can_restore(str(storage / "sweep")):

@@ -40,7 +40,7 @@ from agents.config import (
 )
 from agents.envs import make_training_env
 from edt_gym import ENV_ID
-from edt_gym.envs.core import EnvConfig
+from edt_gym.envs.versions import env_version, make_config
 from edt_gym.io import provenance, read_json, write_json
 
 log = logging.getLogger(__name__)
@@ -57,11 +57,12 @@ def algo_class(algo: str):
 
 def build_config(algo: str, hyperparams_file=None, variant: str | None = None,
                  n_timesteps=None, n_envs=None, seed=0, env_kwargs=None,
-                 overrides=None) -> dict:
-    """The run configuration: the zoo entry (with the variant) and the command line's
-    choices on top."""
+                 overrides=None, env_id: str = ENV_ID) -> dict:
+    """The run configuration: the zoo entry of env_id (with the variant) and the command
+    line's choices on top."""
     check_algo(algo)
-    hp, project = load_hyperparams(algo, hyperparams_file, variant)
+    version = env_version(env_id)
+    hp, project = load_hyperparams(algo, hyperparams_file, variant, env_id)
     for key, value in (overrides or {}).items():
         (project if key in project else hp)[key] = value
     if n_timesteps is not None:
@@ -69,12 +70,12 @@ def build_config(algo: str, hyperparams_file=None, variant: str | None = None,
     if n_envs is not None:
         hp["n_envs"] = int(n_envs)
     hp["env_kwargs"] = dict(hp.get("env_kwargs") or {}, **(env_kwargs or {}))
-    EnvConfig(**hp["env_kwargs"])  # validates the env arguments now, not mid-training
+    make_config(version, hp["env_kwargs"])  # validates the env arguments now
     observation_indices(hp)
     import stable_baselines3
     import torch
 
-    return {"algo": algo, "env_id": ENV_ID, "seed": int(seed),
+    return {"algo": algo, "env_id": env_id, "seed": int(seed),
             "hyperparams_file": str(hyperparams_file) if hyperparams_file else
             f"agents/hyperparams/{algo}.yml", "variant": variant, "hyperparams": hp,
             "project": project, "provenance": provenance(),
@@ -90,7 +91,8 @@ def make_env(config: dict, seed: int | None, n_envs: int | None = None,
     hp = config["hyperparams"]
     return make_training_env(n_envs or hp["n_envs"], hp["env_kwargs"], seed,
                              observation_indices(hp), normalize_kwargs(hp),
-                             max_episode_steps or config["project"]["episode_steps"])
+                             max_episode_steps or config["project"]["episode_steps"],
+                             env_version(config.get("env_id", ENV_ID)))
 
 
 def make_model(config: dict, env, tensorboard_log=None):
@@ -210,7 +212,9 @@ def train(config: dict, run_dir, progress_bar: bool = False, resume: bool = True
         log.info("%s: resuming from the checkpoint at %d steps", run_dir, model.num_timesteps)
     else:
         model = make_model(config, env, tensorboard_log=tb)
-    max_current = EnvConfig(**hp["env_kwargs"]).max_current
+    # The evaluation's on-fraction threshold scale: the (largest) I_max.
+    max_current = float(np.max(make_config(env_version(config.get("env_id", ENV_ID)),
+                                           hp["env_kwargs"]).max_current))
     eval_env = make_env(config, None, project["eval_envs"], project["eval_episode_steps"])
     if hasattr(eval_env, "training"):
         eval_env.training, eval_env.norm_reward = False, False

@@ -19,12 +19,13 @@ def run_in_env(spec: str, case: Case, distribution: str, seed: int, index: int,
                max_days: float) -> dict:
     """Fly start ``index`` of (distribution, seed) for at most max_days; returns the run's
     J terms, goal days and per-step samples (time_days, a, theta, phi, current)."""
-    kwargs = dict(START_DISTRIBUTIONS[distribution], **case.env,
-                  inclination_deg=case.inclination_deg, goal="mean",
-                  max_current=case.tether_system().max_current)
-    env = gym.make("EDTDeorbitFull-v0", max_episode_steps=int(round(max_days * STEPS_PER_DAY)),
-                   **kwargs)
-    policy = build(spec, kwargs["max_current"])
+    policy = build(spec, case.max_current)
+    v1 = getattr(policy, "n_obs", 14) == 21
+    kwargs = {**START_DISTRIBUTIONS[distribution], **case.env,
+              "inclination_deg": case.inclination_deg, "goal": "mean"}
+    kwargs.update(case.system if v1 else {"max_current": case.max_current})
+    env = gym.make("EDTDeorbitFull-v1" if v1 else "EDTDeorbitFull-v0",
+                   max_episode_steps=int(round(max_days * STEPS_PER_DAY)), **kwargs)
     # The campaign's own generator for this start, so the env draws the same start.
     env.unwrapped.np_random = np.random.default_rng([int(seed), int(index)])
     obs, info = env.reset()

@@ -20,7 +20,13 @@ import numpy as np
 
 from campaigns.policies import build, describe
 from campaigns.starts import Case, draw_starts
-from edt_gym.observation import N_OBS, observe_readout
+from edt_gym.observation import (
+    N_OBS,
+    N_OBS_V1,
+    observe_features,
+    observe_readout,
+    static_features,
+)
 from edt_gym.params import Settings
 from edt_gym.simulator import Simulator
 
@@ -32,14 +38,26 @@ METRICS = ("days_goal_osculating", "days_goal_mean", "tumbled", "days_tumble",
 class PredictPolicy:
     """A ``predict`` policy as a Python policy on a Simulator: one batched call on the
     observations of the running systems per control period; actions are the current
-    over each system's I_max."""
+    over each system's I_max. A policy with ``n_obs = N_OBS_V1`` gets EDTDeorbit-v1's
+    observation, its static entries from each system's design (``drops``: the drop from
+    the start to the goal [m])."""
 
-    def __init__(self, policy, n: int):
+    def __init__(self, policy, n: int, sim=None, drops=None):
         self.policy = policy
-        self.obs = np.zeros((n, N_OBS), dtype=np.float32)
+        width = getattr(policy, "n_obs", N_OBS)
+        self.obs = np.zeros((n, width), dtype=np.float32)
+        self.static = None
+        if width == N_OBS_V1:
+            if sim is None or drops is None:
+                raise ValueError("a v1 policy needs the simulator and the drops to the goal")
+            self.static = np.array([static_features(s, e, d) for s, e, d in
+                                    zip(sim.systems, sim.environments, drops)])
 
     def __call__(self, sim) -> np.ndarray:
-        observe_readout(sim.readout(), self.obs)
+        readout = sim.readout()
+        observe_readout(readout, self.obs)
+        if self.static is not None:
+            observe_features(readout, self.static, self.obs)
         running = sim.running
         currents = np.zeros(sim.n)
         if running.any():
@@ -55,19 +73,19 @@ def run_task(task: dict) -> list[dict]:
     start = time.perf_counter()
     case = Case.from_dict(task["case"])
     desc = describe(task["policy"])
-    system = case.tether_system()
-    policy = build(task["policy"], system.max_current)
+    policy = build(task["policy"], case.max_current)
     _single_threaded()
     starts = draw_starts(task["distribution"], task["seed"], task["indices"], case)
     rigid = bool(getattr(policy, "requires_rigid_tether", False))
-    sim = Simulator(system=system, orbit=[s.orbit for s in starts],
+    sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
                     libration=[s.libration for s in starts],
                     environment=[s.environment for s in starts],
-                    settings=Settings(rigid_tether=rigid))
+                    settings=Settings(rigid_tether=rigid),
+                    goal_altitude=[s.goal_altitude for s in starts])
     if hasattr(policy, "control_row"):
         control = policy
     elif hasattr(policy, "predict") and not callable(policy):
-        control = PredictPolicy(policy, sim.n)
+        control = PredictPolicy(policy, sim.n, sim, [s.drop for s in starts])
     else:
         control = policy
     result = sim.run_deorbit(control, max_days=float(task["max_days"]), progress=False,

@@ -13,9 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from edt_gym.constants import MU_EARTH, R_EARTH, SECONDS_PER_DAY
-from edt_gym.envs.core import EnvConfig, draw_episode
-from edt_gym.params import TetherSystem
+from edt_gym.constants import MU_EARTH, SECONDS_PER_DAY
+from edt_gym.envs.config_v1 import EnvConfigV1
 
 START_DISTRIBUTIONS = {
     "paper": {},
@@ -29,23 +28,36 @@ orbital rate), argument of latitude and Earth rotation phase uniform over 360 de
 2024-01-01 plus 0-100 days, F10.7 = F10.7a uniform in 70-150 sfu, Ap 5."""
 
 
+SYSTEM_FIELDS = ("main_mass", "sub_mass", "tether_length", "tether_linear_density",
+                 "tether_diameter", "max_current")
+
+
 @dataclass(frozen=True)
 class Case:
-    """What the policies fly besides the start: the inclination, the tether system and
-    env arguments (EnvConfig fields other than the distribution's, e.g. field_model)."""
+    """What the policies fly besides the start: the inclination, the tether system (the
+    paper's where empty) and other EDTDeorbit-v1 arguments (the design: initial_altitude,
+    goal_drop, eccentricity, arg_perigee_deg, epoch, field_model, f107, ap ...), numbers
+    only: the start distribution draws the rest."""
 
     inclination_deg: float
     system: dict = field(default_factory=dict)
-    """TetherSystem arguments (the paper's system where empty)."""
+    """TetherSystem arguments among SYSTEM_FIELDS."""
     env: dict = field(default_factory=dict)
     name: str = ""
+
+    def __post_init__(self):
+        bad = set(self.system) - set(SYSTEM_FIELDS)
+        if bad:
+            raise ValueError(f"case system {sorted(bad)}: valid keys {list(SYSTEM_FIELDS)}")
 
     @property
     def label(self) -> str:
         return self.name or f"{self.inclination_deg:g} deg"
 
-    def tether_system(self) -> TetherSystem:
-        return TetherSystem(**self.system)
+    @property
+    def max_current(self) -> float:
+        """[A] the case's I_max."""
+        return float(self.system.get("max_current", 0.1))
 
     def as_dict(self) -> dict:
         return {"inclination_deg": self.inclination_deg, "system": dict(self.system),
@@ -62,9 +74,12 @@ class Start:
     """One drawn start: its index, the simulator's parameter objects and the numbers."""
 
     index: int
+    system: object
     orbit: object
     libration: object
     environment: object
+    goal_altitude: float
+    drop: float
     values: dict
 
 
@@ -76,21 +91,31 @@ def check_distribution(name: str) -> dict:
     return START_DISTRIBUTIONS[name]
 
 
+def case_config(distribution: str, case: Case) -> EnvConfigV1:
+    """The env configuration a case's starts are drawn from (the case's own values over
+    the distribution's)."""
+    return EnvConfigV1(**{**check_distribution(distribution), **case.system, **case.env,
+                          "inclination_deg": case.inclination_deg})
+
+
 def draw_starts(distribution: str, seed: int, indices, case: Case) -> list[Start]:
-    """The starts with these indices of (distribution, seed) for the case."""
-    config = EnvConfig(**check_distribution(distribution), **case.env,
-                       inclination_deg=case.inclination_deg)
-    n = math.sqrt(MU_EARTH / (R_EARTH + config.initial_altitude) ** 3)
+    """The starts with these indices of (distribution, seed) for the case (EDTDeorbit-v1's
+    draw: with the paper's design, exactly v0's)."""
+    config = case_config(distribution, case)
     epoch0 = np.datetime64(config.epoch, "us")
     starts = []
     for k in indices:
-        orbit, lib, env = draw_episode(config, np.random.default_rng([int(seed), int(k)]))
-        offset = float((env.epoch_datetime64 - epoch0).astype(np.int64)) * 1e-6 / \
+        d = config.draw(np.random.default_rng([int(seed), int(k)]))
+        n = math.sqrt(MU_EARTH / d.orbit.a ** 3)
+        offset = float((d.environment.epoch_datetime64 - epoch0).astype(np.int64)) * 1e-6 / \
             SECONDS_PER_DAY
-        values = {"pitch0_deg": lib.pitch_deg, "roll0_deg": lib.roll_deg,
-                  "pitch_rate0": lib.pitch_rate / n, "roll_rate0": lib.roll_rate / n,
-                  "arg_latitude0_deg": orbit.true_anomaly_deg,
-                  "greenwich_angle0_deg": env.greenwich_angle_deg,
-                  "epoch_offset_days": offset, "f107": env.f107, "ap": env.ap}
-        starts.append(Start(int(k), orbit, lib, env, values))
+        values = {"pitch0_deg": d.libration.pitch_deg, "roll0_deg": d.libration.roll_deg,
+                  "pitch_rate0": d.libration.pitch_rate / n,
+                  "roll_rate0": d.libration.roll_rate / n,
+                  "arg_latitude0_deg": d.orbit.true_anomaly_deg + d.orbit.arg_perigee_deg,
+                  "greenwich_angle0_deg": d.environment.greenwich_angle_deg,
+                  "epoch_offset_days": offset, "f107": d.environment.f107,
+                  "ap": d.environment.ap}
+        starts.append(Start(int(k), d.system, d.orbit, d.libration, d.environment,
+                            d.goal_altitude, d.drop, values))
     return starts

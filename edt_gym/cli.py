@@ -111,6 +111,8 @@ def _add_train(sub):
                        "the same command after a kill and it resumes from the last "
                        "checkpoint.")
     p.add_argument("--algo", choices=("ppo", "sac"), required=True)
+    p.add_argument("--env-id", default="EDTDeorbit-v0",
+                   help="EDTDeorbit-v0 (the paper's system) or EDTDeorbit-v1 (any system)")
     p.add_argument("--variant", default=None,
                    help="a variant of the file's edt-gym section (e.g. hinge45)")
     p.add_argument("--timesteps", type=float, default=None,
@@ -141,7 +143,7 @@ def _run_train(args) -> int:
     config = build_config(args.algo, args.hyperparams, args.variant,
                           None if args.timesteps is None else int(args.timesteps),
                           args.n_envs, args.seed, parse_kwargs(args.env_kwargs),
-                          parse_kwargs(args.set))
+                          parse_kwargs(args.set), args.env_id)
     out = args.out or Path("runs") / "train" / \
         f"{args.algo}-{args.variant or 'default'}-seed{args.seed}"
     summary = train(config, out, progress_bar=not args.no_progress, resume=not args.fresh)
@@ -164,6 +166,7 @@ def _add_sweep(sub):
     p.add_argument("configurations", nargs="+", metavar="ALGO:VARIANT",
                    help="e.g. ppo:hinge40 sac:hinge40 (variants of agents/hyperparams)")
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--env-id", default="EDTDeorbit-v0", help="EDTDeorbit-v0 or EDTDeorbit-v1")
     p.add_argument("--timesteps", type=float, default=None,
                    help="env steps per trial (default: the files' n_timesteps)")
     p.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
@@ -186,7 +189,8 @@ def _run_sweep(args) -> int:
     out = args.out or Path("runs") / "sweeps" / args.name
     trials = run_sweep(out, configs, args.seeds,
                        None if args.timesteps is None else int(args.timesteps),
-                       parse_kwargs(args.set), args.address, args.max_concurrent)
+                       parse_kwargs(args.set), args.address, args.max_concurrent,
+                       args.env_id)
     for t in trials:
         ev = t["final_evaluation"]
         print(f"{t['algo']} {t['variant']} seed {t['seed']}: {t['num_timesteps']} steps, "

@@ -5,6 +5,7 @@ errors for broken run folders, and a shipped model on a plain gym.make env."""
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -276,3 +277,29 @@ def test_rl_zoo3_trains_and_enjoys_with_the_project_files(tmp_path):
     res = subprocess.run(enjoy, capture_output=True, text=True, timeout=300,
                          env=dict(os.environ, OMP_NUM_THREADS="1"))
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+
+
+def test_a_generalist_trains_on_v1_and_evaluates_on_a_design(tmp_path):
+    """The EDTDeorbit-v1 entry of ppo.yml (21 observations, randomised systems) trains on
+    the batched v1 adapter, and the saved agent flies a non-paper design in a campaign
+    task (the v1 observation built from the design)."""
+    import torch
+
+    from campaigns.execute import run_task
+    from campaigns.starts import Case
+
+    torch.set_num_threads(1)
+    config = build_config("ppo", n_timesteps=512, seed=0, env_id="EDTDeorbit-v1",
+                          overrides=dict(TINY["ppo"], eval_freq=10_000))
+    summary = train(config, tmp_path / "v1")
+    assert summary["num_timesteps"] >= 512
+    agent = TrainedAgent.load(tmp_path / "v1")
+    assert agent.n_obs == 21
+    case = Case(60.0, system={"main_mass": 300.0, "sub_mass": 5.0, "tether_length": 2000.0,
+                              "max_current": 0.2},
+                env={"initial_altitude": 600e3, "goal_drop": 40e3, "field_model": "igrf14"})
+    rows = run_task({"policy": str(tmp_path / "v1"), "case": case.as_dict(),
+                     "distribution": "random", "seed": 0, "indices": [0, 1],
+                     "max_days": 0.05})
+    assert len(rows) == 2 and all(r["status"] == "ok" for r in rows)
+    assert all(math.isfinite(r["J"]) for r in rows)

@@ -214,3 +214,25 @@ def test_interquartile_mean_and_its_stratified_bootstrap():
     scores = np.arange(1.0, 9.0).reshape(4, 2)
     value, lo, hi = stratified_bootstrap_iqm(scores)
     assert value == pytest.approx(4.5) and 1.0 <= lo <= 4.5 <= hi <= 8.0
+
+
+def test_heldout_designs_are_the_committed_draw():
+    """The held-out set was drawn by campaigns.designs.draw_designs(12, 2026) before the
+    generalist's training: the committed file is that draw, inside the training ranges of
+    agents/hyperparams/ppo.yml's EDTDeorbit-v1 entry, and spread over the control
+    authority (some designs where the switch must bind: C_u I_max > 2)."""
+    from agents.config import load_hyperparams
+    from campaigns.designs import DESIGN_RANGES, draw_designs, heldout_designs
+
+    committed = heldout_designs()
+    assert committed == json.loads(json.dumps(draw_designs(12, 2026)))
+    hp, _ = load_hyperparams("ppo", env_id="EDTDeorbit-v1")
+    train_ranges = hp["env_kwargs"]
+    for d in committed:
+        for key in ("main_mass", "sub_mass", "tether_length", "tether_linear_density",
+                    "tether_diameter", "max_current", "initial_altitude", "goal_drop",
+                    "eccentricity", "inclination_deg", "f107", "ap"):
+            lo, hi = train_ranges[key]
+            assert lo <= d[key] <= hi and DESIGN_RANGES[key][0] <= d[key], (d["name"], key)
+    authority = [d["control_authority"] for d in committed]
+    assert min(authority) < 0.1 and sum(a > 2 for a in authority) >= 3

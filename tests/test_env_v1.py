@@ -128,3 +128,17 @@ def test_v1_observation_entries_for_the_papers_system():
         np.testing.assert_array_equal(o1[keep], o0[keep])
         assert r1 == r0
     assert o1[12] == pytest.approx((o0[12] * 100e3) / 50e3, rel=1e-6)
+
+
+def test_a_v1_draw_with_a_fixed_design_is_the_v0_draw():
+    """The campaigns draw every start with v1's draw: with the design fixed it consumes the
+    generator exactly as v0's does, so v0 envs and campaigns see the same starts."""
+    from edt_gym.envs.config_v1 import EnvConfigV1
+    from edt_gym.envs.core import EnvConfig, draw_episode
+
+    kwargs = dict(libration_deg=10.0, libration_rate=0.2, arg_latitude_deg=(0.0, 360.0),
+                  f107=(70.0, 150.0), epoch_offset_days=(0.0, 100.0))
+    d1 = EnvConfigV1(**kwargs).draw(np.random.default_rng(5))
+    orbit, lib, env = draw_episode(EnvConfig(**kwargs), np.random.default_rng(5))
+    assert (d1.orbit, d1.libration, d1.environment) == (orbit, lib, env)
+    assert d1.goal_altitude == 450e3 and d1.drop == 50e3

@@ -3,7 +3,7 @@
 #   python -m rl_zoo3.train --algo ppo --env EDTDeorbit-v0 --gym-packages edt_gym \
 #       --conf-file agents/hyperparams/ppo.yml
 # and so does `edt-gym train --algo ppo` (agents.training, on the batched simulator).
-EDTDeorbit-v0:
+EDTDeorbit-v0: &ppo-v0
   n_envs: 32
   n_timesteps: !!float 4e6
   policy: MlpPolicy
@@ -36,6 +36,40 @@ EDTDeorbit-v0:
   vf_coef: 0.5
   max_grad_norm: 0.5
   policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0, activation_fn=nn.Tanh)"
+
+# The generalist: one agent for any tether (EDTDeorbit-v1, its 21 observations, no
+# selection), trained with domain randomisation over the ranges below and the hinge
+# reward at 40 deg; v0's PPO settings otherwise, a wider network and twice the steps.
+EDTDeorbit-v1:
+  <<: *ppo-v0
+  n_timesteps: !!float 8e6
+  env_wrapper: null
+  policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.0, activation_fn=nn.Tanh)"
+  env_kwargs:
+    reward: hinge
+    hinge_limit_deg: 40.0
+    hinge_weight: 20.0
+    libration_deg: 10.0
+    libration_rate: 0.2
+    arg_latitude_deg: [0.0, 360.0]
+    greenwich_angle_deg: [0.0, 360.0]
+    main_mass: [100.0, 2000.0]
+    sub_mass: [0.5, 20.0]
+    tether_length: [500.0, 5000.0]
+    tether_linear_density: [5.0e-4, 3.0e-3]
+    tether_diameter: [4.0e-4, 1.5e-3]
+    max_current: [0.03, 0.5]
+    initial_altitude: [450000.0, 900000.0]
+    goal_drop: [30000.0, 100000.0]
+    start_progress: [0.0, 0.9]
+    eccentricity: [0.0, 0.02]
+    arg_perigee_deg: [0.0, 360.0]
+    inclination_deg: [0.0, 98.0]
+    field_model: igrf14
+    epoch: "1900-01-01T00:00:00"
+    epoch_offset_days: [0.0, 47100.0]
+    f107: [70.0, 250.0]
+    ap: [0.0, 50.0]
 
 # edt-gym's own keys; rl-zoo3 reads only the env id's entry above and ignores this one.
 # Evaluation and checkpoint frequencies of agents.training [env steps], and the named

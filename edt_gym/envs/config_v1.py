@@ -82,7 +82,11 @@ class EnvConfigV1(EnvConfig):
         return N_OBS_V1
 
     def draw(self, rng: np.random.Generator) -> EpisodeDraw:
-        """One episode: the system, orbit, libration, environment and goal, all drawn."""
+        """One episode: the system, orbit, libration, environment and goal, all drawn.
+
+        The design (system, altitudes, eccentricity) is drawn first, then v0's draws in
+        v0's order: with the design fixed (no draws), a v1 draw is the v0 draw of the same
+        generator."""
         system = TetherSystem(main_mass=uniform(self.main_mass, rng),
                               sub_mass=uniform(self.sub_mass, rng),
                               tether_length=uniform(self.tether_length, rng),
@@ -92,12 +96,13 @@ class EnvConfigV1(EnvConfig):
         start = uniform(self.initial_altitude, rng)
         drop = uniform(self.goal_drop, rng)
         altitude = start - uniform(self.start_progress, rng) * drop
+        eccentricity = uniform(self.eccentricity, rng)
         argp = uniform(self.arg_perigee_deg, rng)
-        orbit = InitialOrbit(altitude=altitude, eccentricity=uniform(self.eccentricity, rng),
+        libration = draw_libration(self, rng, altitude)
+        orbit = InitialOrbit(altitude=altitude, eccentricity=eccentricity,
                              inclination_deg=uniform(self.inclination_deg, rng),
                              arg_perigee_deg=argp,
                              true_anomaly_deg=uniform(self.arg_latitude_deg, rng) - argp)
-        libration = draw_libration(self, rng, altitude)
         return EpisodeDraw(system, orbit, libration, draw_environment(self, rng), start - drop,
                            drop)
 

@@ -28,3 +28,20 @@ def make_config(version: int, kwargs: dict):
         raise ValueError(f"unknown argument(s) {sorted(unknown)}; valid: {sorted(names)} "
                          f"(EDTDeorbit-v{version}'s arguments)")
     return config_class(**kwargs)
+
+
+ENV_VERSIONS = {"EDTDeorbit-v0": 0, "EDTDeorbitFull-v0": 0, "EDTDeorbit-v1": 1,
+                "EDTDeorbitFull-v1": 1}
+
+
+def env_version(env_id: str) -> int:
+    """The version (0 or 1) of a registered EDTDeorbit id."""
+    if env_id not in ENV_VERSIONS:
+        raise ValueError(f"env id {env_id!r}; valid: {sorted(ENV_VERSIONS)}")
+    return ENV_VERSIONS[env_id]
+
+
+def env_observation_size(env_id: str) -> int:
+    """The observation's length of a registered EDTDeorbit id."""
+    low = version_parts(env_version(env_id))[1]
+    return int(low.shape[0])

@@ -1,0 +1,121 @@
+"""The held-out design set: tether systems, orbits and launch dates that the generalist's
+training never sees, fixed before training and committed (``heldout_designs.json``, drawn
+by ``draw_designs(12, HELDOUT_SEED)``; a test holds the file to the function).
+
+Designs lie inside the generalist's training ranges (agents/hyperparams/ppo.yml,
+EDTDeorbit-v1). Candidates are drawn log-uniformly in the masses, tether and current
+(uniformly in the rest), kept where a deorbit is a campaign's work and not a year's (the
+rigid-tether estimate: 92 days for the paper's 50 km at 500 km, scaled by the drop, the
+deorbit authority I_max l / m and the field's r^-3, between ``MIN_ESTIMATED_DAYS`` and
+``MAX_ESTIMATED_DAYS``), and 12 of them chosen spread out (farthest points) over what
+matters to a controller: the control authority C_u I_max (the switch binds where it is
+large), the deorbit authority, the inclination and the altitude. Each design's epoch is
+in 2000-2028, so that a whole deorbit stays inside IGRF-14's span.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from campaigns.starts import Case
+from edt_gym.observation import PAPER_DEORBIT_AUTHORITY
+
+HELDOUT_SEED = 2026
+HELDOUT_FILE = Path(__file__).resolve().parent / "heldout_designs.json"
+MIN_ESTIMATED_DAYS = 20.0
+MAX_ESTIMATED_DAYS = 160.0
+CANDIDATES = 4000
+LOG_RANGES = {"main_mass": (100.0, 2000.0), "sub_mass": (0.5, 20.0),
+              "tether_length": (500.0, 5000.0), "tether_linear_density": (5.0e-4, 3.0e-3),
+              "max_current": (0.03, 0.5)}
+DESIGN_RANGES = {
+    **LOG_RANGES, "tether_diameter": (4.0e-4, 1.5e-3), "initial_altitude": (450.0e3, 800.0e3),
+    "goal_drop": (30.0e3, 60.0e3), "eccentricity": (0.0, 0.02),
+    "arg_perigee_deg": (0.0, 360.0), "inclination_deg": (0.0, 98.0),
+    "year": (2000.0, 2028.0), "f107": (70.0, 250.0), "ap": (0.0, 50.0)}
+SYSTEM_KEYS = ("main_mass", "sub_mass", "tether_length", "tether_linear_density",
+               "tether_diameter", "max_current")
+
+
+def estimated_rigid_days(design: dict) -> float:
+    """The rigid-tether reference's deorbit days, roughly: 92 days per 50 km at 500 km for
+    the paper's system, over the deorbit authority and the field's (r500 / r)^3."""
+    mass = design["main_mass"] + design["sub_mass"] + \
+        design["tether_linear_density"] * design["tether_length"]
+    authority = design["max_current"] * design["tether_length"] / mass / \
+        PAPER_DEORBIT_AUTHORITY
+    field = ((6378.137e3 + 500e3) / (6378.137e3 + design["initial_altitude"])) ** 3
+    return 92.0 * design["goal_drop"] / 50e3 / authority / field
+
+
+def control_authority(design: dict) -> float:
+    """C_u I_max of a design (the v1 observation's entry 14)."""
+    from edt_gym.observation import static_features
+    from edt_gym.params import Environment, TetherSystem
+
+    system = TetherSystem(**{k: design[k] for k in SYSTEM_KEYS})
+    return float(static_features(system, Environment(), 1.0)[1])
+
+
+def draw_designs(n: int = 12, seed: int = HELDOUT_SEED) -> list[dict]:
+    """n designs spread over the control authority, the deorbit authority, the inclination
+    and the altitude (see the module docstring)."""
+    rng = np.random.default_rng(seed)
+    pool = []
+    for _ in range(CANDIDATES):
+        d = {}
+        for k, (lo, hi) in DESIGN_RANGES.items():
+            d[k] = float(math.exp(rng.uniform(math.log(lo), math.log(hi)))) if k in LOG_RANGES \
+                else float(rng.uniform(lo, hi))
+        days = estimated_rigid_days(d)
+        if MIN_ESTIMATED_DAYS <= days <= MAX_ESTIMATED_DAYS:
+            d["estimated_rigid_days"] = days
+            d["control_authority"] = control_authority(d)
+            pool.append(d)
+    # Farthest-point selection in the normalised space of what a controller sees.
+    x = np.array([[math.log(d["control_authority"]), math.log(d["estimated_rigid_days"]),
+                   d["inclination_deg"] / 98.0, (d["initial_altitude"] - 450e3) / 350e3]
+                  for d in pool])
+    x = (x - x.mean(axis=0)) / x.std(axis=0)
+    chosen = [int(np.argmin(np.sum(x * x, axis=1)))]
+    distance = np.sum((x - x[chosen[0]]) ** 2, axis=1)
+    while len(chosen) < n:
+        k = int(np.argmax(distance))
+        chosen.append(k)
+        distance = np.minimum(distance, np.sum((x - x[k]) ** 2, axis=1))
+    designs = [pool[k] for k in chosen]
+    for k, d in enumerate(designs):
+        d["name"] = f"design {k + 1:02d}"
+    return designs
+
+
+def design_case(design: dict) -> Case:
+    """The campaign case of a design (IGRF-14, its epoch at the start of its year plus
+    the start distribution's offset)."""
+    year = int(math.floor(design["year"]))
+    return Case(design["inclination_deg"],
+                system={k: design[k] for k in SYSTEM_KEYS},
+                env={"initial_altitude": design["initial_altitude"],
+                     "goal_drop": design["goal_drop"], "eccentricity": design["eccentricity"],
+                     "arg_perigee_deg": design["arg_perigee_deg"], "field_model": "igrf14",
+                     "epoch": f"{year}-01-01T00:00:00", "f107": design["f107"],
+                     "ap": design["ap"]},
+                name=design["name"])
+
+
+def heldout_designs() -> list[dict]:
+    """The committed held-out designs."""
+    return json.loads(HELDOUT_FILE.read_text())["designs"]
+
+
+def write_heldout_designs(path: Path = HELDOUT_FILE) -> Path:
+    """Write the held-out set (done once, before the generalist's training)."""
+    from edt_gym.io import write_json
+
+    return write_json(path, {"about": "held-out designs of the generalist (campaigns.designs"
+                                      f".draw_designs(12, {HELDOUT_SEED})); fixed before "
+                                      "training", "designs": draw_designs()})
