@@ -89,6 +89,7 @@ def test_hyperparameter_files_are_zoo_format():
 
 
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
+@pytest.mark.slow
 def test_short_training_saves_loads_and_predicts(trained, algo):
     out, summary = trained[algo]
     assert summary["num_timesteps"] >= STEPS[algo]
@@ -121,6 +122,7 @@ def test_short_training_saves_loads_and_predicts(trained, algo):
         agent.predict(np.full(14, np.nan, dtype=np.float32))
 
 
+@pytest.mark.slow
 def test_tensorboard_event_files_hold_custom_scalars(trained):
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
@@ -158,6 +160,7 @@ def _train_args(out, timesteps):
             "eval_envs=1", "eval_episode_steps=20", "checkpoint_freq=512"]
 
 
+@pytest.mark.slow
 def test_killed_training_resumes_from_its_checkpoint(tmp_path):
     """Killed after its first checkpoint (and possibly after later evaluations), the run
     resumes from the checkpoint: evaluations after it are rolled back with it."""
@@ -192,6 +195,7 @@ def test_killed_training_resumes_from_its_checkpoint(tmp_path):
     assert len([p for p in (out / "tb").iterdir() if p.is_dir()]) == 1
 
 
+@pytest.mark.slow
 def test_broken_run_folders_give_clear_errors(trained, tmp_path):
     import shutil
 
@@ -216,6 +220,7 @@ def test_broken_run_folders_give_clear_errors(trained, tmp_path):
         TrainedAgent.load(run)
 
 
+@pytest.mark.slow
 def test_shipped_model_on_a_plain_gym_make_env():
     """A shipped v0 agent (13 observations) loads with PPO.load and acts on a plain
     gym.make env through the documented SelectObservation wrapper and its VecNormalize."""
@@ -249,6 +254,7 @@ def test_shipped_model_on_a_plain_gym_make_env():
         raw_obs, *_ = raw.step(np.clip(action[0], -1, 1))
 
 
+@pytest.mark.slow
 def test_ppo_throughput_reports_steps_and_env_share():
     from agents.throughput import ppo_throughput
 
@@ -279,6 +285,7 @@ def test_rl_zoo3_trains_and_enjoys_with_the_project_files(tmp_path):
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
 
 
+@pytest.mark.slow
 def test_a_generalist_trains_on_v1_and_evaluates_on_a_design(tmp_path):
     """The EDTDeorbit-v1 entry of ppo.yml (21 observations, randomised systems) trains on
     the batched v1 adapter, and the saved agent flies a non-paper design in a campaign

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "benchmark.py"
 FIGURES = ("rhs_ns", "step_us", "batch64_step_per_s", "batch64_step_1thread_per_s",
            "batch64_loop_per_s", "deorbit_s", "import_cold_s", "import_cached_s")
@@ -18,6 +20,7 @@ def _positive(x):
         and x > 0
 
 
+@pytest.mark.slow
 def test_quick_benchmark_writes_every_figure(tmp_path):
     out = tmp_path / "b.json"
     proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)],

@@ -45,6 +45,7 @@ def embedded(tmp_path_factory):
     return run_campaign(_tiny("embedded"), out, executor="ray", progress=False), out
 
 
+@pytest.mark.slow
 def test_tiny_campaign_on_local_ray_writes_its_outputs(embedded):
     result, out = embedded
     assert result.failed == 0 and len(result.rows) == 2 * 2 * 4
@@ -60,6 +61,7 @@ def test_tiny_campaign_on_local_ray_writes_its_outputs(embedded):
     assert _table(rows) == _table(result.rows)
 
 
+@pytest.mark.slow
 def test_starts_are_paired_and_the_seed_fixes_the_table(embedded, tmp_path):
     result, _ = embedded
     starts = {}
@@ -120,6 +122,7 @@ def test_a_separately_started_local_cluster_gives_the_same_table(embedded, tmp_p
     assert _table(rows) == _table(embedded[0].rows)
 
 
+@pytest.mark.slow
 def test_batched_agent_evaluation_equals_the_single_env_harness():
     """A trained agent on 3 starts in one batch (one predict on (3, 14) per period) against
     each start flown alone through gym.make('EDTDeorbitFull-v0') and predict: the same
@@ -152,6 +155,7 @@ def test_batched_agent_evaluation_equals_the_single_env_harness():
         assert result.j_deorbit[j] == pytest.approx(ref["J_deorbit"], rel=1e-6)
 
 
+@pytest.mark.slow
 def test_a_failing_task_becomes_failed_rows(tmp_path):
     """A policy that fails in its worker (a run folder whose model is corrupt) is retried,
     then recorded as failed rows naming the error; the other policy's rows are there."""

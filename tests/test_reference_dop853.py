@@ -6,6 +6,7 @@ currents. Tolerances: theta and phi within 1e-4 rad, osculating a within 1 m, at
 control period boundary of the day."""
 
 import numpy as np
+import pytest
 from scipy.integrate import solve_ivp
 
 from baselines.direct import strategy_2
@@ -19,6 +20,7 @@ def _a(y):
     return y[0] / (1 - y[1] ** 2 - y[2] ** 2)
 
 
+@pytest.mark.slow
 def test_one_day_against_dop853():
     sim = Simulator()
     result = sim.run_deorbit(strategy_2(18.0), max_days=1.0, record_interval=60.0,
