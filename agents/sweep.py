@@ -63,9 +63,9 @@ def run_sweep(sweep_dir, configurations, seeds, n_timesteps=None, overrides=None
               env_id: str = ENV_ID) -> list[dict]:
     """Train every (algo, variant) of ``configurations`` with every seed; a killed sweep
     resumes when called again with the same folder. Returns the trials' summaries."""
-    from ray import tune
+    from ray import tune  # noqa: I001
 
-    from campaigns.engine import start_ray
+    from campaigns.engine import start_ray  # first: it keeps local Ray on loopback
 
     sweep_dir = Path(sweep_dir).resolve()
     sweep_dir.mkdir(parents=True, exist_ok=True)

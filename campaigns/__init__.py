@@ -16,7 +16,14 @@ per run), ``summary.json`` and the figures; ``edt-gym evaluate`` is its command 
 - ``campaigns.report``, ``campaigns.figures``: the markdown table and the figures.
 """
 
-from campaigns.engine import CampaignSpec, run_campaign
-from campaigns.starts import START_DISTRIBUTIONS, Case
+import os
+
+# Ray reads this when it is imported: 0 makes a local instance bind to 127.0.0.1 only (on
+# Linux it would otherwise listen on every interface). Set before any import of ray; a
+# program that imports ray before campaigns must set it itself.
+os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+
+from campaigns.engine import CampaignSpec, run_campaign  # noqa: E402
+from campaigns.starts import START_DISTRIBUTIONS, Case  # noqa: E402
 
 __all__ = ["START_DISTRIBUTIONS", "CampaignSpec", "Case", "run_campaign"]

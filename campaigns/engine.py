@@ -154,11 +154,14 @@ def start_ray(address: str | None = None):
     127.0.0.1 that stops with this process; else the cluster at that address. Returns
     True if this call started Ray."""
     import ray
+    from ray._private import ray_constants
 
     if ray.is_initialized():
         return False
-    # On Linux Ray would otherwise listen on the machine's network address.
-    os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+    if ray_constants.ENABLE_RAY_CLUSTER and not (address or os.environ.get("RAY_ADDRESS")):
+        raise RuntimeError("ray was imported before campaigns and would listen on every "
+                           "network interface; set RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0 before "
+                           "importing ray (importing campaigns first does it)")
     # With no address ray.init() would join any cluster `ray start` left registered on
     # this machine (even a dead one); "local" always starts the embedded instance.
     address = address or os.environ.get("RAY_ADDRESS") or "local"

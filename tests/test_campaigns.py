@@ -240,3 +240,22 @@ def test_heldout_designs_are_the_committed_draw():
             assert lo <= d[key] <= hi and DESIGN_RANGES[key][0] <= d[key], (d["name"], key)
     authority = [d["control_authority"] for d in committed]
     assert min(authority) < 0.1 and sum(a > 2 for a in authority) >= 3
+
+
+@pytest.mark.slow
+def test_the_embedded_ray_listens_on_loopback_only():
+    """Every listening socket of the embedded instance's processes is on 127.0.0.1."""
+    import psutil
+    import ray
+
+    from campaigns.engine import start_ray
+
+    assert start_ray(None)
+    try:
+        pids = {os.getpid()} | {p.pid for p in psutil.Process().children(recursive=True)}
+        sockets = [c for c in psutil.net_connections("tcp")
+                   if c.status == "LISTEN" and c.pid in pids]
+        assert sockets
+        assert all(c.laddr.ip in ("127.0.0.1", "::ffff:127.0.0.1") for c in sockets), sockets
+    finally:
+        ray.shutdown()
