@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+import campaigns  # noqa: F401  (before any import of ray: local Ray on loopback)
 from edt_gym import ENV_ID
 from edt_gym.io import read_json, write_json
 
@@ -63,9 +64,9 @@ def run_sweep(sweep_dir, configurations, seeds, n_timesteps=None, overrides=None
               env_id: str = ENV_ID) -> list[dict]:
     """Train every (algo, variant) of ``configurations`` with every seed; a killed sweep
     resumes when called again with the same folder. Returns the trials' summaries."""
-    from ray import tune  # noqa: I001
+    from ray import tune
 
-    from campaigns.engine import start_ray  # first: it keeps local Ray on loopback
+    from campaigns.engine import start_ray
 
     sweep_dir = Path(sweep_dir).resolve()
     sweep_dir.mkdir(parents=True, exist_ok=True)
