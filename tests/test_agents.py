@@ -310,3 +310,39 @@ def test_a_generalist_trains_on_v1_and_evaluates_on_a_design(tmp_path):
                      "max_days": 0.05})
     assert len(rows) == 2 and all(r["status"] == "ok" for r in rows)
     assert all(math.isfinite(r["J"]) for r in rows)
+
+
+@pytest.mark.slow
+def test_a_two_trial_sweep_on_local_ray_resumes_after_a_kill(tmp_path):
+    """edt-gym sweep with two trials (PPO paper and hinge45, a few thousand steps) on the
+    embedded Ray: killed once a trial has checkpointed, the same command resumes (finished
+    trials kept, the others from their checkpoints) and both run folders are complete; the
+    selection rule names one trial per configuration."""
+    out = tmp_path / "sweep"
+    cmd = [sys.executable, "-m", "edt_gym.cli", "-v", "sweep", "ppo:paper", "ppo:hinge45",
+           "--seeds", "0", "--timesteps", "4096", "--out", str(out), "--set", "n_envs=2",
+           "n_steps=128", "batch_size=128", "n_epochs=1", "eval_freq=1024", "eval_envs=1",
+           "eval_episode_steps=20", "checkpoint_freq=1024", "episode_steps=200"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            start_new_session=True)
+    states = [out / "runs" / f"ppo-{v}-seed0" / "checkpoints" / "state.json"
+              for v in ("paper", "hinge45")]
+    deadline = time.time() + 180
+    try:
+        while not any(s.exists() for s in states):
+            assert proc.poll() is None, proc.stderr.read().decode()[-3000:]
+            assert time.time() < deadline, "no checkpoint within 180 s"
+            time.sleep(0.5)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert not all((out / "runs" / f"ppo-{v}-seed0" / "summary.json").exists()
+                   for v in ("paper", "hinge45"))
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "resuming the sweep" in res.stderr
+    for v in ("paper", "hinge45"):
+        summary = json.loads((out / "runs" / f"ppo-{v}-seed0" / "summary.json").read_text())
+        assert summary["num_timesteps"] >= 4096
+    assert "selected for ppo paper: seed 0" in res.stdout
+    assert "tensorboard --logdir" in res.stdout
