@@ -259,3 +259,37 @@ def test_the_embedded_ray_listens_on_loopback_only():
         assert all(c.laddr.ip in ("127.0.0.1", "::ffff:127.0.0.1") for c in sockets), sockets
     finally:
         ray.shutdown()
+
+
+def _row(policy, family, case, start, days, peak, on=1.0, tumbled=False, parameter=None):
+    return {"policy": policy, "family": family, "label": policy, "parameter": parameter,
+            "case": case, "start": start, "status": "ok", "days_goal_osculating": days,
+            "days_goal_mean": days, "peak_libration_deg": peak, "tumbled": tumbled,
+            "J": 0.0, "on_fraction": on, "wall_seconds": 1.0}
+
+
+def test_analysis_against_hand_computed_cases():
+    """Across seeds: seed ratios 0.8 and 0.9 in one case give an IQM of 0.85; the best
+    stable chi skips the member that tumbled; dominance and the 65 deg aim on hand-made
+    points."""
+    from campaigns.analysis import across_seeds, aim_65, best_stable_chi, dominance
+    from campaigns.stats import summarize
+
+    rows = []
+    for k in range(4):
+        rows += [_row("s2", "strategy 2", "c", k, 100.0, 50.0, on=0.8, parameter=18.0),
+                 _row("s2fast", "strategy 2", "c", k, 90.0, 60.0, parameter=25.0,
+                      tumbled=k == 0),
+                 _row("a0", "PPO hinge", "c", k, 80.0, 45.0),
+                 _row("a1", "PPO hinge", "c", k, 90.0, 49.0)]
+    seeds = across_seeds(rows, {"PPO hinge": ["a0", "a1"]}, {"c": "s2"})["PPO hinge"]
+    assert seeds["per_seed_mean_ratio"] == [[0.8], [0.9]]
+    assert seeds["iqm_ratio"] == pytest.approx(0.85) and seeds["tumbles"] == 0
+    best = best_stable_chi(rows, "c")
+    assert best["best"] == "s2" and best["chi_deg"] == 18.0 and best["switch_binds"]
+    dom = dominance(summarize(rows))["c"]
+    # s2 (100 d, 50 deg) is dominated by a0 and a1; s2fast (90 d, 60 deg) by both too.
+    assert dom["all_dominated"] and set(dom["points"][0]["dominated_by"]) == {"a0", "a1"}
+    aim = aim_65(rows, "a0", "s2", "c")
+    assert aim["mean_ratio"] == pytest.approx(0.8) and aim["lower_peak_share"] == 1.0
+    assert not aim["met"]  # 20 % sooner, not 25 %

@@ -1,0 +1,135 @@
+"""Questions asked of campaign tables: across training seeds (rliable's way), dominance of
+a family's front, the 65 deg aim, and each design's best stable strategy-2 limit.
+
+Every function takes run rows (``campaigns.engine.read_runs`` or a ``CampaignResult``'s)
+and returns plain dicts, so the reports are JSON.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from campaigns.stats import (
+    mean_ratio,
+    paired_bootstrap,
+    policy_summary,
+    stratified_bootstrap_iqm,
+)
+
+
+def _ok(rows, policy, case):
+    return {r["start"]: r for r in rows
+            if r["policy"] == policy and r["case"] == case and r["status"] == "ok"}
+
+
+def paired_ratios(rows, policy, reference, case, key="days_goal_osculating") -> np.ndarray:
+    """Per shared start (both reached the goal), the policy's deorbit days over the
+    reference's."""
+    mine, ref = _ok(rows, policy, case), _ok(rows, reference, case)
+    out = [mine[k][key] / ref[k][key] for k in sorted(set(mine) & set(ref))
+           if mine[k][key] == mine[k][key] and ref[k][key] == ref[k][key]]
+    return np.array(out)
+
+
+def across_seeds(rows, groups: dict, references: dict, taus=None) -> dict:
+    """Per configuration, across its seeds: each seed's mean paired ratio of deorbit days
+    against the case's reference, their interquartile mean with a stratified bootstrap 95 %
+    interval (cases are the tasks), and a performance profile (the fraction of all the
+    seeds' runs with a ratio at most tau).
+
+    groups: {configuration name: [policy spec of each seed]}; references: {case: spec}.
+    """
+    taus = np.linspace(0.6, 1.2, 25) if taus is None else np.asarray(taus)
+    out = {}
+    for name, specs in groups.items():
+        per_seed = np.full((len(specs), len(references)), np.nan)
+        profile_runs = []
+        tumbles = runs = 0
+        for i, spec in enumerate(specs):
+            for j, (case, ref) in enumerate(references.items()):
+                ratios = paired_ratios(rows, spec, ref, case)
+                if ratios.size:
+                    per_seed[i, j] = float(np.mean(ratios))
+                profile_runs += ratios.tolist()
+                mine = [r for r in rows if r["policy"] == spec and r["case"] == case
+                        and r["status"] == "ok"]
+                tumbles += sum(bool(r["tumbled"]) for r in mine)
+                runs += len(mine)
+        iqm = stratified_bootstrap_iqm(per_seed) if np.all(np.isfinite(per_seed)) \
+            else (math.nan, math.nan, math.nan)
+        profile = np.array(profile_runs)
+        out[name] = {
+            "seeds": len(specs), "per_seed_mean_ratio": per_seed.tolist(),
+            "cases": list(references), "iqm_ratio": iqm[0], "iqm_ratio_ci": [iqm[1], iqm[2]],
+            "tumbles": tumbles, "runs": runs,
+            "profile_tau": taus.tolist(),
+            "profile_fraction": [float(np.mean(profile <= t)) if profile.size else None
+                                 for t in taus]}
+    return out
+
+
+def dominance(summary: dict, baselines=("strategy 2", "strategy 3"), agents=None) -> dict:
+    """Per case, for each baseline point (median deorbit days, 95th percentile of peak
+    libration): the agent points that are at least as fast with a lower p95 peak.
+    agents: the agent families (default every family not a baseline nor the reference)."""
+    out = {}
+    for case, policies in summary.items():
+        points = list(policies.items())
+        agent_points = [(p, s) for p, s in points
+                        if (agents is None and s["family"] not in (*baselines, "strategy 1",
+                                                                    "rigid tether"))
+                        or (agents is not None and s["family"] in agents)]
+        rows = []
+        for p, s in points:
+            if s["family"] not in baselines or s["days_osculating_median"] is None:
+                continue
+            better = [q for q, a in agent_points
+                      if a["days_osculating_median"] is not None
+                      and a["days_osculating_median"] <= s["days_osculating_median"]
+                      and a["peak_libration_p95"] < s["peak_libration_p95"]]
+            rows.append({"baseline": p, "label": s["label"],
+                         "days": s["days_osculating_median"],
+                         "peak_p95": s["peak_libration_p95"], "dominated_by": better})
+        out[case] = {"points": rows, "all_dominated": all(r["dominated_by"] for r in rows)}
+    return out
+
+
+def aim_65(rows, agent: str, reference: str, case: str, speedup: float = 0.25,
+           lower_peak_share: float = 0.9) -> dict:
+    """Issue 11's 65 deg aim for one agent: deorbit at least ``speedup`` sooner than the
+    reference (the mean paired ratio at most 1 - speedup, with its interval) and a lower
+    peak libration in at least ``lower_peak_share`` of the paired starts."""
+    mine, ref = _ok(rows, agent, case), _ok(rows, reference, case)
+    shared = sorted(set(mine) & set(ref))
+    lower = [mine[k]["peak_libration_deg"] < ref[k]["peak_libration_deg"] for k in shared]
+    ratios = paired_ratios(rows, agent, reference, case)
+    b = np.ones_like(ratios)
+    value, lo, hi = paired_bootstrap(ratios, b, mean_ratio)
+    share = float(np.mean(lower)) if lower else math.nan
+    return {"agent": agent, "reference": reference, "case": case, "pairs": len(shared),
+            "mean_ratio": value, "ratio_ci": [lo, hi], "lower_peak_share": share,
+            "tumbles": sum(bool(mine[k]["tumbled"]) for k in shared),
+            "met": bool(value <= 1.0 - speedup and share >= lower_peak_share)}
+
+
+def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
+    """The family's fastest member (median deorbit days) with no tumble over the case's
+    starts; its current's off fraction says whether the switch binds (> 5 %)."""
+    members = {}
+    for r in rows:
+        if r["case"] == case and r["family"] == family:
+            members.setdefault(r["policy"], []).append(r)
+    stable = []
+    for spec, mine in members.items():
+        s = policy_summary(mine)
+        if s["runs"] and s["tumbles"] == 0 and s["days_osculating_median"] is not None:
+            stable.append((s["days_osculating_median"], spec, mine[0]["parameter"], s))
+    if not stable:
+        return {"case": case, "best": None, "stable": []}
+    days, spec, chi, s = min(stable)
+    off = 1.0 - s["on_fraction_median"]
+    return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,
+            "off_fraction": off, "switch_binds": off > 0.05,
+            "stable": sorted(p for _, p, _, _ in stable)}
