@@ -110,13 +110,15 @@ class CampaignResult:
 
 
 class _Output:
-    """The rows as they come: appended to runs.jsonl, runs.parquet rewritten."""
+    """The rows as they come: appended to runs.jsonl, runs.parquet rewritten. With
+    ``kept`` (a resumed campaign's rows), the file starts with them."""
 
-    def __init__(self, out_dir: Path):
+    def __init__(self, out_dir: Path, kept=()):
         self.dir = out_dir
-        self.rows: list[dict] = []
+        self.rows: list[dict] = list(kept)
         self.jsonl = out_dir / "runs.jsonl"
-        self.jsonl.write_text("")
+        self.jsonl.write_text("".join(json.dumps(json_safe(r), allow_nan=False) + "\n"
+                                      for r in self.rows))
 
     def add(self, rows):
         self.rows += rows
@@ -173,17 +175,50 @@ def start_ray(address: str | None = None):
     return True
 
 
+def _resumable(out_dir: Path, spec: CampaignSpec, tasks: list[dict]):
+    """(rows to keep, tasks still to run) of a campaign folder killed part-way: the tasks
+    whose every run is recorded as ok are not run again; the folder must hold the same
+    campaign (campaign.json)."""
+    from edt_gym.io import read_json
+
+    saved = out_dir / "campaign.json"
+    if not saved.exists() or not (out_dir / "runs.jsonl").exists():
+        return [], tasks
+    if read_json(saved, "campaign description") != json_safe(spec.as_dict()):
+        raise ValueError(f"{out_dir} holds another campaign; use a new --out (or --name) or "
+                         "delete it")
+    rows = []
+    for line in (out_dir / "runs.jsonl").read_text().splitlines():
+        if line.strip():
+            r = json.loads(line)
+            rows.append({k: (float("nan") if v is None and k not in
+                             ("error", "policy_summary", "parameter") else v)
+                         for k, v in r.items()})
+    done = {(r["policy"], r["case"], r["start"]) for r in rows if r["status"] == "ok"}
+    todo, keep_keys = [], set()
+    for t in tasks:
+        keys = {(t["policy"], Case.from_dict(t["case"]).label, k) for k in t["indices"]}
+        if keys <= done:
+            keep_keys |= keys
+        else:
+            todo.append(t)
+    return [r for r in rows if (r["policy"], r["case"], r["start"]) in keep_keys], todo
+
+
 def run_campaign(spec: CampaignSpec, out_dir, executor: str = "ray",
                  address: str | None = None, progress: bool = True,
-                 figures: bool = True) -> CampaignResult:
-    """Run a campaign; write its outputs into out_dir (checked writable first)."""
+                 figures: bool = True, resume: bool = False) -> CampaignResult:
+    """Run a campaign; write its outputs into out_dir (checked writable first). resume:
+    keep the finished tasks of a campaign killed part-way in out_dir, run the rest."""
     from campaigns.stats import summarize
 
     if executor not in ("ray", "inline"):
         raise ValueError(f"executor = {executor!r}; valid: 'ray', 'inline'")
     out_dir = prepare_output_dir(out_dir)
     tasks = spec.tasks()
-    output = _Output(out_dir)
+    kept, tasks = _resumable(out_dir, spec, tasks) if resume else ([], tasks)
+    write_json(out_dir / "campaign.json", spec.as_dict())
+    output = _Output(out_dir, kept)
     n_runs = sum(len(t["indices"]) for t in tasks)
     bar = _progress(progress, n_runs, spec.name)
     t0 = time.perf_counter()

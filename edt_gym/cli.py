@@ -68,6 +68,8 @@ for its best evaluation model). With none: the shipped agents, strategies 1 (chi
     p.add_argument("--field-model", default=None, help="igrf13 (default), igrf14, dipole")
     p.add_argument("--no-figures", action="store_true")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the finished tasks of this campaign's folder, run the rest")
     p.set_defaults(run=_run_evaluate)
 
 
@@ -89,7 +91,7 @@ def _run_evaluate(args) -> int:
     print(f"{args.name}: {len(spec.policies)} policies x {len(spec.cases)} cases x "
           f"K = {spec.starts} starts = {n} full deorbits ({args.executor}) -> {out}")
     result = run_campaign(spec, out, args.executor, args.address, not args.quiet,
-                          not args.no_figures)
+                          not args.no_figures, args.resume)
     print()
     print(markdown_table(result.summary, spec.starts, spec.reference))
     print(f"wall time {result.wall_seconds:.0f} s; wrote {out}/runs.parquet, summary.json"

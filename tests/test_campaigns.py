@@ -293,3 +293,22 @@ def test_analysis_against_hand_computed_cases():
     aim = aim_65(rows, "a0", "s2", "c")
     assert aim["mean_ratio"] == pytest.approx(0.8) and aim["lower_peak_share"] == 1.0
     assert not aim["met"]  # 20 % sooner, not 25 %
+
+
+def test_a_killed_campaign_resumes(tmp_path):
+    """Resumed, a campaign runs only the tasks not all recorded: here the table of a
+    complete run with one task's rows removed from runs.jsonl gives the same table again,
+    and another campaign in the same folder is refused."""
+    spec = CampaignSpec(["strategy2:18", "rigid"], [Case(44.0)], starts=4, max_days=0.2,
+                        chunk_size=2, name="r")
+    full = run_campaign(spec, tmp_path, executor="inline", progress=False, figures=False)
+    lines = (tmp_path / "runs.jsonl").read_text().splitlines()
+    dropped = [ln for ln in lines if '"policy": "rigid"' in ln and '"start": 3' in ln]
+    assert len(dropped) == 1
+    (tmp_path / "runs.jsonl").write_text("\n".join(ln for ln in lines if ln not in dropped))
+    again = run_campaign(spec, tmp_path, executor="inline", progress=False, figures=False,
+                         resume=True)
+    assert _table(again.rows) == _table(full.rows)
+    other = CampaignSpec(["strategy2:18"], [Case(44.0)], starts=4, max_days=0.2, name="r")
+    with pytest.raises(ValueError, match="another campaign"):
+        run_campaign(other, tmp_path, executor="inline", progress=False, resume=True)
