@@ -23,7 +23,7 @@ def _axes(n_cases, width=6.0, height=4.2):
 
 def _legend(ax):
     if ax.get_legend_handles_labels()[0]:
-        _legend(ax)
+        ax.legend(fontsize=6)
 
 
 def _save(plt, fig, path):

@@ -47,3 +47,56 @@ def markdown_table(summary: dict, starts: int, reference: str | None = None) -> 
                 f"{_num(None if on is None else 100 * on, '.0f')} % | {ratio} | {faster} |")
         lines.append("")
     return "\n".join(lines)
+
+
+def load_campaign(folder):
+    """(rows, campaign description) of a campaign folder."""
+    from pathlib import Path
+
+    from campaigns.engine import read_runs
+    from edt_gym.io import read_json
+
+    folder = Path(folder)
+    desc = folder / "campaign.json"
+    spec = read_json(desc, "campaign description") if desc.exists() else \
+        read_json(folder / "summary.json", "campaign summary")["campaign"]
+    return read_runs(folder / "runs.parquet"), spec
+
+
+def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = "report",
+                    figures: bool = True):
+    """One report over several campaigns of the same start distribution and seed (so the
+    same starts: their rows pair): summary.json, the markdown table and the figures in
+    out_dir. Returns the CampaignResult."""
+    from campaigns.engine import CampaignResult, CampaignSpec
+    from campaigns.stats import summarize
+    from edt_gym.io import prepare_output_dir, provenance, write_json
+
+    rows, specs = [], []
+    for folder in folders:
+        r, spec = load_campaign(folder)
+        rows += r
+        specs.append(spec)
+    keys = {(s["distribution"], s["seed"]) for s in specs}
+    if len(keys) != 1:
+        raise ValueError(f"campaigns of different start distributions or seeds do not pair: "
+                         f"{sorted(keys)}")
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
+    if reference is not None and reference not in policies:
+        raise ValueError(f"reference = {reference!r} is not among the campaigns' policies")
+    cases = list({c["name"]: c for s in specs for c in s["cases"]}.values())
+    spec = CampaignSpec(policies, cases, max(s["starts"] for s in specs), specs[0]["distribution"],
+                        specs[0]["seed"], reference, max(s["max_days"] for s in specs),
+                        name=name)
+    out_dir = prepare_output_dir(out_dir)
+    result = CampaignResult(spec, rows, summarize(rows, reference), out_dir, 0.0)
+    write_json(out_dir / "summary.json",
+               {"campaigns": [str(f) for f in folders], "merged": spec.as_dict(),
+                "runs": len(rows), "failed": result.failed, "provenance": provenance(),
+                "statistics": result.summary})
+    (out_dir / "table.md").write_text(markdown_table(result.summary, spec.starts, reference))
+    if figures:
+        from campaigns.figures import campaign_figures
+
+        campaign_figures(result, out_dir)
+    return result

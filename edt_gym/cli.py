@@ -1,6 +1,7 @@
 """``edt-gym``: the commands users run, thin over the packages' functions.
 
     edt-gym evaluate [POLICY ...]     a campaign: policies x inclinations x K paired starts
+    edt-gym report FOLDER ...         one report over campaigns of the same starts
     edt-gym train --algo ppo          one training run (a resumable run folder)
     edt-gym sweep ppo:hinge40 ...     training sweeps on Ray Tune (algo x variant x seed)
     edt-gym reproduce                 the paper's Tables 3 and 4
@@ -101,6 +102,27 @@ def _run_evaluate(args) -> int:
               file=sys.stderr)
         return 1
     return 0
+
+
+def _add_report(sub):
+    p = sub.add_parser("report", help="one report over campaign folders (same starts)",
+                       description="Merge campaigns of the same start distribution and seed "
+                       "(their runs pair) into one summary, table and set of figures.")
+    p.add_argument("folders", nargs="+", type=Path)
+    p.add_argument("--reference", default=None, help="the policy the paired ratios are against")
+    p.add_argument("--name", default="report")
+    p.add_argument("--out", type=Path, default=None, help="output folder (runs/NAME)")
+    p.set_defaults(run=_run_report)
+
+
+def _run_report(args) -> int:
+    from campaigns.report import markdown_table, merge_campaigns
+
+    out = args.out or Path("runs") / args.name
+    result = merge_campaigns(args.folders, out, args.reference, args.name)
+    print(markdown_table(result.summary, result.spec.starts, args.reference))
+    print(f"wrote {out}/summary.json, table.md and figures")
+    return 1 if result.failed else 0
 
 
 # ---------------------------------------------------------------- train
@@ -261,7 +283,7 @@ def parser() -> argparse.ArgumentParser:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (_add_evaluate, _add_train, _add_sweep, _add_reproduce):
+    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_reproduce):
         add(sub)
     return ap
 

@@ -312,3 +312,22 @@ def test_a_killed_campaign_resumes(tmp_path):
     other = CampaignSpec(["strategy2:18"], [Case(44.0)], starts=4, max_days=0.2, name="r")
     with pytest.raises(ValueError, match="another campaign"):
         run_campaign(other, tmp_path, executor="inline", progress=False, resume=True)
+
+
+def test_report_merges_campaigns_of_the_same_starts(tmp_path):
+    """Two campaigns with the same distribution and seed pair in one report (the ratios of
+    one's policy against the other's reference); another seed is refused."""
+    from campaigns.report import merge_campaigns
+
+    a = CampaignSpec(["strategy2:18"], [Case(44.0)], starts=3, max_days=0.2, name="a")
+    b = CampaignSpec(["rigid"], [Case(44.0)], starts=3, max_days=0.2, name="b")
+    run_campaign(a, tmp_path / "a", executor="inline", progress=False, figures=False)
+    run_campaign(b, tmp_path / "b", executor="inline", progress=False, figures=False)
+    merged = merge_campaigns([tmp_path / "a", tmp_path / "b"], tmp_path / "m",
+                             reference="strategy2:18")
+    assert merged.summary["44 deg"]["rigid"]["paired"]["pairs"] == 0  # none reached the goal
+    assert (tmp_path / "m" / "table.md").exists() and (tmp_path / "m" / "front.png").exists()
+    c = CampaignSpec(["rigid"], [Case(44.0)], starts=3, max_days=0.2, seed=5, name="c")
+    run_campaign(c, tmp_path / "c", executor="inline", progress=False, figures=False)
+    with pytest.raises(ValueError, match="do not pair"):
+        merge_campaigns([tmp_path / "a", tmp_path / "c"], tmp_path / "n")
