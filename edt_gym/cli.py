@@ -51,6 +51,9 @@ for its best evaluation model). With none: the shipped agents, strategies 1 (chi
 2 (chi 18, 25) and the rigid reference, at 44 and 65 deg, K = 16 random starts.""")
     p.add_argument("policies", nargs="*", help="policy specs (see above)")
     p.add_argument("--inclinations", nargs="+", type=float, default=[44.0, 65.0])
+    p.add_argument("--designs", action="store_true",
+                   help="fly the held-out designs (campaigns/heldout_designs.json) instead "
+                        "of the paper's system at --inclinations")
     p.add_argument("--starts", choices=("random", "paper"), default="random",
                    help="the start distribution (paper: the paper's single start)")
     p.add_argument("-k", "--count", type=int, default=None,
@@ -81,9 +84,14 @@ def _run_evaluate(args) -> int:
     policies = args.policies or default_policies()
     count = args.count if args.count is not None else (1 if args.starts == "paper" else 16)
     env = {"field_model": args.field_model} if args.field_model else {}
-    spec = CampaignSpec(policies, [Case(inc, env=env) for inc in args.inclinations], count,
-                        args.starts, args.seed, None, args.max_days, args.chunk_size,
-                        args.name)
+    if args.designs:
+        from campaigns.designs import design_case, heldout_designs
+
+        cases = [design_case(d) for d in heldout_designs()]
+    else:
+        cases = [Case(inc, env=env) for inc in args.inclinations]
+    spec = CampaignSpec(policies, cases, count, args.starts, args.seed, None, args.max_days,
+                        args.chunk_size, args.name)
     spec.reference = args.reference or ("strategy2:18" if "strategy2:18" in spec.policies
                                         else None)
     spec.__post_init__()
