@@ -274,7 +274,7 @@ def _run_reproduce(args) -> int:
 def _add_benchmark(sub):
     from edt_gym.benchmark import add_arguments
 
-    p = sub.add_parser("benchmark", help="speed figures (medians after compilation)")
+    p = sub.add_parser("benchmark", help="speed figures (medians after JIT compilation)")
     add_arguments(p)
     p.set_defaults(run=_run_benchmark)
 
@@ -291,7 +291,8 @@ def parser() -> argparse.ArgumentParser:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_reproduce):
+    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_reproduce,
+                _add_benchmark):
         add(sub)
     return ap
 
