@@ -177,16 +177,23 @@ def start_ray(address: str | None = None):
 
 def _resumable(out_dir: Path, spec: CampaignSpec, tasks: list[dict]):
     """(rows to keep, tasks still to run) of a campaign folder killed part-way: the tasks
-    whose every run is recorded as ok are not run again; the folder must hold the same
-    campaign (campaign.json)."""
+    whose every run is recorded as ok are not run again. The folder's campaign may differ
+    in its policies and cases (a run is kept where this campaign has the same one), not in
+    what defines a run otherwise: the start distribution, the seed, the day limit."""
     from edt_gym.io import read_json
 
     saved = out_dir / "campaign.json"
     if not saved.exists() or not (out_dir / "runs.jsonl").exists():
         return [], tasks
-    if read_json(saved, "campaign description") != json_safe(spec.as_dict()):
-        raise ValueError(f"{out_dir} holds another campaign; use a new --out (or --name) or "
-                         "delete it")
+    old = read_json(saved, "campaign description")
+    new = json_safe(spec.as_dict())
+    same = ("distribution", "seed", "max_days")
+    old_cases = {c["name"]: c for c in old["cases"]}
+    if any(old[k] != new[k] for k in same) or any(
+            c["name"] in old_cases and old_cases[c["name"]] != c for c in new["cases"]):
+        raise ValueError(f"{out_dir} holds another campaign (another start distribution, "
+                         "seed, day limit or case definition); use a new --out (or --name) "
+                         "or delete it")
     rows = []
     for line in (out_dir / "runs.jsonl").read_text().splitlines():
         if line.strip():

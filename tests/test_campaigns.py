@@ -309,7 +309,13 @@ def test_a_killed_campaign_resumes(tmp_path):
     again = run_campaign(spec, tmp_path, executor="inline", progress=False, figures=False,
                          resume=True)
     assert _table(again.rows) == _table(full.rows)
-    other = CampaignSpec(["strategy2:18"], [Case(44.0)], starts=4, max_days=0.2, name="r")
+    # Fewer policies: the kept runs serve; another day limit defines other runs.
+    fewer = CampaignSpec(["rigid"], [Case(44.0)], starts=4, max_days=0.2, chunk_size=2,
+                         name="r")
+    kept = run_campaign(fewer, tmp_path, executor="inline", progress=False, figures=False,
+                        resume=True)
+    assert _table(kept.rows) == _table([r for r in full.rows if r["policy"] == "rigid"])
+    other = CampaignSpec(["rigid"], [Case(44.0)], starts=4, max_days=0.3, name="r")
     with pytest.raises(ValueError, match="another campaign"):
         run_campaign(other, tmp_path, executor="inline", progress=False, resume=True)
 
