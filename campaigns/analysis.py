@@ -133,3 +133,54 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,
             "off_fraction": off, "switch_binds": off > 0.05,
             "stable": sorted(p for _, p, _, _ in stable)}
+
+
+def seed_groups(rows) -> dict:
+    """{configuration label (family and parameter): [policy specs of its seeds]} of the
+    agents among the rows (trained agents: their families are not the baselines')."""
+    baselines = ("strategy 1", "strategy 2", "strategy 3", "rigid tether")
+    groups: dict = {}
+    for r in rows:
+        if r["family"] in baselines or r["family"].startswith(baselines):
+            continue
+        name = r["family"] + (f" {r['parameter']:g}" if r["parameter"] == r["parameter"]
+                              and r["parameter"] is not None else "")
+        groups.setdefault(name, [])
+        if r["policy"] not in groups[name]:
+            groups[name].append(r["policy"])
+    return groups
+
+
+def design_report(rows, generalists, cases) -> list[dict]:
+    """Per design: strategy 2's best stable chi, whether the switch binds there, and each
+    generalist (policy spec) against it and against the rigid tether, paired: tumbles,
+    median days, the mean paired ratio with its interval, the 95th percentile of peak
+    libration."""
+    out = []
+    for case in cases:
+        best = best_stable_chi(rows, case)
+        entry = {"case": case, **best, "generalists": []}
+        ref = best["best"]
+        rigid = policy_summary([r for r in rows if r["case"] == case
+                                and r["policy"] == "rigid"])
+        entry["rigid_median_days"] = rigid["days_osculating_median"]
+        if ref is not None:
+            entry["best_p95_peak"] = policy_summary(
+                [r for r in rows if r["case"] == case and r["policy"] == ref]
+            )["peak_libration_p95"]
+        for g in generalists:
+            mine = [r for r in rows if r["case"] == case and r["policy"] == g]
+            s = policy_summary(mine)
+            item = {"policy": g, "runs": s["runs"], "tumbles": s["tumbles"],
+                    "median_days": s["days_osculating_median"],
+                    "p95_peak": s["peak_libration_p95"]}
+            for name, against in (("best_chi", ref), ("rigid", "rigid")):
+                if against is None:
+                    continue
+                ratios = paired_ratios(rows, g, against, case)
+                value, lo, hi = paired_bootstrap(ratios, np.ones_like(ratios), mean_ratio)
+                item[f"ratio_vs_{name}"] = value
+                item[f"ratio_vs_{name}_ci"] = [lo, hi]
+            entry["generalists"].append(item)
+        out.append(entry)
+    return out
