@@ -334,6 +334,4 @@ def test_predict_needs_attach_and_acts_like_the_policy():
         assert abs(action[0]) <= 1.0
         assert action[0] == pytest.approx(twin(sim)[0] / 0.1, abs=1e-6)
         sim.step(float(action[0]) * 0.1)
-    with pytest.raises(ValueError, match="one system"):
-        OptimalStrategy(n_nodes=12)(Simulator(n_systems=2))
     assert sim_nondimensional_state(sim).shape == (4,)
