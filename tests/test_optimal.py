@@ -1,15 +1,19 @@
-"""Strategy 3 (baselines/optimal.py): the LG pseudospectral OCP, the tracking law, the
-fallback and a short closed-loop run.
+"""Strategy 3 (baselines/optimal/): the LG pseudospectral OCP (fast and legacy solvers,
+compiled and uncompiled), the tracking law, the fallback, the batched controller, argument
+validation and short closed-loop runs.
 
 Independent references: the simulator's own dipole field (its kernels' degree-1
 synthesis), a libration right-hand side written here from MODEL.md (22)-(26) with numpy
-vector products, scipy's DOP853 at rtol 1e-10, and an analytic derivative for the
-differentiation matrix. Tolerances are stated at each assertion.
+vector products, scipy's DOP853 at rtol 1e-10, an analytic derivative for the
+differentiation matrix, single-system runs for the batch, and the uncompiled problem for
+the compiled one. Tolerances are stated at each assertion. Speed is never asserted here
+(scripts/benchmark.py --optimal measures it).
 """
 
 from __future__ import annotations
 
 import math
+import tempfile
 
 import numpy as np
 import pytest
@@ -25,13 +29,20 @@ from baselines.optimal import (
     horizon_context,
     lg_points,
     sim_nondimensional_state,
+    torque_terms,
     tracking_current,
 )
-from edt_gym import Environment, InitialOrbit, Simulator, TetherSystem
+from baselines.optimal import codegen
+from edt_gym import Environment, InitialLibration, InitialOrbit, Simulator, TetherSystem
 from edt_gym.constants import OMEGA_EARTH, R_EARTH
 from edt_gym.observation import observe
 
+pytestmark = pytest.mark.optimal
+
 W_E = 0.4
+# The two solvers: the legacy one (single-interval LG, tol 1e-8) and the fast one (10 x 5
+# mesh, tol 1e-5; compiled C unless said otherwise).
+SOLVERS = {"legacy": {"fast": False}, "fast": {"fast": True}}
 
 
 # ----------------------------------------------------------------- independent model
@@ -93,10 +104,10 @@ def sim44():
     return Simulator(orbit=InitialOrbit(inclination_deg=44.0))
 
 
-@pytest.fixture(scope="module")
-def ocp_orbit():
-    """One orbit, N = 50 (the strategy's defaults)."""
-    return LibrationOCP(n_nodes=50)
+@pytest.fixture(scope="module", params=sorted(SOLVERS))
+def ocp_orbit(request):
+    """One orbit, N = 50 (the strategy's defaults), with each solver."""
+    return LibrationOCP(n_nodes=50, **SOLVERS[request.param])
 
 
 @pytest.fixture(scope="module")
@@ -161,17 +172,19 @@ def test_differentiation_matrix_is_exact_on_polynomials():
     assert np.all((edges[:-1] < tau) & (tau < edges[1:]))  # each node inside its cell
 
 
-def test_short_horizon_converges_and_beats_constant_currents(sim44):
-    """A quarter orbit with N = 20: IPOPT converges; the collocation residual is below
-    1e-6; the optimal cost (collocated, and re-integrated by DOP853 under the piecewise
-    constant current) is below that of zero current and of the best of 21 constant
-    currents in [-I_max, I_max], each integrated by DOP853."""
-    ocp = LibrationOCP(n_nodes=20, horizon=math.pi / 2)
+@pytest.mark.parametrize("solver", sorted(SOLVERS))
+def test_short_horizon_converges_and_beats_constant_currents(sim44, solver):
+    """A quarter orbit with N = 20 (fast: 4 intervals of 5, uncompiled): IPOPT converges;
+    the collocation residual is below 1e-5 (the fast solver's tolerance; the legacy one
+    reaches 1e-6); the optimal cost (collocated, and re-integrated by DOP853 under the
+    piecewise constant current) is below that of zero current and of the best of 21
+    constant currents in [-I_max, I_max], each integrated by DOP853."""
+    ocp = LibrationOCP(n_nodes=20, horizon=math.pi / 2, compiled=False, **SOLVERS[solver])
     ctx = horizon_context(sim44, ocp.dipole, W_E)
     x0 = np.array([math.radians(10.0), math.radians(5.0), 0.0, 0.0])
     sol = ocp.solve(x0, ctx)
     assert sol.success, sol.status
-    assert ocp.residual(sol) < 1e-6
+    assert ocp.residual(sol) < (1e-6 if solver == "legacy" else 1e-5)
     edges_s = (ocp.edges + 1.0) * ocp.horizon / 2.0
     _, cost_reint = _integrate_piecewise(x0, edges_s, sol.currents, ctx, ocp.dipole, ocp.c_u)
     constant = []
@@ -186,11 +199,11 @@ def test_short_horizon_converges_and_beats_constant_currents(sim44):
 
 
 def test_reference_reintegrates_to_the_collocated_states(ocp_orbit, orbit_solution):
-    """One orbit, N = 50: DOP853 under the piecewise-constant current stays within
-    0.5 deg of the collocated angles at every LG node (MODEL.md: about 0.1-0.2 deg), and
-    the end state within 0.5 deg of the quadrature's."""
+    """One orbit, N = 50, each solver: DOP853 under the piecewise-constant current stays
+    within 0.5 deg of the collocated angles at every LG node (MODEL.md: about 0.1-0.2 deg),
+    and the end state within 0.5 deg of the quadrature's."""
     sol, ocp = orbit_solution, ocp_orbit
-    assert ocp.residual(sol) < 1e-6
+    assert ocp.residual(sol) < 1e-5
     edges_s = (ocp.edges + 1.0) * ocp.horizon / 2.0
     at_nodes = _integrate_at(sol.x0, edges_s, sol.currents, sol.context, ocp.dipole, ocp.c_u,
                              ocp.s_nodes)
@@ -223,8 +236,6 @@ def _tracking_run(ocp, sol, x_start, gains, sign=1.0):
         s = s_grid[k]
         i_ref, x_ref = ocp.reference(sol, s)
         bhat = dipole_field_hat(u0 + s, inc, lam0 + lam_rate * s, tilt)
-        from baselines.optimal import torque_terms
-
         b_th, b_ph = torque_terms(x[0], x[1], bhat)
         q = (ocp.c_u * b_th / math.cos(x[1]) ** 2, ocp.c_u * b_ph)
         cur = tracking_current(x, x_ref, i_ref, q, (sign * gains[0], sign * gains[1]), 10.0)
@@ -273,7 +284,7 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
     strategy uses strategy 2's switch for those orbits, counts them, and the run goes on;
     once the solver works again the reference is used."""
     sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
-    strat = OptimalStrategy(n_nodes=12)
+    strat = OptimalStrategy(n_nodes=12, compiled=False)
     strat.attach(sim)
 
     def broken(*args, **kwargs):
@@ -293,7 +304,7 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
     assert strat.n_solves == 3 and strat.n_failures == 2
     assert strat.plan is not None
 
-    timed = OptimalStrategy(n_nodes=50, time_limit=1e-4, warm_start=False)
+    timed = OptimalStrategy(n_nodes=50, time_limit=1e-4, warm_start=False, fast=False)
     sim2 = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
     res = sim2.run_deorbit(timed, max_days=0.1, progress=False)
     assert timed.n_failures >= 1 and timed.n_fallback_periods == timed.n_periods
@@ -302,10 +313,10 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
 
 
 def test_two_day_closed_loop_is_stable_and_deorbits():
-    """Two days at 44 deg with the defaults (w_E = 0.4, N = 50): no tumble, libration
-    below 60 deg, no solver failure, and the revolution-mean a falls by more than 0.3 km
-    between the first and last completed revolutions (the paper's 50 km in 126 days is
-    0.4 km/day)."""
+    """Two days at 44 deg with the defaults (w_E = 0.25, N = 50, fast solver): no tumble,
+    libration below 60 deg, no solver failure, and the revolution-mean a falls by more
+    than 0.3 km between the first and last completed revolutions (the paper's 50 km in
+    126 days is 0.4 km/day)."""
     sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
     # A generous solver time limit: on a loaded machine the default 2 s can trip, which
     # is the fallback's business (tested above), not this test's.
@@ -322,11 +333,11 @@ def test_two_day_closed_loop_is_stable_and_deorbits():
 
 def test_predict_needs_attach_and_acts_like_the_policy():
     sim = Simulator(orbit=InitialOrbit(inclination_deg=65.0))
-    strat = OptimalStrategy(n_nodes=12)
+    strat = OptimalStrategy(n_nodes=12, compiled=False)
     with pytest.raises(RuntimeError, match="attach"):
         strat.predict(np.zeros(14, dtype=np.float32))
     strat.attach(sim)
-    twin = OptimalStrategy(n_nodes=12)
+    twin = OptimalStrategy(n_nodes=12, compiled=False)
     for _ in range(5):
         obs = observe(sim, 0.1)[0]
         action, state = strat.predict(obs)
@@ -335,3 +346,138 @@ def test_predict_needs_attach_and_acts_like_the_policy():
         assert action[0] == pytest.approx(twin(sim)[0] / 0.1, abs=1e-6)
         sim.step(float(action[0]) * 0.1)
     assert sim_nondimensional_state(sim).shape == (4,)
+
+
+# ----------------------------------------------------------------- compiled code
+
+
+def test_compiled_and_uncompiled_solvers_give_the_same_optimum(tmp_path, monkeypatch, sim44):
+    """The NLP's functions compiled to C (model constants, horizon and I_max as
+    parameters) against CasADi's virtual machine on the constant-folded problem, same mesh
+    (2 intervals of 4 nodes, half an orbit) and IPOPT options, on fixed inputs: a cold
+    solve and a warm one from it. Both take the same IPOPT path, so the optimum agrees to
+    far below the solver's tolerance: cost within 1e-8 (absolute; costs are about 0.1),
+    currents within 1e-7 A, node states within 1e-8 rad. The library lands in the cache
+    directory named by EDT_GYM_CACHE_DIR, and a second problem of the same shape with
+    another dipole and horizon reuses it without compiling."""
+    monkeypatch.setenv(codegen.CACHE_ENV, str(tmp_path))
+    shape = {"n_nodes": 8, "n_intervals": 2, "horizon": math.pi, "fast": True}
+    compiled = LibrationOCP(compiled=True, **shape)
+    plain = LibrationOCP(compiled=False, **shape)
+    assert compiled.compiled and not plain.compiled
+    libraries = list((tmp_path / "casadi").glob("*.so"))
+    assert len(libraries) == 1
+    ctx = horizon_context(sim44, compiled.dipole, W_E)
+    x0 = np.array([math.radians(8.0), math.radians(-4.0), 0.03, 0.05])
+    first = [ocp.solve(x0, ctx) for ocp in (compiled, plain)]
+    x1 = first[0].end_state
+    ctx1 = ctx.copy()
+    ctx1[2] += 0.2
+    second = [ocp.solve(x1, ctx1, warm=sol) for ocp, sol in zip((compiled, plain), first)]
+    for a, b in (first, second):
+        assert a.success and b.success, (a.status, b.status)
+        assert a.cost == pytest.approx(b.cost, abs=1e-8)
+        np.testing.assert_allclose(a.currents, b.currents, atol=1e-7)
+        np.testing.assert_allclose(a.states, b.states, atol=1e-8)
+    stamp = libraries[0].stat().st_mtime_ns
+    other = LibrationOCP(compiled=True, dipole=Dipole.paper(), **dict(shape, horizon=2.0))
+    assert other.compiled
+    assert list((tmp_path / "casadi").glob("*.so")) == libraries
+    assert libraries[0].stat().st_mtime_ns == stamp
+
+
+def test_cache_directory_falls_back_when_unwritable(tmp_path, monkeypatch):
+    """A cache location that cannot be created (under a regular file) falls back to a
+    directory of this user's under the system's temporary directory; the package
+    directory is never used."""
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv(codegen.CACHE_ENV, str(blocker / "cache"))
+    where = codegen.cache_dir()
+    assert where.is_dir() and str(where).startswith(tempfile.gettempdir())
+    assert "baselines" not in where.parts
+
+
+# ----------------------------------------------------------------- batch
+
+
+def _pair():
+    return [InitialOrbit(inclination_deg=44.0), InitialOrbit(inclination_deg=65.0)]
+
+
+def test_batch_matches_single_system_runs():
+    """A simulator of two systems (44 and 65 deg, different starting libration) under one
+    strategy flies, system by system, the currents of two single-system runs (within
+    1e-9 A) over 130 control periods, which include each system's second solve."""
+    libs = [InitialLibration(pitch_deg=3.0), InitialLibration(roll_deg=-4.0)]
+    batch = Simulator(orbit=_pair(), libration=libs)
+    singles = [Simulator(orbit=o, libration=lib) for o, lib in zip(_pair(), libs)]
+    strat = OptimalStrategy(compiled=False)
+    twins = [OptimalStrategy(compiled=False) for _ in singles]
+    for _ in range(130):
+        cur = strat(batch)
+        assert cur.shape == (2,)
+        for k, (sim, twin) in enumerate(zip(singles, twins)):
+            one = twin(sim)
+            assert one.shape == (1,)
+            assert cur[k] == pytest.approx(one[0], abs=1e-9)
+            sim.step(one)
+        batch.step(cur)
+    assert strat.n_solves == sum(t.n_solves for t in twins) == 4
+    assert strat.summary()["systems"] == 2
+    assert [p["n_solves"] for p in strat.summary()["per_system"]] == [2, 2]
+
+
+def test_finished_systems_get_no_solve_and_no_current():
+    """Of two systems, one starts 1 km above the goal (osculating a at u = 0, the top of
+    its J2 swing of +-4.6 km, so its mean a is already below): it finishes after its first
+    revolution (both goal definitions) and from then on gets no solve and zero current,
+    while the other keeps being controlled."""
+    orbits = [InitialOrbit(altitude=451.0e3, inclination_deg=44.0),
+              InitialOrbit(inclination_deg=44.0)]
+    sim = Simulator(orbit=orbits)
+    strat = OptimalStrategy(compiled=False)
+    seen = []
+
+    def policy(s):
+        cur = strat(s)
+        seen.append((s.running.copy(), cur.copy()))
+        return cur
+
+    sim.run_deorbit(policy, max_days=0.3, progress=False)
+    per = strat.summary()["per_system"]
+    finished = [k for k, (running, _) in enumerate(seen) if not running[0]]
+    assert finished, "the low system never finished"
+    assert all(seen[k][1][0] == 0.0 for k in finished)
+    assert per[0]["n_solves"] <= 2 < per[1]["n_solves"]
+    assert per[0]["n_periods"] == finished[0]
+    with pytest.raises(ValueError, match="one system"):
+        strat.attach(sim).predict(np.zeros(14, dtype=np.float32))
+
+
+# ----------------------------------------------------------------- validation
+
+
+@pytest.mark.parametrize("name, value", [
+    ("max_current", math.inf), ("max_current", 0.0), ("max_current", -0.1),
+    ("max_current", math.nan), ("horizon", 0.0), ("horizon", -1.0), ("horizon", math.inf),
+    ("max_periods", 0), ("max_periods", 1.5), ("max_periods", True),
+    ("time_limit", 0.0), ("time_limit", -2.0), ("time_limit", math.nan),
+    ("n_nodes", 3), ("n_nodes", 50.5), ("n_nodes", "50"),
+    ("gains", (math.nan, 0.1)), ("gains", (0.1,)), ("gains", (0.1, math.inf)),
+    ("gains", "ab"), ("fallback", "strategy2"), ("fallback", object()),
+    ("dipole", "igrf"), ("dipole", 3), ("deorbit_weight", -0.1), ("deorbit_weight", 100.0),
+    ("deorbit_weight", math.nan), ("n_intervals", 3), ("n_intervals", 0),
+])
+def test_arguments_are_validated(name, value):
+    """Each bad argument raises ValueError naming the argument and its valid range,
+    before anything is built."""
+    with pytest.raises(ValueError, match=name) as info:
+        OptimalStrategy(**{name: value})
+    assert "valid" in str(info.value)
+
+
+def test_valid_edge_arguments_are_accepted():
+    OptimalStrategy(max_periods=1, n_nodes=4, gains=(0.0, 0.0), dipole="paper",
+                    fallback=strategy_2(12.0), deorbit_weight=0.0, n_intervals=2,
+                    time_limit=0.5, horizon=1.0)

@@ -253,10 +253,10 @@ class OptimalStrategy:
         _check_integer("max_periods", max_periods, 1)
         _check_positive("time_limit", time_limit, " [s]")
         try:
-            gains = tuple(float(g) for g in gains)
+            pair = tuple(float(g) for g in gains)
         except (TypeError, ValueError):
-            gains = ()
-        if len(gains) != 2 or not all(math.isfinite(g) for g in gains):
+            pair = ()
+        if len(pair) != 2 or not all(math.isfinite(g) for g in pair):
             raise ValueError(f"gains = {gains!r}; valid: two finite numbers (k_H, k_Hdot)")
         if fallback is not None and not isinstance(fallback, DirectStrategy):
             raise ValueError(f"fallback = {fallback!r}; valid: a baselines.direct."
@@ -272,7 +272,7 @@ class OptimalStrategy:
         self.n_nodes = int(n_nodes)
         self.max_current = float(max_current)
         self.dipole_choice = dipole
-        self.gains = gains
+        self.gains = pair
         self.warm_start = bool(warm_start)
         self.time_limit = float(time_limit)
         self.fallback = fallback if fallback is not None else strategy_2(18.0)
