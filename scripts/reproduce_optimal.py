@@ -12,8 +12,17 @@ single-threaded); strategies 1 and 2 run afterwards in the compiled loop. Writes
 - ``fig_deorbit_vs_chi.png``: deorbit time against chi (strategies 1, 2 from
   ``results/reproduction_literal.json`` when present, else run here), strategy 3 beside.
 
-    python scripts/reproduce_optimal.py                  # full deorbits, ~5 minutes
+    python scripts/reproduce_optimal.py                  # full deorbits, ~1 minute
     python scripts/reproduce_optimal.py --max-days 5     # smoke run
+    python scripts/reproduce_optimal.py --solver legacy  # the legacy solver, ~5 minutes
+
+``--random-starts K`` instead compares solvers over K seeded random starts at one
+inclination (libration angles uniform in +-10 deg, rates +-0.2 in units of the orbital
+rate, argument of latitude and Greenwich angle uniform in 0-360 deg, epoch 2024-01-01 plus
+0-100 days, F10.7 = F10.7a uniform in 70-150, Ap 5; the same starts for every solver)
+and writes ``optimal_random_starts.json``:
+
+    python scripts/reproduce_optimal.py --random-starts 16 --solvers fast legacy
 """
 
 from __future__ import annotations
@@ -42,7 +51,15 @@ from baselines.optimal import (  # noqa: E402
     OPTIMAL_DEORBIT_WEIGHT,  # noqa: E402
     OptimalStrategy,
 )
-from edt_gym import Environment, InitialOrbit, Settings, Simulator  # noqa: E402
+from edt_gym import (  # noqa: E402
+    Environment,
+    InitialLibration,
+    InitialOrbit,
+    Settings,
+    Simulator,
+)
+from edt_gym.constants import MU_EARTH, R_EARTH  # noqa: E402
+from edt_gym.simulator import field_end_seconds  # noqa: E402
 
 PAPER_S3 = {44.0: 125.92, 65.0: 172.74}
 PAPER_S2_CHI18 = {44.0: 127.03, 65.0: 150.61}
@@ -51,27 +68,108 @@ CHI = 18.0
 INCLINATIONS = (44.0, 65.0)
 
 
+SOLVERS = {"fast": True, "legacy": False}
+RANDOM_SEED = 10
+
+
+def random_starts(n, seed=RANDOM_SEED):
+    """n seeded random starts (dicts of the drawn numbers), the same for every solver."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for r in rng.uniform(size=(n, 8)):
+        out.append({"pitch_deg": -10 + 20 * r[0], "roll_deg": -10 + 20 * r[1],
+                    "pitch_rate_nd": -0.2 + 0.4 * r[2], "roll_rate_nd": -0.2 + 0.4 * r[3],
+                    "u_deg": 360 * r[4], "greenwich_deg": 360 * r[5],
+                    "epoch_days": 100 * r[6], "f107": 70 + 80 * r[7]})
+    return out
+
+
+def start_parameters(inclination_deg, start=None):
+    """Simulator keyword arguments of the paper's start (start None) or a random one."""
+    if start is None:
+        return {"orbit": InitialOrbit(inclination_deg=inclination_deg),
+                "environment": Environment()}
+    a = R_EARTH + 500.0e3
+    n = math.sqrt(MU_EARTH / a**3)
+    epoch = np.datetime64("2024-01-01T00:00:00", "s") + np.timedelta64(
+        int(round(start["epoch_days"] * 86400)), "s")
+    env = Environment(epoch=str(epoch), f107=start["f107"], f107a=start["f107"], ap=5.0,
+                      greenwich_angle_deg=start["greenwich_deg"])
+    return {"orbit": InitialOrbit(inclination_deg=inclination_deg,
+                                  true_anomaly_deg=start["u_deg"]),
+            "libration": InitialLibration(pitch_deg=start["pitch_deg"],
+                                          roll_deg=start["roll_deg"],
+                                          pitch_rate=start["pitch_rate_nd"] * n,
+                                          roll_rate=start["roll_rate_nd"] * n),
+            "environment": env}
+
+
 def run_strategy3(inclination_deg, deorbit_weight=OPTIMAL_DEORBIT_WEIGHT,
                   n_nodes=DEFAULT_NODES, max_days=365.0, record_interval=60.0,
-                  dipole=None, warm_start=True):
+                  dipole=None, warm_start=True, solver="fast", start=None):
     """One full strategy-3 deorbit; returns a dict (summary, strategy counters, wall time,
-    history arrays)."""
-    sim = Simulator(orbit=InitialOrbit(inclination_deg=inclination_deg),
-                    environment=Environment(), settings=Settings())
+    load average, history arrays). start: None (the paper's) or a :func:`random_starts`
+    entry; max_days is cut to the field model's span."""
+    sim = Simulator(settings=Settings(), **start_parameters(inclination_deg, start))
+    max_days = min(max_days, field_end_seconds(sim.environments[0]) / 86400.0 - 0.01)
     strat = OptimalStrategy(deorbit_weight=deorbit_weight, n_nodes=n_nodes, dipole=dipole,
-                            warm_start=warm_start)
-    strat.attach(sim)  # builds the problem before the clock starts
-    start = time.perf_counter()
+                            warm_start=warm_start, fast=SOLVERS[solver])
+    strat.attach(sim)  # builds (or loads) the problem before the clock starts
+    load = os.getloadavg()
+    start_clock = time.perf_counter()
     res = sim.run_deorbit(strat, max_days=max_days, record_interval=record_interval,
                           progress=False)
-    wall = time.perf_counter() - start
-    return {"inclination_deg": inclination_deg, "summary": res.summary(0),
-            "strategy": strat.summary(), "wall_seconds": wall,
+    wall = time.perf_counter() - start_clock
+    return {"inclination_deg": inclination_deg, "solver": solver, "start": start,
+            "summary": res.summary(0), "strategy": strat.summary(), "wall_seconds": wall,
+            "load_average_start": list(load), "load_average_end": list(os.getloadavg()),
             "history": {k: np.asarray(v) for k, v in res.history[0].items()}}
 
 
 def _run_strategy3_args(args):
     return run_strategy3(*args)
+
+
+def _run_random(args):
+    k, inc, w_e, solver, max_days, start = args
+    r = run_strategy3(inc, w_e, DEFAULT_NODES, max_days, 600.0, solver=solver, start=start)
+    r.pop("history")
+    r["start_index"] = k
+    return r
+
+
+def compare_random(args):
+    """Deorbit days and peak libration over seeded random starts, per solver."""
+    starts = random_starts(args.random_starts)
+    tasks = [(k, args.inclination, args.w_e, solver, args.max_days, st)
+             for solver in args.solvers for k, st in enumerate(starts)]
+    start = time.perf_counter()
+    with mp.get_context("spawn").Pool(args.processes) as pool:
+        rows = list(pool.imap_unordered(_run_random, tasks))
+    rows.sort(key=lambda r: (r["solver"], r["start_index"]))
+    out = {"inclination_deg": args.inclination, "deorbit_weight": args.w_e,
+           "seed": RANDOM_SEED, "n_starts": args.random_starts, "starts": starts,
+           "wall_seconds": time.perf_counter() - start, "rows": rows, "medians": {}}
+    print("| solver | start | days (osc.) | max theta | max phi | solves | failures | "
+          "wall [s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        s, sv = r["summary"], r["strategy"]
+        print(f"| {r['solver']} | {r['start_index']} | {s['days_goal_osculating']:.2f} | "
+              f"{s['max_abs_theta_deg']:.1f} | {s['max_abs_phi_deg']:.1f} | "
+              f"{sv['n_solves']} | {sv['n_failures']} | {r['wall_seconds']:.0f} |")
+    for solver in args.solvers:
+        days = [r["summary"]["days_goal_osculating"] for r in rows if r["solver"] == solver]
+        out["medians"][solver] = float(np.median(days))
+        print(f"{solver}: median {np.median(days):.2f} days over {len(days)} starts")
+    if len(args.solvers) == 2:
+        a, b = (out["medians"][s] for s in args.solvers)
+        out["median_ratio"] = a / b
+        print(f"median ratio {args.solvers[0]} / {args.solvers[1]}: {a / b:.4f}")
+    args.out.mkdir(parents=True, exist_ok=True)
+    with open(args.out / "optimal_random_starts.json", "w") as f:
+        json.dump(_clean(out), f, indent=1)
+    print(f"wrote {args.out / 'optimal_random_starts.json'}")
 
 
 def run_direct(max_days, record_interval=60.0):
@@ -284,15 +382,28 @@ def main(argv=None):
     ap.add_argument("--dipole", choices=("simulation", "paper"), default="simulation",
                     help="the OCP's dipole: IGRF degree 1 at the epoch (default) or the "
                          "paper's (alpha_m = 256, beta_m = 11.7 deg)")
+    ap.add_argument("--solver", choices=sorted(SOLVERS), default="fast",
+                    help="strategy 3's solver: fast (compiled, 10 x 5 mesh, default) or "
+                         "legacy (single-interval LG, the first results' solver)")
+    ap.add_argument("--random-starts", type=int, default=0, metavar="K",
+                    help="compare solvers over K seeded random starts instead")
+    ap.add_argument("--solvers", nargs="+", choices=sorted(SOLVERS), default=["fast"],
+                    help="with --random-starts: the solvers to run")
+    ap.add_argument("--inclination", type=float, default=44.0,
+                    help="with --random-starts: the inclination [deg]")
+    ap.add_argument("--processes", type=int, default=2)
     ap.add_argument("--out", type=Path, default=REPO / "results")
     args = ap.parse_args(argv)
+    if args.random_starts:
+        return compare_random(args)
     dipole = None if args.dipole == "simulation" else "paper"
     args.out.mkdir(parents=True, exist_ok=True)
 
     start = time.perf_counter()
-    tasks = [(inc, args.w_e, args.nodes, args.max_days, 60.0, dipole) for inc in INCLINATIONS]
+    tasks = [(inc, args.w_e, args.nodes, args.max_days, 60.0, dipole, True, args.solver)
+             for inc in INCLINATIONS]
     ctx = mp.get_context("spawn")
-    with ctx.Pool(2) as pool:
+    with ctx.Pool(args.processes) as pool:
         results = pool.map(_run_strategy3_args, tasks)
     s3 = {r["inclination_deg"]: r for r in results}
     direct, wall_direct = run_direct(args.max_days)
@@ -312,6 +423,9 @@ def main(argv=None):
     print(table(s3, direct))
     out = {"configuration": {
         "deorbit_weight": args.w_e, "n_nodes": args.nodes, "warm_start": True,
+        "solver": args.solver,
+        "n_intervals": s3[INCLINATIONS[0]]["strategy"]["n_intervals"],
+        "ipopt_tol": s3[INCLINATIONS[0]]["strategy"]["ipopt_tol"],
         "current_representation": "piecewise constant on Gauss-weight cells",
         "state_reference": "collocation polynomial (barycentric Lagrange)",
         "clock": "argument of latitude since the start of the horizon",
@@ -328,7 +442,9 @@ def main(argv=None):
             "error_percent_osculating": _pct(ours, PAPER_S3[inc]),
             "error_percent_mean": _pct(None if r["summary"]["tumbled"]
                                        else r["summary"]["days_goal_mean"], PAPER_S3[inc]),
-            "solver": r["strategy"], "wall_seconds": r["wall_seconds"]}
+            "solver": r["strategy"], "wall_seconds": r["wall_seconds"],
+            "load_average_start": r["load_average_start"],
+            "load_average_end": r["load_average_end"]}
         for kind, paper in (("constant", PAPER_S1_CHI18[inc]), ("signed", PAPER_S2_CHI18[inc])):
             s = direct[(inc, kind)]["summary"]
             out["direct_chi18"][f"{inc:.0f}_{kind}"] = {

@@ -10,6 +10,7 @@ Runs two deorbits at a time (two processes). Writes ``results/wE_tradeoff.json``
 
     python scripts/wE_tradeoff.py                          # 44 deg, w_E 0.2 ... 1.0
     python scripts/wE_tradeoff.py --weights 0.3 0.4 --max-days 30
+    python scripts/wE_tradeoff.py --solver legacy          # the first results' solver
 """
 
 from __future__ import annotations
@@ -35,14 +36,14 @@ WEIGHTS = (0.2, 0.25, 0.3, 0.4, 0.6, 1.0)
 
 
 def _one(args):
-    inc, w, nodes, max_days = args
-    r = run_strategy3(inc, w, nodes, max_days, 600.0)
+    inc, w, nodes, max_days, solver = args
+    r = run_strategy3(inc, w, nodes, max_days, 600.0, solver=solver)
     r.pop("history")
     r["deorbit_weight"] = w
     return r
 
 
-def figure(rows, s2_rows, inc, path):
+def figure(rows, s2_rows, inc, path, solver="fast"):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -74,7 +75,7 @@ def figure(rows, s2_rows, inc, path):
     ax.set_xlabel("maximum |theta|, |phi| over the deorbit [deg]")
     ax.set_ylabel("deorbit time, osculating a 500 -> 450 km [days]")
     ax.set_title(f"strategy 3, i = {inc:.0f} deg: the w_E trade-off (N = 50, warm start,\n"
-                 "piecewise-constant current; x: tumbled, at its tumble day)", fontsize=10)
+                 f"{solver} solver; x: tumbled, at its tumble day)", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -89,10 +90,13 @@ def main(argv=None):
     ap.add_argument("--nodes", type=int, default=50)
     ap.add_argument("--max-days", type=float, default=365.0)
     ap.add_argument("--processes", type=int, default=2)
+    ap.add_argument("--solver", choices=("fast", "legacy"), default="fast",
+                    help="strategy 3's solver (scripts/reproduce_optimal.py)")
     ap.add_argument("--out", type=Path, default=REPO / "results")
     args = ap.parse_args(argv)
     start = time.perf_counter()
-    tasks = [(args.inclination, w, args.nodes, args.max_days) for w in args.weights]
+    tasks = [(args.inclination, w, args.nodes, args.max_days, args.solver)
+             for w in args.weights]
     with mp.get_context("spawn").Pool(args.processes) as pool:
         rows = sorted(pool.imap_unordered(_one, tasks), key=lambda r: r["deorbit_weight"])
     wall = time.perf_counter() - start
@@ -115,10 +119,11 @@ def main(argv=None):
     with open(args.out / "wE_tradeoff.json", "w") as f:
         json.dump(_clean({"inclination_deg": args.inclination, "n_nodes": args.nodes,
                           "warm_start": True, "max_days": args.max_days,
+                          "solver": args.solver,
                           "current_representation": "piecewise constant on Gauss-weight "
                                                     "cells",
                           "wall_seconds": wall, "rows": rows}), f, indent=1)
-    figure(rows, s2_rows, args.inclination, args.out / "fig_wE_tradeoff.png")
+    figure(rows, s2_rows, args.inclination, args.out / "fig_wE_tradeoff.png", args.solver)
     print(f"wrote {args.out / 'wE_tradeoff.json'} and fig_wE_tradeoff.png; wall {wall:.0f} s")
 
 
