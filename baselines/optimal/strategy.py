@@ -95,15 +95,17 @@ N_F = 7
 
 
 @nb.njit(cache=True)
-def clock_kernel(u, running, ctl, cfg):
-    """Advance each running system's clock by the change of u since the last period and
-    flag (K_NEED) the systems whose plan has run out; returns how many."""
+def clock_kernel(u, running, ctl, cfg, n_periods):
+    """Advance each running system's clock by the change of u since the last period,
+    count the period, and flag (K_NEED) the systems whose plan has run out; returns how
+    many."""
     n_need = 0
     horizon, max_periods = cfg[F_HORIZON], cfg[F_MAX_PERIODS]
     for i in range(u.shape[0]):
         ctl[i, K_NEED] = 0.0
         if not running[i]:
             continue
+        n_periods[i] += 1
         if not math.isnan(ctl[i, K_U_LAST]):
             ctl[i, K_S] += (u[i] - ctl[i, K_U_LAST] + math.pi) % (2.0 * math.pi) - math.pi
         ctl[i, K_U_LAST] = u[i]
@@ -121,7 +123,8 @@ def clock_kernel(u, running, ctl, cfg):
 def track_kernel(states, omega, b_terms, running, ctl, cfg, plan_x, plan_i, points, bary,
                  local_edges, gain, out):
     """The tracking law for every running system with a plan, into out [A]; the others
-    get 0 (the fallback's currents are Python's business).
+    get 0. Returns how many running systems have no plan (the fallback's currents are
+    Python's business).
 
     plan_x (N, K, M+1, 4): each interval's collocation data; plan_i (N, K M) [A];
     gain (N, 2): (m_M - m_S, 2 m m*) of each system.
@@ -132,9 +135,13 @@ def track_kernel(states, omega, b_terms, running, ctl, cfg, plan_x, plan_i, poin
     k_h, k_hd, i_max, q_min = cfg[F_K_H], cfg[F_K_HD], cfg[F_I_MAX], cfg[F_Q_MIN]
     x = np.empty(4)
     ref = np.empty(4)
+    n_without = 0
     for i in range(states.shape[0]):
         out[i] = 0.0
-        if not running[i] or ctl[i, K_HAS_PLAN] == 0.0:
+        if not running[i]:
+            continue
+        if ctl[i, K_HAS_PLAN] == 0.0:
+            n_without += 1
             continue
         s = ctl[i, K_S]
         j = min(max(int(math.floor(s / h)), 0), n_int - 1)
@@ -178,6 +185,7 @@ def track_kernel(states, omega, b_terms, running, ctl, cfg, plan_x, plan_i, poin
         if abs(q1) >= q_min:
             total -= (k_h * (x[1] - ref[1]) + k_hd * (x[3] - ref[3])) / q1
         out[i] = min(max(total, -i_max), i_max)
+    return n_without
 
 
 # --------------------------------------------------------------------------- strategy
@@ -470,14 +478,12 @@ class OptimalStrategy:
             self._bind(sim)
         running = sim.running
         ctl = self._ctl
-        if clock_kernel(sim.argument_of_latitude, running, ctl, self._cfg):
+        if clock_kernel(sim.argument_of_latitude, running, ctl, self._cfg, self._n_periods):
             self._solve(sim, np.flatnonzero(ctl[:, K_NEED]))
-        self._n_periods += running
         out = self._out
-        track_kernel(sim.states, sim.orbit_rate, sim.switch_terms, running, ctl, self._cfg,
-                     self._plan_x, self._plan_i, self._points, self._bary, self._local_edges,
-                     self._gain, out)
-        if not ctl[running, K_HAS_PLAN].all():
+        if track_kernel(sim.states, sim.orbit_rate, sim.switch_terms, running, ctl, self._cfg,
+                        self._plan_x, self._plan_i, self._points, self._bary,
+                        self._local_edges, self._gain, out):
             self._fallback_currents(sim, np.flatnonzero(running & (ctl[:, K_HAS_PLAN] == 0.0)),
                                     out)
         return out.copy()
