@@ -174,7 +174,7 @@ class LibrationOCP:
         if tol is not None:
             base["tol"] = float(tol)
         base.update(ipopt_options or {})
-        warm = dict(base, **(FAST_WARM if self.fast else LEGACY_WARM), **(warm_options or {}))
+        warm = {**base, **(FAST_WARM if self.fast else LEGACY_WARM), **(warm_options or {})}
         self.ipopt_options, self.ipopt_warm_options = base, warm
         key = None
         if self.parametric:
