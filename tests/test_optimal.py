@@ -24,6 +24,7 @@ from baselines.optimal import (
     Dipole,
     LibrationOCP,
     OptimalStrategy,
+    codegen,
     control_coefficient,
     dipole_field_hat,
     horizon_context,
@@ -32,7 +33,6 @@ from baselines.optimal import (
     torque_terms,
     tracking_current,
 )
-from baselines.optimal import codegen
 from edt_gym import Environment, InitialLibration, InitialOrbit, Simulator, TetherSystem
 from edt_gym.constants import OMEGA_EARTH, R_EARTH
 from edt_gym.observation import observe
@@ -481,3 +481,15 @@ def test_valid_edge_arguments_are_accepted():
     OptimalStrategy(max_periods=1, n_nodes=4, gains=(0.0, 0.0), dipole="paper",
                     fallback=strategy_2(12.0), deorbit_weight=0.0, n_intervals=2,
                     time_limit=0.5, horizon=1.0)
+
+
+def test_strategy_pickles_as_its_settings():
+    """A used strategy pickles (e.g. into a Ray task) as its settings: the copy has no
+    plan or counters, and from a fresh simulator flies the original's first currents."""
+    import pickle
+
+    strat = OptimalStrategy(deorbit_weight=0.3, compiled=False)
+    first = [strat(Simulator()) for _ in range(1)][0]
+    copy = pickle.loads(pickle.dumps(strat))
+    assert copy.deorbit_weight == 0.3 and copy.n_solves == 0 and copy.plan is None
+    assert copy(Simulator())[0] == pytest.approx(first[0], abs=1e-12)

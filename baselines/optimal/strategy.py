@@ -216,6 +216,11 @@ def _check_integer(name, value, low):
         raise ValueError(f"{name} = {value!r}; valid: an integer >= {low}")
 
 
+_SETTINGS = ("deorbit_weight", "n_nodes", "max_current", "dipole_choice", "gains",
+             "warm_start", "time_limit", "fallback", "max_periods", "horizon", "fast",
+             "n_intervals", "compiled")
+
+
 class OptimalStrategy:
     """Strategy 3: receding-horizon LG reference, re-solved every orbit, tracked by (29)-(31).
 
@@ -226,7 +231,8 @@ class OptimalStrategy:
     epoch's Greenwich angle and the field model, which the observation does not carry),
     then ``strategy.predict(obs)`` at every control period returns the current over
     I_max (single-system simulators). A controller belongs to one simulator: given
-    another one, it starts afresh (as :meth:`reset`).
+    another one, it starts afresh (as :meth:`reset`); it pickles as its settings (a copy,
+    e.g. in a Ray worker, starts afresh too).
 
     deorbit_weight: w_E of f_F, in [0, 100). n_nodes: N, LG nodes per horizon, an integer
     >= 4. max_current: I_max [A], finite > 0. dipole: None (the simulation's field model's
@@ -417,6 +423,17 @@ class OptimalStrategy:
                                 2.0 * s.total_mass * s.reduced_mass] for s in sim.systems])
         self._gain_coef = np.array([gain_coefficient(s) for s in sim.systems])
         self._bound = sim
+
+    def __getstate__(self):
+        # The settings travel (e.g. to a Ray worker); problems, plans and the simulator
+        # binding do not (CasADi functions do not pickle): a copy starts afresh.
+        state = {k: v for k, v in self.__dict__.items() if k in _SETTINGS}
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._problems, self._dipoles, self._sim, self._bound, self.n = {}, {}, None, None, 0
+        self.reset()
 
     def attach(self, simulator):
         """Give ``predict`` the simulator whose state it controls (the documented accessor:
