@@ -489,7 +489,7 @@ def test_strategy_pickles_as_its_settings():
     import pickle
 
     strat = OptimalStrategy(deorbit_weight=0.3, compiled=False)
-    first = [strat(Simulator()) for _ in range(1)][0]
+    first = strat(Simulator())
     copy = pickle.loads(pickle.dumps(strat))
     assert copy.deorbit_weight == 0.3 and copy.n_solves == 0 and copy.plan is None
     assert copy(Simulator())[0] == pytest.approx(first[0], abs=1e-12)
