@@ -569,14 +569,16 @@ def bench_optimal_deorbit(max_days, repeats, fast):
     from baselines.optimal import OptimalStrategy
     from edt_gym import InitialOrbit
 
-    samples, extra, loads = [], {}, []
+    samples, extra, loads, cpu = [], {}, [], []
     for _ in range(repeats):
         sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
         strat = OptimalStrategy(fast=fast).attach(sim)
         load = _load()
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         res = sim.run_deorbit(strat, max_days=max_days, progress=False)
         wall = time.perf_counter() - t
+        # CPU time beside the wall: on a shared machine it shows what contention added.
+        cpu.append(time.process_time() - c)
         samples.append(wall)
         loads.append([load, _load()])
         s = strat.summary()
@@ -594,7 +596,7 @@ def bench_optimal_deorbit(max_days, repeats, fast):
     label = "fast" if fast else "legacy"
     return figure(f"strategy 3: deorbit at 44 deg ({max_days:g} days max, {label})", samples,
                   "s", repeats, target=OPTIMAL_TARGETS["deorbit"] if max_days >= 365 else None,
-                  load_average=loads, **extra)
+                  load_average=loads, cpu_seconds=cpu, **extra)
 
 
 def main_optimal(argv=None) -> int:
@@ -623,7 +625,8 @@ def main_optimal(argv=None) -> int:
     info["load_average_end"] = list(os.getloadavg())
     print(table(figures))
     d = figures["optimal_deorbit_s"]
-    print(f"deorbit: {d['days_goal_osculating']:.2f} days, {d['n_solves']} solves "
+    print(f"deorbit: CPU {statistics.median(d['cpu_seconds']):.1f} s, "
+          f"{d['days_goal_osculating']:.2f} days, {d['n_solves']} solves "
           f"({d['solve_wall_total']:.1f} s, median {d['solve_wall_median'] * 1e3:.1f} ms, "
           f"{d['solve_iterations_median']:g} iterations), loop {d['loop_wall']:.1f} s "
           f"({d['loop_us_per_period']:.0f} us per period); load {info['load_average_end']}")
