@@ -541,24 +541,30 @@ def bench_optimal_solve(repeats, fast):
     x0 = sim_nondimensional_state(sim)
     ocp.solve(x0, ctx)  # warm-up (first call allocations)
     load = _load()
-    cold = [ocp.solve(x0 + np.array([0.01 * k, -0.01 * k, 0.0, 0.0]), ctx).wall
-            for k in range(repeats)]
+    cold, cold_cpu = [], []
+    for k in range(repeats):
+        c0 = time.process_time()
+        cold.append(ocp.solve(x0 + np.array([0.01 * k, -0.01 * k, 0.0, 0.0]), ctx).wall)
+        cold_cpu.append(time.process_time() - c0)
     load_cold = [load, _load()]
     sol = ocp.solve(x0, ctx)
-    warm, iters = [], []
+    warm, warm_cpu, iters = [], [], []
     for k in range(repeats + 1):
         c = ctx.copy()
         c[2] += 0.42 * (k + 1)  # the Earth turns about 24 deg per orbit
+        c0 = time.process_time()
         sol = ocp.solve(sol.end_state, c, warm=sol)
         if k:  # the first warm solve may also build the warm solver
+            warm_cpu.append(time.process_time() - c0)
             warm.append(sol.wall)
             iters.append(sol.iterations)
     label = "fast" if fast else "legacy"
     return (figure(f"strategy 3: one-orbit solve, cold (N = 50, {label})", cold, "s",
-                   repeats, load_average=load_cold),
+                   repeats, load_average=load_cold, cpu_median=statistics.median(cold_cpu)),
             figure(f"strategy 3: one-orbit solve, warm (N = 50, {label})", warm, "s",
                    repeats, target=OPTIMAL_TARGETS["warm"],
                    median_iterations=statistics.median(iters),
+                   cpu_median=statistics.median(warm_cpu),
                    load_average=[load_cold[1], _load()]))
 
 
