@@ -280,7 +280,7 @@ def test_tracking_current_formula():
 
 
 def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
-    """Every solve forced to fail (an exception, then an IPOPT wall-time limit): the
+    """Every solve forced to fail (an exception, then IPOPT's time limit): the
     strategy uses strategy 2's switch for those orbits, counts them, and the run goes on;
     once the solver works again the reference is used."""
     sim = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
@@ -304,12 +304,14 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
     assert strat.n_solves == 3 and strat.n_failures == 2
     assert strat.plan is not None
 
-    timed = OptimalStrategy(n_nodes=50, time_limit=1e-4, warm_start=False, fast=False)
-    sim2 = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
-    res = sim2.run_deorbit(timed, max_days=0.1, progress=False)
-    assert timed.n_failures >= 1 and timed.n_fallback_periods == timed.n_periods
-    assert "WallTime" in timed.solves[0].status
-    assert res.days_simulated[0] == pytest.approx(0.1, abs=1e-3)
+    # A time limit no solve can meet: wall-clock for the legacy solver, CPU for the fast.
+    for fast, clock in ((False, "WallTime"), (True, "CpuTime")):
+        timed = OptimalStrategy(n_nodes=50, time_limit=1e-4, warm_start=False, fast=fast)
+        sim2 = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
+        res = sim2.run_deorbit(timed, max_days=0.1, progress=False)
+        assert timed.n_failures >= 1 and timed.n_fallback_periods == timed.n_periods
+        assert clock in timed.solves[0].status
+        assert res.days_simulated[0] == pytest.approx(0.1, abs=1e-3)
 
 
 def test_two_day_closed_loop_is_stable_and_deorbits():

@@ -126,7 +126,8 @@ class LibrationOCP:
     n_nodes: N, the LG nodes over the horizon; horizon: its length in argument of latitude
     [rad]; max_current: I_max [A]; dipole and system fix the model; angle_bound [rad]
     bounds theta and phi at the nodes (away from the roll singularity); time_limit [s] is
-    IPOPT's wall-clock limit per solve. w_E and the frozen orbit are parameters of
+    IPOPT's limit per solve, on CPU time for the fast solver and on wall-clock time for the
+    legacy one. w_E and the frozen orbit are parameters of
     :meth:`solve` (through ``context``), so one problem serves a whole run.
 
     fast: the fast solver (module docstring); False is the legacy one. n_intervals: K
@@ -168,9 +169,12 @@ class LibrationOCP:
                                 self.max_current, self.horizon])
         limit_blas_threads(1)
 
+        # The fast solver's limit is on CPU time: on a loaded machine a wall-clock limit
+        # trips on other processes' work and sends orbits to the fallback, so that the
+        # results would depend on the load. The legacy solver keeps its wall-clock limit.
+        clock = "max_cpu_time" if self.fast else "max_wall_time"
         base = {"print_level": 0, "sb": "yes", "max_iter": int(max_iter),
-                "max_wall_time": self.time_limit,
-                **(FAST_OPTIONS if self.fast else LEGACY_OPTIONS)}
+                clock: self.time_limit, **(FAST_OPTIONS if self.fast else LEGACY_OPTIONS)}
         if tol is not None:
             base["tol"] = float(tol)
         base.update(ipopt_options or {})

@@ -238,7 +238,8 @@ class OptimalStrategy:
     >= 4. max_current: I_max [A], finite > 0. dipole: None (the simulation's field model's
     degree-1 dipole at the epoch), 'paper', or a :class:`Dipole`. gains: (k_H, k_Hdot),
     finite. warm_start: start each solve from the previous solution (primal and
-    multipliers). time_limit [s]: IPOPT's wall-clock limit per solve, finite > 0.
+    multipliers). time_limit [s]: IPOPT's limit per solve, finite > 0: CPU time for the
+    fast solver (so that machine load does not trip it), wall-clock time for the legacy one.
     fallback: the :class:`baselines.direct.DirectStrategy` flown for an orbit whose solve
     failed or timed out (default strategy 2 at chi = 18 deg). max_periods: re-solve after
     this many control periods even if the horizon has not run out, an integer >= 1.
