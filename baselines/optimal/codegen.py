@@ -29,8 +29,10 @@ from pathlib import Path
 log = logging.getLogger(__name__)
 
 CACHE_ENV = "EDT_GYM_CACHE_DIR"
-# -O1: most of -O2's speed on CasADi's straight-line code at half the compile time.
-DEFAULT_FLAGS = ("-O1",)
+# -O2: the NLP's functions 20 % faster than at -O1 (0.69 against 0.86 ms a solve) for a
+# compile of about 40 s instead of 20, once per machine. No -march=native and no
+# -ffast-math: either could change the floating-point results.
+DEFAULT_FLAGS = ("-O2",)
 SOURCE_NAME = "edt_ocp"  # fixed, so that the generated text (and its hash) is reproducible
 
 
