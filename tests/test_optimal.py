@@ -41,7 +41,7 @@ pytestmark = pytest.mark.optimal
 
 W_E = 0.4
 # The two solvers: the legacy one (single-interval LG, tol 1e-8) and the fast one (10 x 5
-# mesh, tol 1e-5; compiled C unless said otherwise).
+# mesh, tol 1e-5 cold and 1e-4 warm; compiled C unless said otherwise).
 SOLVERS = {"legacy": {"fast": False}, "fast": {"fast": True}}
 
 

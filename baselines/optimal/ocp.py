@@ -18,9 +18,9 @@ Two solvers, one class:
 - ``fast=True``: the same 50 nodes as K = 10 intervals of 5 (the KKT matrix becomes
   block-sparse), the NLP's functions compiled to C (:mod:`baselines.optimal.codegen`) with
   the model constants, the horizon and I_max as parameters (so one library serves every
-  dipole, system and horizon of that mesh shape), and IPOPT at tol 1e-5 with a tighter
-  warm start. The tolerance is what the tracking law can use: 1e-5 rad is far below its
-  errors of degrees.
+  dipole, system and horizon of that mesh shape), and IPOPT at tol 1e-5 for a cold solve
+  and 1e-4 for a warm one, warm-started 1e-3 off the bounds. The tolerance is what the
+  tracking law can use: 1e-4 rad is far below its errors of degrees.
 """
 
 from __future__ import annotations
@@ -60,9 +60,13 @@ FAST_OPTIONS = {"tol": 1e-5, "mu_strategy": "adaptive", "mumps_permuting_scaling
                 "mumps_scaling": 0}
 # A push of 1e-3 keeps the warm start off the bounds the bang-bang current sits on, which
 # IPOPT leaves faster than from 1e-6 (8-9 iterations against 13 on recorded solves).
+# Warm solves stop at tol 1e-4: collocation residuals and the other KKT errors below
+# 1e-4 (rad, rad per rad of u), far below the tracking law's errors of degrees; 8.2
+# iterations on average against 9.6 at 1e-5 on recorded closed-loop problems, costs the
+# same within 1e-4 (median). Cold solves (a run's first) keep 1e-5.
 FAST_WARM = {"warm_start_init_point": "yes", "warm_start_bound_push": 1e-3,
              "warm_start_mult_bound_push": 1e-3, "warm_start_slack_bound_push": 1e-3,
-             "mu_init": 1e-4}
+             "mu_init": 1e-4, "tol": 1e-4}
 
 N_MODEL = 5  # parametric problems: sin(beta_m), cos(beta_m), C_u, I_max, horizon
 
@@ -135,7 +139,8 @@ class LibrationOCP:
 
     fast: the fast solver (module docstring); False is the legacy one. n_intervals: K
     (default :func:`default_intervals`); compiled: generate and compile C for the NLP's
-    functions (default: fast). tol, ipopt_options, warm_options override IPOPT settings.
+    functions (default: fast). tol (both solves), ipopt_options (both) and warm_options
+    (warm solves) override IPOPT settings.
     """
 
     def __init__(self, n_nodes: int = DEFAULT_NODES, horizon: float = TWO_PI,
@@ -178,10 +183,11 @@ class LibrationOCP:
         clock = "max_cpu_time" if self.fast else "max_wall_time"
         base = {"print_level": 0, "sb": "yes", "max_iter": int(max_iter),
                 clock: self.time_limit, **(FAST_OPTIONS if self.fast else LEGACY_OPTIONS)}
-        if tol is not None:
-            base["tol"] = float(tol)
         base.update(ipopt_options or {})
-        warm = {**base, **(FAST_WARM if self.fast else LEGACY_WARM), **(warm_options or {})}
+        warm = {**base, **(FAST_WARM if self.fast else LEGACY_WARM), **(ipopt_options or {}),
+                **(warm_options or {})}
+        if tol is not None:  # the caller's tolerance holds for cold and warm solves alike
+            base["tol"] = warm["tol"] = float(tol)
         self.ipopt_options, self.ipopt_warm_options = base, warm
         key = None
         if self.parametric:

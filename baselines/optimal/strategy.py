@@ -244,7 +244,7 @@ class OptimalStrategy:
     failed or timed out (default strategy 2 at chi = 18 deg). max_periods: re-solve after
     this many control periods even if the horizon has not run out, an integer >= 1.
     horizon: its length in argument of latitude [rad], finite > 0.
-    fast: the fast solver (compiled code, K = 10 intervals of 5 nodes, IPOPT at tol 1e-5;
+    fast: the fast solver (compiled code, K = 10 intervals of 5 nodes, IPOPT at tol 1e-4;
     :mod:`baselines.optimal.ocp`); False is the legacy solver strategy 3's first results
     were made with. n_intervals, compiled: override the fast/legacy choice of mesh and
     compilation (None: as ``fast`` says).
@@ -369,6 +369,7 @@ class OptimalStrategy:
                "n_intervals": None if ocp is None else ocp.n_intervals,
                "compiled": None if ocp is None else ocp.compiled,
                "ipopt_tol": None if ocp is None else ocp.ipopt_options["tol"],
+               "ipopt_warm_tol": None if ocp is None else ocp.ipopt_warm_options["tol"],
                "current_representation": "piecewise constant on Gauss-weight cells",
                "dipole": None if ocp is None else vars(ocp.dipole),
                "n_solves": int(self._n_solves[pick].sum()),
