@@ -106,14 +106,16 @@ def start_parameters(inclination_deg, start=None):
 
 def run_strategy3(inclination_deg, deorbit_weight=OPTIMAL_DEORBIT_WEIGHT,
                   n_nodes=DEFAULT_NODES, max_days=365.0, record_interval=60.0,
-                  dipole=None, warm_start=True, solver="fast", start=None):
+                  dipole=None, warm_start=True, solver="fast", start=None,
+                  n_intervals=None):
     """One full strategy-3 deorbit; returns a dict (summary, strategy counters, wall time,
     load average, history arrays). start: None (the paper's) or a :func:`random_starts`
     entry; max_days is cut to the field model's span."""
     sim = Simulator(settings=Settings(), **start_parameters(inclination_deg, start))
     max_days = min(max_days, field_end_seconds(sim.environments[0]) / 86400.0 - 0.01)
     strat = OptimalStrategy(deorbit_weight=deorbit_weight, n_nodes=n_nodes, dipole=dipole,
-                            warm_start=warm_start, fast=SOLVERS[solver])
+                            warm_start=warm_start, fast=SOLVERS[solver],
+                            n_intervals=n_intervals)
     strat.attach(sim)  # builds (or loads) the problem before the clock starts
     load = os.getloadavg()
     start_clock = time.perf_counter()
@@ -131,8 +133,9 @@ def _run_strategy3_args(args):
 
 
 def _run_random(args):
-    k, inc, w_e, solver, max_days, start = args
-    r = run_strategy3(inc, w_e, DEFAULT_NODES, max_days, 600.0, solver=solver, start=start)
+    k, inc, w_e, solver, max_days, start, n_intervals = args
+    r = run_strategy3(inc, w_e, DEFAULT_NODES, max_days, 600.0, solver=solver, start=start,
+                      n_intervals=n_intervals)
     r.pop("history")
     r["start_index"] = k
     return r
@@ -141,13 +144,14 @@ def _run_random(args):
 def compare_random(args):
     """Deorbit days and peak libration over seeded random starts, per solver."""
     starts = random_starts(args.random_starts)
-    tasks = [(k, args.inclination, args.w_e, solver, args.max_days, st)
+    tasks = [(k, args.inclination, args.w_e, solver, args.max_days, st, args.intervals)
              for solver in args.solvers for k, st in enumerate(starts)]
     start = time.perf_counter()
     with mp.get_context("spawn").Pool(args.processes) as pool:
         rows = list(pool.imap_unordered(_run_random, tasks))
     rows.sort(key=lambda r: (r["solver"], r["start_index"]))
     out = {"inclination_deg": args.inclination, "deorbit_weight": args.w_e,
+           "n_intervals": args.intervals,
            "seed": RANDOM_SEED, "n_starts": args.random_starts, "starts": starts,
            "wall_seconds": time.perf_counter() - start, "rows": rows, "medians": {}}
     print("| solver | start | days (osc.) | max theta | max phi | solves | failures | "
@@ -383,8 +387,10 @@ def main(argv=None):
                     help="the OCP's dipole: IGRF degree 1 at the epoch (default) or the "
                          "paper's (alpha_m = 256, beta_m = 11.7 deg)")
     ap.add_argument("--solver", choices=sorted(SOLVERS), default="fast",
-                    help="strategy 3's solver: fast (compiled, 10 x 5 mesh, default) or "
+                    help="strategy 3's solver: fast (compiled, 25 x 2 mesh, default) or "
                          "legacy (single-interval LG, the first results' solver)")
+    ap.add_argument("--intervals", type=int, default=None, metavar="K",
+                    help="LG intervals per horizon (default: the solver's)")
     ap.add_argument("--random-starts", type=int, default=0, metavar="K",
                     help="compare solvers over K seeded random starts instead")
     ap.add_argument("--solvers", nargs="+", choices=sorted(SOLVERS), default=["fast"],
@@ -400,8 +406,8 @@ def main(argv=None):
     args.out.mkdir(parents=True, exist_ok=True)
 
     start = time.perf_counter()
-    tasks = [(inc, args.w_e, args.nodes, args.max_days, 60.0, dipole, True, args.solver)
-             for inc in INCLINATIONS]
+    tasks = [(inc, args.w_e, args.nodes, args.max_days, 60.0, dipole, True, args.solver, None,
+              args.intervals) for inc in INCLINATIONS]
     ctx = mp.get_context("spawn")
     with ctx.Pool(args.processes) as pool:
         results = pool.map(_run_strategy3_args, tasks)

@@ -40,7 +40,7 @@ from edt_gym.observation import observe
 pytestmark = pytest.mark.optimal
 
 W_E = 0.4
-# The two solvers: the legacy one (single-interval LG, tol 1e-8) and the fast one (10 x 5
+# The two solvers: the legacy one (single-interval LG, tol 1e-8) and the fast one (25 x 2
 # mesh, tol 1e-5 cold and 1e-4 warm; compiled C unless said otherwise).
 SOLVERS = {"legacy": {"fast": False}, "fast": {"fast": True}}
 
@@ -174,14 +174,17 @@ def test_differentiation_matrix_is_exact_on_polynomials():
 
 @pytest.mark.parametrize("solver", sorted(SOLVERS))
 def test_short_horizon_converges_and_beats_constant_currents(sim44, solver):
-    """A quarter orbit with N = 20 (fast: 4 intervals of 5, uncompiled): IPOPT converges;
+    """A quarter orbit with N = 20 (fast: 10 intervals of 2, uncompiled): IPOPT converges;
     the collocation residual is below 1e-5 (the fast solver's tolerance; the legacy one
     reaches 1e-6); the optimal cost (collocated, and re-integrated by DOP853 under the
     piecewise constant current) is below that of zero current and of the best of 21
-    constant currents in [-I_max, I_max], each integrated by DOP853."""
+    constant currents in [-I_max, I_max], each integrated by DOP853. The start (25, 15
+    deg) swings enough for the optimum to beat the best constant by about 0.006; from
+    (10, 5 deg) a constant 0.1 A is within 2e-5 of it, below the meshes' discretisation
+    error, and the comparison would test nothing."""
     ocp = LibrationOCP(n_nodes=20, horizon=math.pi / 2, compiled=False, **SOLVERS[solver])
     ctx = horizon_context(sim44, ocp.dipole, W_E)
-    x0 = np.array([math.radians(10.0), math.radians(5.0), 0.0, 0.0])
+    x0 = np.array([math.radians(25.0), math.radians(15.0), 0.0, 0.0])
     sol = ocp.solve(x0, ctx)
     assert sol.success, sol.status
     assert ocp.residual(sol) < (1e-6 if solver == "legacy" else 1e-5)
@@ -192,8 +195,8 @@ def test_short_horizon_converges_and_beats_constant_currents(sim44, solver):
         _, c = _integrate_piecewise(x0, [0.0, ocp.horizon], [cur], ctx, ocp.dipole, ocp.c_u)
         constant.append(c)
     zero = constant[10]
-    assert sol.cost < zero and sol.cost < min(constant)
-    assert cost_reint < min(constant)
+    assert sol.cost < zero and sol.cost < min(constant) - 0.003
+    assert cost_reint < min(constant) - 0.003
     # The collocated cost is the quadrature of the re-integrated one (within 2 %).
     assert sol.cost == pytest.approx(cost_reint, rel=0.02, abs=0.01)
 

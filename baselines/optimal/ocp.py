@@ -15,7 +15,7 @@ Two solvers, one class:
   evaluated by CasADi's virtual machine, IPOPT at tol 1e-8. Its KKT matrix is dense
   (the differentiation matrix couples all 50 nodes), so each IPOPT iteration factorises a
   dense 450 x 450 system: 0.06-0.1 s a solve.
-- ``fast=True``: the same 50 nodes as K = 10 intervals of 5 (the KKT matrix becomes
+- ``fast=True``: the same 50 nodes as K = 25 intervals of 2 (the KKT matrix becomes
   block-sparse), the NLP's functions compiled to C (:mod:`baselines.optimal.codegen`) with
   the model constants, the horizon and I_max as parameters (so one library serves every
   dipole, system and horizon of that mesh shape), and IPOPT at tol 1e-5 for a cold solve
@@ -45,9 +45,12 @@ log = logging.getLogger(__name__)
 TWO_PI = 2.0 * math.pi
 DEFAULT_NODES = 50
 SUCCESS_STATUSES = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
-FAST_NODES_PER_INTERVAL = 5
+FAST_NODES_PER_INTERVAL = 2
 """The fast solver's default mesh: as many intervals as leave at least this many nodes each
-(50 nodes: 10 x 5)."""
+(50 nodes: 25 x 2). Measured against the legacy solver over 16 random starts at 44 deg
+(w_E = 0.25): 25 x 2 deorbits 0.57 % sooner on average (sd 0.19 %), 10 x 5 0.80 % later
+(sd 0.32 %), and 25 x 2 solves 14 % faster (6.3 against 7.1 ms); both re-integrate to
+within 0.25 deg of their collocated angles, as the legacy mesh does."""
 
 # IPOPT settings. LEGACY_* are the ones strategy 3's first results were made with.
 LEGACY_OPTIONS = {"tol": 1e-8, "mu_strategy": "adaptive"}

@@ -244,7 +244,7 @@ class OptimalStrategy:
     failed or timed out (default strategy 2 at chi = 18 deg). max_periods: re-solve after
     this many control periods even if the horizon has not run out, an integer >= 1.
     horizon: its length in argument of latitude [rad], finite > 0.
-    fast: the fast solver (compiled code, K = 10 intervals of 5 nodes, IPOPT at tol 1e-4;
+    fast: the fast solver (compiled code, K = 25 intervals of 2 nodes, IPOPT at tol 1e-4;
     :mod:`baselines.optimal.ocp`); False is the legacy solver strategy 3's first results
     were made with. n_intervals, compiled: override the fast/legacy choice of mesh and
     compilation (None: as ``fast`` says).
