@@ -106,8 +106,10 @@ def sim44():
 
 @pytest.fixture(scope="module", params=sorted(SOLVERS))
 def ocp_orbit(request):
-    """One orbit, N = 50 (the strategy's defaults), with each solver."""
-    return LibrationOCP(n_nodes=50, **SOLVERS[request.param])
+    """One orbit, N = 50 (the strategy's defaults), with each solver; the fast one
+    uncompiled (the compiled code is held to it by its own test), so that no test but
+    the closed loop's pays the once-per-machine compile."""
+    return LibrationOCP(n_nodes=50, compiled=False, **SOLVERS[request.param])
 
 
 @pytest.fixture(scope="module")
@@ -309,7 +311,8 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
 
     # A time limit no solve can meet: wall-clock for the legacy solver, CPU for the fast.
     for fast, clock in ((False, "WallTime"), (True, "CpuTime")):
-        timed = OptimalStrategy(n_nodes=50, time_limit=1e-4, warm_start=False, fast=fast)
+        timed = OptimalStrategy(n_nodes=50, time_limit=1e-4, warm_start=False, fast=fast,
+                                compiled=False)
         sim2 = Simulator(orbit=InitialOrbit(inclination_deg=44.0))
         res = sim2.run_deorbit(timed, max_days=0.1, progress=False)
         assert timed.n_failures >= 1 and timed.n_fallback_periods == timed.n_periods
@@ -317,8 +320,10 @@ def test_forced_solver_failure_falls_back_and_the_run_continues(monkeypatch):
         assert res.days_simulated[0] == pytest.approx(0.1, abs=1e-3)
 
 
+@pytest.mark.slow
 def test_two_day_closed_loop_is_stable_and_deorbits():
-    """Two days at 44 deg with the defaults (w_E = 0.25, N = 50, fast solver): no tumble,
+    """Two days at 44 deg with the defaults (w_E = 0.25, N = 50, the fast solver's
+    compiled code, built here on first use: about 40 s once per machine): no tumble,
     libration below 60 deg, no solver failure, and the revolution-mean a falls by more
     than 0.3 km between the first and last completed revolutions (the paper's 50 km in
     126 days is 0.4 km/day)."""
