@@ -32,7 +32,6 @@ import json
 import math
 import multiprocessing as mp
 import os
-import sys
 import time
 from pathlib import Path
 
@@ -43,89 +42,24 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "scripts"))
 
 from baselines.direct import DirectStrategy  # noqa: E402
-from baselines.optimal import (  # noqa: E402
-    DEFAULT_NODES,
-    OPTIMAL_DEORBIT_WEIGHT,  # noqa: E402
-    OptimalStrategy,
+from baselines.optimal import DEFAULT_NODES, OPTIMAL_DEORBIT_WEIGHT  # noqa: E402
+from baselines.optimal.reproduction import (  # noqa: E402
+    CHI,
+    INCLINATIONS,
+    PAPER_S1_CHI18,
+    PAPER_S2_CHI18,
+    PAPER_S3,
+    RANDOM_SEED,
+    SOLVERS,
+    random_starts,
+    run_strategy3,
 )
-from edt_gym import (  # noqa: E402
-    Environment,
-    InitialLibration,
-    InitialOrbit,
-    Settings,
-    Simulator,
-)
-from edt_gym.constants import MU_EARTH, R_EARTH  # noqa: E402
-from edt_gym.simulator import field_end_seconds  # noqa: E402
-
-PAPER_S3 = {44.0: 125.92, 65.0: 172.74}
-PAPER_S2_CHI18 = {44.0: 127.03, 65.0: 150.61}
-PAPER_S1_CHI18 = {44.0: 128.24, 65.0: None}
-CHI = 18.0
-INCLINATIONS = (44.0, 65.0)
-
-
-SOLVERS = {"fast": True, "legacy": False}
-RANDOM_SEED = 10
-
-
-def random_starts(n, seed=RANDOM_SEED):
-    """n seeded random starts (dicts of the drawn numbers), the same for every solver."""
-    rng = np.random.default_rng(seed)
-    out = []
-    for r in rng.uniform(size=(n, 8)):
-        out.append({"pitch_deg": -10 + 20 * r[0], "roll_deg": -10 + 20 * r[1],
-                    "pitch_rate_nd": -0.2 + 0.4 * r[2], "roll_rate_nd": -0.2 + 0.4 * r[3],
-                    "u_deg": 360 * r[4], "greenwich_deg": 360 * r[5],
-                    "epoch_days": 100 * r[6], "f107": 70 + 80 * r[7]})
-    return out
-
-
-def start_parameters(inclination_deg, start=None):
-    """Simulator keyword arguments of the paper's start (start None) or a random one."""
-    if start is None:
-        return {"orbit": InitialOrbit(inclination_deg=inclination_deg),
-                "environment": Environment()}
-    a = R_EARTH + 500.0e3
-    n = math.sqrt(MU_EARTH / a**3)
-    epoch = np.datetime64("2024-01-01T00:00:00", "s") + np.timedelta64(
-        int(round(start["epoch_days"] * 86400)), "s")
-    env = Environment(epoch=str(epoch), f107=start["f107"], f107a=start["f107"], ap=5.0,
-                      greenwich_angle_deg=start["greenwich_deg"])
-    return {"orbit": InitialOrbit(inclination_deg=inclination_deg,
-                                  true_anomaly_deg=start["u_deg"]),
-            "libration": InitialLibration(pitch_deg=start["pitch_deg"],
-                                          roll_deg=start["roll_deg"],
-                                          pitch_rate=start["pitch_rate_nd"] * n,
-                                          roll_rate=start["roll_rate_nd"] * n),
-            "environment": env}
-
-
-def run_strategy3(inclination_deg, deorbit_weight=OPTIMAL_DEORBIT_WEIGHT,
-                  n_nodes=DEFAULT_NODES, max_days=365.0, record_interval=60.0,
-                  dipole=None, warm_start=True, solver="fast", start=None,
-                  n_intervals=None):
-    """One full strategy-3 deorbit; returns a dict (summary, strategy counters, wall time,
-    load average, history arrays). start: None (the paper's) or a :func:`random_starts`
-    entry; max_days is cut to the field model's span."""
-    sim = Simulator(settings=Settings(), **start_parameters(inclination_deg, start))
-    max_days = min(max_days, field_end_seconds(sim.environments[0]) / 86400.0 - 0.01)
-    strat = OptimalStrategy(deorbit_weight=deorbit_weight, n_nodes=n_nodes, dipole=dipole,
-                            warm_start=warm_start, fast=SOLVERS[solver],
-                            n_intervals=n_intervals)
-    strat.attach(sim)  # builds (or loads) the problem before the clock starts
-    load = os.getloadavg()
-    start_clock = time.perf_counter()
-    res = sim.run_deorbit(strat, max_days=max_days, record_interval=record_interval,
-                          progress=False)
-    wall = time.perf_counter() - start_clock
-    return {"inclination_deg": inclination_deg, "solver": solver, "start": start,
-            "summary": res.summary(0), "strategy": strat.summary(), "wall_seconds": wall,
-            "load_average_start": list(load), "load_average_end": list(os.getloadavg()),
-            "history": {k: np.asarray(v) for k, v in res.history[0].items()}}
+from baselines.paper import DIRECT_TABLES as PAPER  # noqa: E402
+from baselines.reproduction import run as run_chi_table  # noqa: E402
+from edt_gym import InitialOrbit, Simulator  # noqa: E402
+from edt_gym.io import json_safe  # noqa: E402
 
 
 def _run_strategy3_args(args):
@@ -172,7 +106,7 @@ def compare_random(args):
         print(f"median ratio {args.solvers[0]} / {args.solvers[1]}: {a / b:.4f}")
     args.out.mkdir(parents=True, exist_ok=True)
     with open(args.out / "optimal_random_starts.json", "w") as f:
-        json.dump(_clean(out), f, indent=1)
+        json.dump(json_safe(out), f, indent=1)
     print(f"wrote {args.out / 'optimal_random_starts.json'}")
 
 
@@ -332,7 +266,6 @@ def fig_current(s3, direct, path, window=(20.0, 20.4)):
 
 def fig_deorbit_vs_chi(s3, rows, path):
     plt = _plt()
-    from reproduce_paper import PAPER
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     for ax, inc in zip(axes, INCLINATIONS):
@@ -362,20 +295,6 @@ def fig_deorbit_vs_chi(s3, rows, path):
 
 
 # ----------------------------------------------------------------------------- main
-
-
-def _clean(x):
-    if isinstance(x, dict):
-        return {str(k): _clean(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_clean(v) for v in x]
-    if isinstance(x, (float, np.floating)):
-        return None if not math.isfinite(float(x)) else float(x)
-    if isinstance(x, (np.integer,)):
-        return int(x)
-    if isinstance(x, np.bool_):
-        return bool(x)
-    return x
 
 
 def main(argv=None):
@@ -420,9 +339,7 @@ def main(argv=None):
         chi_source = str(chi_json.relative_to(REPO)) if chi_json.is_relative_to(REPO) \
             else str(chi_json)
     else:
-        from reproduce_paper import run
-
-        rows, _, _ = run("literal", args.max_days, progress=False)
+        rows, _, _ = run_chi_table("literal", args.max_days, progress=False)
         chi_source = "run here"
     wall = time.perf_counter() - start
 
@@ -470,7 +387,7 @@ def main(argv=None):
               f"{sv['n_fallback_periods']} fallback periods; solve median "
               f"{sv['solve_wall_median']:.3f} s; wall {r['wall_seconds']:.0f} s")
     with open(args.out / "optimal.json", "w") as f:
-        json.dump(_clean(out), f, indent=1)
+        json.dump(json_safe(out), f, indent=1)
     fig_semimajor(s3, direct, args.out / "fig_semimajor.png")
     fig_libration(s3, direct, args.out / "fig_libration_s2_s3.png")
     fig_current(s3, direct, args.out / "fig_current.png",

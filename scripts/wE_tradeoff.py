@@ -20,7 +20,6 @@ import json
 import math
 import multiprocessing as mp
 import os
-import sys
 import time
 from pathlib import Path
 
@@ -28,9 +27,9 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "scripts"))
 
-from reproduce_optimal import PAPER_S3, _clean, run_strategy3  # noqa: E402
+from baselines.optimal.reproduction import PAPER_S3, run_strategy3  # noqa: E402
+from edt_gym.io import json_safe  # noqa: E402
 
 WEIGHTS = (0.2, 0.25, 0.3, 0.4, 0.6, 1.0)
 
@@ -117,7 +116,7 @@ def main(argv=None):
               f"{sv['n_failures']} | {r['wall_seconds']:.0f} |")
     args.out.mkdir(parents=True, exist_ok=True)
     with open(args.out / "wE_tradeoff.json", "w") as f:
-        json.dump(_clean({"inclination_deg": args.inclination, "n_nodes": args.nodes,
+        json.dump(json_safe({"inclination_deg": args.inclination, "n_nodes": args.nodes,
                           "warm_start": True, "max_days": args.max_days,
                           "solver": args.solver,
                           "current_representation": "piecewise constant on Gauss-weight "

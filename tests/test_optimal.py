@@ -7,7 +7,7 @@ synthesis), a libration right-hand side written here from MODEL.md (22)-(26) wit
 vector products, scipy's DOP853 at rtol 1e-10, an analytic derivative for the
 differentiation matrix, single-system runs for the batch, and the uncompiled problem for
 the compiled one. Tolerances are stated at each assertion. Speed is never asserted here
-(scripts/benchmark.py --optimal measures it).
+(`edt-gym benchmark optimal` measures it).
 """
 
 from __future__ import annotations
@@ -349,7 +349,7 @@ def test_predict_needs_attach_and_acts_like_the_policy():
     strat.attach(sim)
     twin = OptimalStrategy(n_nodes=12, compiled=False)
     for _ in range(5):
-        obs = observe(sim, 0.1)[0]
+        obs = observe(sim)[0]
         action, state = strat.predict(obs)
         assert action.shape == (1,) and action.dtype == np.float32 and state is None
         assert abs(action[0]) <= 1.0

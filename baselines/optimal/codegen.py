@@ -62,6 +62,7 @@ def cache_dir() -> Path:
 
 
 def compiler() -> str:
+    """The C compiler: $CC, else gcc, else cc."""
     cc = os.environ.get("CC") or shutil.which("gcc") or shutil.which("cc")
     if not cc:
         raise CompileError("no C compiler found (gcc or cc, or set CC)")

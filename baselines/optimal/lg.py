@@ -39,9 +39,10 @@ def lg_points(n: int):
 
 
 def barycentric_weights(pts):
+    """Barycentric interpolation weights of the nodes pts (scaled; the scale cancels)."""
     diff = pts[:, None] - pts[None, :]
     np.fill_diagonal(diff, 1.0)
-    # Scaled to avoid overflow; the scale cancels in the barycentric formula.
+    # Scaled against overflow of the products for many nodes.
     logs = np.sum(np.log(np.abs(diff)), axis=1)
     sign = np.prod(np.sign(diff), axis=1)
     return sign * np.exp(-(logs - logs.mean()))

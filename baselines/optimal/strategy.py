@@ -193,6 +193,9 @@ def track_kernel(states, omega, b_terms, running, ctl, cfg, plan_x, plan_i, poin
 
 @dataclass
 class SolveRecord:
+    """One orbit's solve: when, IPOPT's status and success, wall time, iterations, cost
+    and the system of the batch it was for."""
+
     time_days: float
     status: str
     success: bool

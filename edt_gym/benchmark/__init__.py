@@ -50,6 +50,8 @@ def add_arguments(p: argparse.ArgumentParser):
                    metavar="SECTION", help=f"{', '.join(SECTIONS)} or all")
     p.add_argument("--quick", action="store_true", help="smoke mode: short runs")
     p.add_argument("--out", type=Path, default=Path("runs") / "benchmark.json")
+    p.add_argument("--solver", choices=("fast", "legacy"), default="fast",
+                   help="strategy 3's solver for the optimal section (default fast)")
 
 
 def run(args) -> int:
@@ -71,7 +73,10 @@ def run(args) -> int:
         f"{info['cores']} cores")
     figures = {}
     for name in sections:
-        figures.update(_section(name)(args.quick, log))
+        if name == "optimal":
+            figures.update(_section(name)(args.quick, log, solver=args.solver))
+        else:
+            figures.update(_section(name)(args.quick, log))
     info["load_average_end"] = list(os.getloadavg())
     try:
         info["numba_threading_layer"] = nb.threading_layer()
