@@ -156,6 +156,24 @@ def ratio_figure(result, path):
     return _save(plt, fig, path)
 
 
+def profile_figure(across_seeds: dict, path):
+    """Performance profiles (rliable's): per configuration, the fraction of all its seeds'
+    paired runs whose deorbit ratio against the case's reference is at most tau."""
+    plt, fig, axes = _axes(1, 6.5, 4.2)
+    ax = axes[0]
+    for name, s in across_seeds["statistics"].items():
+        if any(v is not None for v in s["profile_fraction"]):
+            ax.plot(s["profile_tau"], s["profile_fraction"], label=f"{name} ({s['seeds']} seeds)")
+    ax.axvline(1.0, color="k", lw=0.8, ls=":")
+    refs = ", ".join(f"{c}: {p}" for c, p in across_seeds["references"].items())
+    ax.set_xlabel("tau: paired ratio of deorbit days to the reference")
+    ax.set_ylabel("fraction of runs with ratio <= tau")
+    ax.set_title(f"performance profile against {refs}", fontsize=8)
+    ax.grid(alpha=0.3)
+    _legend(ax)
+    return _save(plt, fig, path)
+
+
 def campaign_figures(result, out_dir) -> list[Path]:
     """Every figure of a campaign into out_dir; returns their paths."""
     out_dir = Path(out_dir)

@@ -64,10 +64,14 @@ def load_campaign(folder):
 
 
 def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = "report",
-                    figures: bool = True):
+                    figures: bool = True, seed_references: dict | None = None,
+                    generalists=None, aim_reference: str | None = None):
     """One report over several campaigns of the same start distribution and seed (so the
     same starts: their rows pair): summary.json, the markdown table and the figures in
-    out_dir. Returns the CampaignResult."""
+    out_dir, and the answers of ``campaigns.questions`` (dominance always; across seeds
+    against seed_references {case: spec}; the 65 deg aim against aim_reference; the
+    held-out designs for the generalists) in summary.json and answers.md. Returns the
+    CampaignResult."""
     from campaigns.engine import CampaignResult, CampaignSpec
     from campaigns.stats import summarize
     from edt_gym.io import prepare_output_dir, provenance, write_json
@@ -88,15 +92,23 @@ def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = 
     spec = CampaignSpec(policies, cases, max(s["starts"] for s in specs), specs[0]["distribution"],
                         specs[0]["seed"], reference, max(s["max_days"] for s in specs),
                         name=name)
+    from campaigns.questions import answer, answers_markdown
+
+    summary = summarize(rows, reference)
+    answers = answer(rows, summary, seed_references, generalists, aim_reference)
     out_dir = prepare_output_dir(out_dir)
-    result = CampaignResult(spec, rows, summarize(rows, reference), out_dir, 0.0)
+    result = CampaignResult(spec, rows, summary, out_dir, 0.0)
     write_json(out_dir / "summary.json",
                {"campaigns": [str(f) for f in folders], "merged": spec.as_dict(),
                 "runs": len(rows), "failed": result.failed, "provenance": provenance(),
-                "statistics": result.summary})
+                "statistics": result.summary, "answers": answers})
     (out_dir / "table.md").write_text(markdown_table(result.summary, spec.starts, reference))
+    labels = {r["policy"]: r["label"] for r in rows}
+    (out_dir / "answers.md").write_text(answers_markdown(answers, labels))
     if figures:
-        from campaigns.figures import campaign_figures
+        from campaigns.figures import campaign_figures, profile_figure
 
         campaign_figures(result, out_dir)
+        if "across_seeds" in answers:
+            profile_figure(answers["across_seeds"], out_dir / "performance_profile.png")
     return result

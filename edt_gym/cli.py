@@ -123,16 +123,33 @@ def _add_report(sub):
     p.add_argument("--reference", default=None, help="the policy the paired ratios are against")
     p.add_argument("--name", default="report")
     p.add_argument("--out", type=Path, default=None, help="output folder (runs/NAME)")
+    p.add_argument("--seed-reference", nargs="*", default=[], metavar="CASE=SPEC",
+                   help="agents across their training seeds against SPEC in CASE, e.g. "
+                   "'44 deg=strategy2:25' '65 deg=strategy2:18' (IQM, profiles)")
+    p.add_argument("--aim-reference", default=None, metavar="SPEC",
+                   help="the 65 deg aim of every agent against SPEC (e.g. strategy2:18)")
+    p.add_argument("--generalists", nargs="*", default=[], metavar="SPEC",
+                   help="per held-out design: these policies against strategy 2 at its "
+                   "best stable chi and the rigid tether")
     p.set_defaults(run=_run_report)
 
 
 def _run_report(args) -> int:
+    from campaigns.questions import parse_references
     from campaigns.report import markdown_table, merge_campaigns
 
     out = args.out or Path("runs") / args.name
-    result = merge_campaigns(args.folders, out, args.reference, args.name)
+    try:
+        refs = parse_references(args.seed_reference)
+        result = merge_campaigns(args.folders, out, args.reference, args.name,
+                                 seed_references=refs, generalists=args.generalists,
+                                 aim_reference=args.aim_reference)
+    except ValueError as exc:
+        print(f"edt-gym report: {exc}", file=sys.stderr)
+        return 2
     print(markdown_table(result.summary, result.spec.starts, args.reference))
-    print(f"wrote {out}/summary.json, table.md and figures")
+    print((out / "answers.md").read_text())
+    print(f"wrote {out}/summary.json, table.md, answers.md and figures")
     return 1 if result.failed else 0
 
 

@@ -268,6 +268,17 @@ def _row(policy, family, case, start, days, peak, on=1.0, tumbled=False, paramet
             "J": 0.0, "on_fraction": on, "wall_seconds": 1.0}
 
 
+def test_report_questions_parse_and_refuse_bad_input():
+    """CASE=SPEC references parse; anything else is refused with the expected form."""
+    from campaigns.questions import parse_references
+
+    assert parse_references(["44 deg=strategy2:25", "65 deg = strategy2:18"]) == {
+        "44 deg": "strategy2:25", "65 deg": "strategy2:18"}
+    for bad in ("44 deg", "=strategy2:18", "44 deg="):
+        with pytest.raises(ValueError, match="CASE=SPEC"):
+            parse_references([bad])
+
+
 def test_analysis_against_hand_computed_cases():
     """Across seeds: seed ratios 0.8 and 0.9 in one case give an IQM of 0.85; the best
     stable chi skips the member that tumbled; dominance and the 65 deg aim on hand-made
@@ -333,6 +344,10 @@ def test_report_merges_campaigns_of_the_same_starts(tmp_path):
                              reference="strategy2:18")
     assert merged.summary["44 deg"]["rigid"]["paired"]["pairs"] == 0  # none reached the goal
     assert (tmp_path / "m" / "table.md").exists() and (tmp_path / "m" / "front.png").exists()
+    assert (tmp_path / "m" / "answers.md").exists()
+    with pytest.raises(ValueError, match="not among the report's cases"):
+        merge_campaigns([tmp_path / "a", tmp_path / "b"], tmp_path / "m",
+                        seed_references={"65 deg": "strategy2:18"})
     c = CampaignSpec(["rigid"], [Case(44.0)], starts=3, max_days=0.2, seed=5, name="c")
     run_campaign(c, tmp_path / "c", executor="inline", progress=False, figures=False)
     with pytest.raises(ValueError, match="do not pair"):
