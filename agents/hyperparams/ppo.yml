@@ -83,6 +83,8 @@ edt-gym:
   variants:
     paper: {}
     # The hinge family along the speed-libration trade-off (hinge45: the first generation's).
+    hinge20:
+      env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 20.0, hinge_weight: 20.0}
     hinge30:
       env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 30.0, hinge_weight: 20.0}
     hinge40:
