@@ -100,7 +100,8 @@ def aim_65(rows, agent: str, reference: str, case: str, speedup: float = 0.25,
            lower_peak_share: float = 0.9) -> dict:
     """Issue 11's 65 deg aim for one agent: deorbit at least ``speedup`` sooner than the
     reference (the mean paired ratio at most 1 - speedup, with its interval) and a lower
-    peak libration in at least ``lower_peak_share`` of the paired starts."""
+    peak libration in at least ``lower_peak_share`` of the paired starts, with no tumble
+    (a tumbled run is never sooner; the ratio is over the runs that arrived)."""
     mine, ref = _ok(rows, agent, case), _ok(rows, reference, case)
     shared = sorted(set(mine) & set(ref))
     lower = [mine[k]["peak_libration_deg"] < ref[k]["peak_libration_deg"] for k in shared]
@@ -108,10 +109,12 @@ def aim_65(rows, agent: str, reference: str, case: str, speedup: float = 0.25,
     b = np.ones_like(ratios)
     value, lo, hi = paired_bootstrap(ratios, b, mean_ratio)
     share = float(np.mean(lower)) if lower else math.nan
+    tumbles = sum(bool(mine[k]["tumbled"]) for k in shared)
     return {"agent": agent, "reference": reference, "case": case, "pairs": len(shared),
             "mean_ratio": value, "ratio_ci": [lo, hi], "lower_peak_share": share,
-            "tumbles": sum(bool(mine[k]["tumbled"]) for k in shared),
-            "met": bool(value <= 1.0 - speedup and share >= lower_peak_share)}
+            "tumbles": tumbles,
+            "met": bool(value <= 1.0 - speedup and share >= lower_peak_share
+                        and tumbles == 0)}
 
 
 def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:

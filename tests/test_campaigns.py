@@ -304,6 +304,9 @@ def test_analysis_against_hand_computed_cases():
     aim = aim_65(rows, "a0", "s2", "c")
     assert aim["mean_ratio"] == pytest.approx(0.8) and aim["lower_peak_share"] == 1.0
     assert not aim["met"]  # 20 % sooner, not 25 %
+    rows += [_row("a2", "PPO hinge", "c", k, 70.0, 40.0, tumbled=k == 3) for k in range(4)]
+    fast_but_tumbling = aim_65(rows, "a2", "s2", "c")
+    assert fast_but_tumbling["tumbles"] == 1 and not fast_but_tumbling["met"]
 
 
 def test_a_killed_campaign_resumes(tmp_path):
