@@ -64,7 +64,8 @@ def ecdf_figure(rows, policies, path, starts):
 
 def front_figure(result, path):
     """Median deorbit days against the 95th percentile of peak libration: each family a
-    front over its parameter, the rigid-tether reference a star."""
+    front over its parameter (through the median point of a parameter's seeds), the
+    rigid-tether reference a star."""
     summary = result.summary
     cases = list(summary)
     plt, fig, axes = _axes(len(cases), 6.5, 4.8)
@@ -80,12 +81,15 @@ def front_figure(result, path):
             if not pts:
                 continue
             pts.sort()
-            x = [p[2] for p in pts]
-            y = [p[1] for p in pts]
             color = f"C{k % 10}"
             if family == "rigid tether":
-                ax.plot(x, y, "*", ms=14, color="k", label="rigid tether (no libration)")
+                ax.plot([p[2] for p in pts], [p[1] for p in pts], "*", ms=14, color="k",
+                        label="rigid tether (no libration)")
                 continue
+            # Several seeds of one parameter: the front runs through their medians.
+            params = list(dict.fromkeys(p[0] for p in pts))
+            x = [float(np.median([p[2] for p in pts if p[0] == q])) for q in params]
+            y = [float(np.median([p[1] for p in pts if p[0] == q])) for q in params]
             ax.plot(x, y, "-", color=color, lw=1, alpha=0.7)
             for p in pts:
                 ax.plot(p[2], p[1], "o", color=color, mfc=color if p[3] == 0 else "none")
