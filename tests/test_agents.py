@@ -265,8 +265,12 @@ def test_ppo_throughput_reports_steps_and_env_share():
 @pytest.mark.slow
 def test_rl_zoo3_trains_and_enjoys_with_the_project_files(tmp_path):
     """rl-zoo3's own train and enjoy, with agents/hyperparams/ppo.yml unchanged (a few
-    hundred steps, 2 envs)."""
-    pytest.importorskip("rl_zoo3")
+    hundred steps, 2 envs). rl_zoo3 is looked up, not imported: importing it replaces
+    Gymnasium's TimeLimit process-wide (rl_zoo3.gym_patches), which other tests would see."""
+    import importlib.util
+
+    if importlib.util.find_spec("rl_zoo3") is None:
+        pytest.skip("rl_zoo3 is not installed")
     logs = tmp_path / "logs"
     common = ["--algo", "ppo", "--env", "EDTDeorbit-v0", "--gym-packages", "edt_gym",
               "-f", str(logs)]
