@@ -21,8 +21,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 
-SHIPPED_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "results/agents/generalist")
+SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
+                  "results/agents/ppo_hinge40", "results/agents/generalist")
 """The shipped agents the default campaign evaluates (relative to the source tree): of
 each configuration, the seed that agents.sweep.SELECTION_RULE chose from the training
 evaluations (results/agents/selection.json)."""
