@@ -92,6 +92,8 @@ def describe(spec: str) -> PolicySpec:
     limit = kwargs.get("hinge_limit_deg") or \
         (config["hyperparams"].get("reward") or {}).get("limit_deg")
     family = f"{config['algo'].upper()} {reward}"
+    if config.get("env_id") == "EDTDeorbit-v1":  # the generalist: not one of the v0 family
+        family = f"generalist {config['algo'].upper()} {reward}"
     parameter = float(limit if limit is not None else 45.0) if reward == "hinge" else None
     label = f"{family}" + (f" {parameter:g}" if parameter is not None else "") + \
         f" ({run_dir.name}{'@best' if s.endswith('@best') else ''})"

@@ -73,6 +73,7 @@ def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = 
     held-out designs for the generalists) in summary.json and answers.md. Returns the
     CampaignResult."""
     from campaigns.engine import CampaignResult, CampaignSpec
+    from campaigns.policies import describe
     from campaigns.stats import summarize
     from edt_gym.io import prepare_output_dir, provenance, write_json
 
@@ -81,6 +82,17 @@ def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = 
         r, spec = load_campaign(folder)
         rows += r
         specs.append(spec)
+    # Families and labels as the current code names them (a run folder still present).
+    names = {}
+    for p in {r["policy"] for r in rows}:
+        try:
+            names[p] = describe(p)
+        except (ValueError, OSError):
+            pass
+    for r in rows:
+        if r["policy"] in names:
+            d = names[r["policy"]]
+            r.update(family=d.family, label=d.label, parameter=d.parameter)
     keys = {(s["distribution"], s["seed"]) for s in specs}
     if len(keys) != 1:
         raise ValueError(f"campaigns of different start distributions or seeds do not pair: "

@@ -26,12 +26,16 @@ SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
 """The shipped agents the default campaign evaluates (relative to the source tree): of
 each configuration, the seed that agents.sweep.SELECTION_RULE chose from the training
 evaluations (results/agents/selection.json)."""
+DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
+                  "results/agents/generalist")
+"""The shipped agents of the default campaign: all but hinge 20, the slowest, whose runs
+would take the default past its 5 minutes on 2 cores (it is in the README's campaigns)."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
 def default_policies() -> list[str]:
-    """The default campaign's policies: the shipped agents present and the baselines."""
-    agents = [str(REPO / p) for p in SHIPPED_AGENTS
+    """The default campaign's policies: the default agents present and the baselines."""
+    agents = [str(REPO / p) for p in DEFAULT_AGENTS
               if (REPO / p.split("@")[0] / "model.zip").exists()]
     return agents + list(DEFAULT_BASELINES)
 
@@ -50,8 +54,9 @@ figures into runs/NAME/ (or --out) and prints the table. Exits 1 if any run fail
 
 Policies: strategy1:CHI, strategy2:CHI (comma lists sweep chi: strategy2:12,15,18),
 strategy3[:W_E], rigid (the rigid-tether reference), or a training run folder (PATH@best
-for its best evaluation model). With none: the shipped agents, strategies 1 (chi 18) and
-2 (chi 18, 25) and the rigid reference, at 44 and 65 deg, K = 16 random starts.""")
+for its best evaluation model). With none: the shipped agents but hinge 20, strategies 1
+(chi 18) and 2 (chi 18, 25) and the rigid reference, at 44 and 65 deg, K = 16 random
+starts.""")
     p.add_argument("policies", nargs="*", help="policy specs (see above)")
     p.add_argument("--inclinations", nargs="+", type=float, default=[44.0, 65.0])
     p.add_argument("--designs", action="store_true",
