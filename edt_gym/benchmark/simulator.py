@@ -98,18 +98,24 @@ def bench_rhs(n, repeats):
                        f"current {STEP_CURRENT} A, IGRF field at the initial state")
 
 
-def bench_step(n, repeats):
-    """One 60 s control step of one system through the Python API [us]."""
-    sim = Simulator()
-    sim.step(STEP_CURRENT)  # compile
-    samples = []
+def _step_walls(sim, currents, n, repeats):
+    """Wall seconds of n consecutive step(currents) calls, per repeat, each repeat after a
+    reset and one untimed step (the first call compiles)."""
+    sim.step(currents)  # compile
+    walls = []
     for _ in range(repeats):
         sim.reset()
-        sim.step(STEP_CURRENT)
+        sim.step(currents)
         t = time.perf_counter()
         for _ in range(n):
-            sim.step(STEP_CURRENT)
-        samples.append((time.perf_counter() - t) / n * 1e6)
+            sim.step(currents)
+        walls.append(time.perf_counter() - t)
+    return walls
+
+
+def bench_step(n, repeats):
+    """One 60 s control step of one system through the Python API [us]."""
+    samples = [w / n * 1e6 for w in _step_walls(Simulator(), STEP_CURRENT, n, repeats)]
     return figure("Simulator().step(0.05), one 60 s step", samples, "us/step", repeats,
                   target=20.0, note=f"{n} consecutive steps per repeat after reset()")
 
@@ -181,15 +187,7 @@ def bench_batch_step(n, repeats, threads=None):
     if threads is not None:
         nb.set_num_threads(threads)
     try:
-        sim.step(currents)  # compile
-        samples = []
-        for _ in range(repeats):
-            sim.reset()
-            sim.step(currents)
-            t = time.perf_counter()
-            for _ in range(n):
-                sim.step(currents)
-            samples.append(BATCH * n / (time.perf_counter() - t))
+        samples = [BATCH * n / w for w in _step_walls(sim, currents, n, repeats)]
     finally:
         nb.set_num_threads(old)
     used = threads if threads is not None else old
