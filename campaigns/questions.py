@@ -27,28 +27,29 @@ def answer(rows, summary, seed_references=None, generalists=None, aim_reference=
     """The report's answers as a JSON-ready dict (only the questions asked)."""
     cases = set(summary)
     policies = {r["policy"] for r in rows}
+    for case, spec in (seed_references or {}).items():
+        if case not in cases:
+            raise ValueError(f"seed reference case {case!r} is not among the report's "
+                             f"cases {sorted(cases)}")
+        if spec not in policies:
+            raise ValueError(f"seed reference {spec!r} is not among the report's policies")
+    if aim_reference and (aim_case not in cases or aim_reference not in policies):
+        raise ValueError(f"the aim needs case {aim_case!r} and policy {aim_reference!r} "
+                         "in the report")
+    missing = [g for g in generalists or () if g not in policies]
+    if missing:
+        raise ValueError(f"generalists {missing} are not among the report's policies")
+
     out = {"dominance": dominance(summary)}
+    groups = seed_groups(rows) if seed_references or aim_reference else {}
     if seed_references:
-        for case, spec in seed_references.items():
-            if case not in cases:
-                raise ValueError(f"seed reference case {case!r} is not among the report's "
-                                 f"cases {sorted(cases)}")
-            if spec not in policies:
-                raise ValueError(f"seed reference {spec!r} is not among the report's policies")
-        groups = seed_groups(rows)
         out["across_seeds"] = {"references": dict(seed_references),
                                "configurations": groups,
                                "statistics": across_seeds(rows, groups, seed_references)}
     if aim_reference:
-        if aim_case not in cases or aim_reference not in policies:
-            raise ValueError(f"the aim needs case {aim_case!r} and policy {aim_reference!r} "
-                             "in the report")
-        agents = [p for group in seed_groups(rows).values() for p in group]
+        agents = [p for group in groups.values() for p in group]
         out["aim_65"] = [aim_65(rows, a, aim_reference, aim_case) for a in agents]
     if generalists:
-        missing = [g for g in generalists if g not in policies]
-        if missing:
-            raise ValueError(f"generalists {missing} are not among the report's policies")
         designs = sorted(c for c in cases if c.startswith("design"))
         out["designs"] = design_report(rows, list(generalists), designs)
     return out
