@@ -77,7 +77,10 @@ def load_hyperparams(algo: str, path=None, variant: str | None = None,
         if variant not in variants:
             raise ValueError(f"variant = {variant!r} is not in {path} (variants: "
                              f"{sorted(variants)})")
-        hp.update(copy.deepcopy(variants[variant] or {}))
+        # A variant's keys override zoo's entry, except edt-gym's own settings (such as
+        # episode_steps), which override those.
+        for key, value in copy.deepcopy(variants[variant] or {}).items():
+            (project if key in PROJECT_DEFAULTS else hp)[key] = value
     bad = set(hp) & set(UNSUPPORTED_ZOO_KEYS)
     if bad:
         raise ValueError(f"{path}: {sorted(bad)} are zoo keys the batched trainer does not "

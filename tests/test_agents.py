@@ -80,6 +80,12 @@ def test_hyperparameter_files_are_zoo_format():
         assert project["eval_freq"] > 0
     hinge, _ = load_hyperparams("ppo", variant="hinge45")
     assert hinge["env_kwargs"]["reward"] == "hinge" and hinge["env_kwargs"]["f107"] == [70, 150]
+    # A variant may set edt-gym's own settings too (the second generalist's 10-day
+    # episodes), which go to the project settings, not to the algorithm.
+    g2, g2_project = load_hyperparams("ppo", variant="generalist2", env_id="EDTDeorbit-v1")
+    assert g2_project["episode_steps"] == 14400 and "episode_steps" not in g2
+    assert g2["env_kwargs"]["log_uniform"] and g2["env_kwargs"]["field_model"] == "igrf14"
+    assert "episode_steps" not in algo_kwargs(g2)
     with pytest.raises(ValueError, match="variant"):
         load_hyperparams("ppo", variant="nope")
     with pytest.raises(ValueError, match="CartPole"):

@@ -60,6 +60,8 @@ BAD = [
     # Physics: a 60 km tether from 250 km with a 50 km drop reaches below the 150 km floor.
     ({"initial_altitude": 250e3, "tether_length": 60e3}, "below the floor"),
     ({"epoch_offset_days": (0.0, 400.0)}, "span"),  # IGRF-13 ends 2025-01-01
+    ({"log_uniform": ["inclination_deg"]}, "log_uniform"),
+    ({"log_uniform": 3}, "log_uniform"),
 ]
 
 
@@ -142,3 +144,43 @@ def test_a_v1_draw_with_a_fixed_design_is_the_v0_draw():
     orbit, lib, env = draw_episode(EnvConfig(**kwargs), np.random.default_rng(5))
     assert (d1.orbit, d1.libration, d1.environment) == (orbit, lib, env)
     assert d1.goal_altitude == 450e3 and d1.drop == 50e3
+
+
+def test_log_uniform_draws_are_uniform_in_the_logarithm_and_change_nothing_else():
+    """log_uniform: the named range drawn as exp(U(log lo, log hi)), from the same single
+    generator draw as the uniform one (so the other entries of the draw are unchanged);
+    over 4000 draws the median sub-satellite mass is the geometric mean of (0.5, 20) kg,
+    3.16 kg, to 10 %, where the uniform draw's is 10.25 kg; reproducible through gym.make,
+    the native vector env and the SB3 adapter."""
+    from edt_gym.envs.config_v1 import EnvConfigV1
+
+    plain = EnvConfigV1(**SYSTEMS)
+    logged = EnvConfigV1(**SYSTEMS, log_uniform=["sub_mass", "max_current"])
+    a = plain.draw(np.random.default_rng(3))
+    b = logged.draw(np.random.default_rng(3))
+    u = np.random.default_rng(3).uniform(size=2)  # main_mass's draw, then sub_mass's
+    assert b.system.sub_mass == pytest.approx(math.exp(math.log(0.5) + u[1] * math.log(40.0)),
+                                              rel=1e-12)
+    assert a.system.sub_mass == pytest.approx(0.5 + u[1] * 19.5, rel=1e-12)
+    assert (b.system.main_mass, b.system.tether_length) == \
+        (a.system.main_mass, a.system.tether_length)
+    assert b.orbit == a.orbit and b.environment == a.environment
+    rng = np.random.default_rng(0)
+    masses = [logged.draw(rng).system.sub_mass for _ in range(4000)]
+    assert np.median(masses) == pytest.approx(math.sqrt(0.5 * 20.0), rel=0.1)
+    kwargs = dict(SYSTEMS, log_uniform=["sub_mass"])
+    single = gym.make("EDTDeorbit-v1", **kwargs)
+    obs = _first(single, 11)
+    drawn = single.unwrapped.simulator.systems[0]
+    # reset(seed=11) seeds np_random as default_rng(11) does.
+    assert drawn == EnvConfigV1(**kwargs).draw(np.random.default_rng(11)).system
+    np.testing.assert_array_equal(_first(gym.make("EDTDeorbit-v1", **kwargs), 11), obs)
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs)
+    vobs, _ = vec.reset(seed=11)
+    np.testing.assert_allclose(vobs[0], obs, rtol=1e-6)
+    pytest.importorskip("stable_baselines3")
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
+    sb3.seed(11)
+    np.testing.assert_allclose(sb3.reset()[0], obs, rtol=1e-6)

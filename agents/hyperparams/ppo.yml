@@ -45,7 +45,7 @@ EDTDeorbit-v1:
   n_timesteps: !!float 8e6
   env_wrapper: null
   policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.0, activation_fn=nn.Tanh)"
-  env_kwargs:
+  env_kwargs: &v1-ranges
     reward: hinge
     hinge_limit_deg: 40.0
     hinge_weight: 20.0
@@ -93,3 +93,17 @@ edt-gym:
       env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 45.0, hinge_weight: 20.0}
     hinge50:
       env_kwargs: {<<: *training-starts, reward: hinge, hinge_limit_deg: 50.0, hinge_weight: 20.0}
+    # The second generalist (with --env-id EDTDeorbit-v1). The first tumbled where its
+    # 3-day episodes, started within 10 deg, never let the libration grow to the hinge:
+    # here 10-day episodes, starts up to 30 deg and 0.3 n (so recovery is learned), the
+    # hinge at 30 deg (the specialist that never tumbled), and the system drawn
+    # log-uniformly like the held-out designs (light sub-satellites, strong currents).
+    generalist2:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *v1-ranges
+        hinge_limit_deg: 30.0
+        libration_deg: 30.0
+        libration_rate: 0.3
+        log_uniform: [main_mass, sub_mass, tether_length, tether_linear_density, max_current]

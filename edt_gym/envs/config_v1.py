@@ -5,6 +5,7 @@ masses positive, the goal below the start)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -49,6 +50,11 @@ class EnvConfigV1(EnvConfig):
     start_progress: float | tuple = 0.0
     """[-] fraction of the drop already flown at the start (training episodes of a few
     days see the whole way down when it is drawn in [0, 0.9]); 0 at evaluation."""
+    log_uniform: tuple = ()
+    """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
+    uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
+    almost never visits its low end (light sub-satellites, short tethers), where the
+    control authority C_u I_max is largest."""
 
     NUMBERS: ClassVar[dict] = {k: v for k, v in EnvConfig.NUMBERS.items()
                                if k not in ("max_current", "initial_altitude")}
@@ -59,8 +65,23 @@ class EnvConfigV1(EnvConfig):
         goal_drop=(1.0e3, 1.0e6), eccentricity=(0.0, 0.1), arg_perigee_deg=(-360.0, 360.0),
         start_progress=(0.0, 0.95), epoch_offset_days=(0.0, 60000.0))
 
+    LOG_UNIFORM_FIELDS: ClassVar[tuple] = (
+        "main_mass", "sub_mass", "tether_length", "tether_linear_density", "tether_diameter",
+        "max_current", "goal_drop")
+
     def __post_init__(self):
         super().__post_init__()
+        names = (self.log_uniform,) if isinstance(self.log_uniform, str) else self.log_uniform
+        try:
+            names = tuple(names)
+        except TypeError:
+            raise ValueError(f"log_uniform = {self.log_uniform!r} must be a list of names; "
+                             f"valid: {', '.join(self.LOG_UNIFORM_FIELDS)}") from None
+        unknown = [n for n in names if n not in self.LOG_UNIFORM_FIELDS]
+        if unknown:
+            raise ValueError(f"log_uniform = {list(names)!r}: {unknown} cannot be drawn "
+                             f"log-uniformly; valid: {', '.join(self.LOG_UNIFORM_FIELDS)}")
+        object.__setattr__(self, "log_uniform", names)
         if self.max_current[0] <= 0.0:
             raise ValueError(f"max_current = {self.max_current!r}: I_max must be > 0")
         floor = ATMOSPHERE_FLOOR[self.atmosphere]
@@ -87,14 +108,19 @@ class EnvConfigV1(EnvConfig):
         The design (system, altitudes, eccentricity) is drawn first, then v0's draws in
         v0's order: with the design fixed (no draws), a v1 draw is the v0 draw of the same
         generator."""
-        system = TetherSystem(main_mass=uniform(self.main_mass, rng),
-                              sub_mass=uniform(self.sub_mass, rng),
-                              tether_length=uniform(self.tether_length, rng),
-                              tether_linear_density=uniform(self.tether_linear_density, rng),
-                              tether_diameter=uniform(self.tether_diameter, rng),
-                              max_current=uniform(self.max_current, rng))
+        def draw(name):
+            pair = getattr(self, name)
+            if name in self.log_uniform and pair[0] != pair[1]:
+                return float(math.exp(rng.uniform(math.log(pair[0]), math.log(pair[1]))))
+            return uniform(pair, rng)
+
+        system = TetherSystem(main_mass=draw("main_mass"), sub_mass=draw("sub_mass"),
+                              tether_length=draw("tether_length"),
+                              tether_linear_density=draw("tether_linear_density"),
+                              tether_diameter=draw("tether_diameter"),
+                              max_current=draw("max_current"))
         start = uniform(self.initial_altitude, rng)
-        drop = uniform(self.goal_drop, rng)
+        drop = draw("goal_drop")
         altitude = start - uniform(self.start_progress, rng) * drop
         eccentricity = uniform(self.eccentricity, rng)
         argp = uniform(self.arg_perigee_deg, rng)

@@ -83,6 +83,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | eccentricity | float or (low, high) | 0 | initial eccentricity, up to 0.1 |
     | arg_perigee_deg | float or (low, high) | 0 | argument of perigee [deg] |
     | start_progress | float or (low, high) | 0 | fraction of the drop flown at the start |
+    | log_uniform | list of names | () | ranges drawn uniformly in their logarithm (masses, tether, I_max, goal_drop) |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -91,6 +92,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
 
     ## Version History
 
+    - v1 (later addition, same observations and rewards): `log_uniform`, ranges drawn
+      log-uniformly; without it every draw is as before.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -110,7 +113,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  sub_mass: Range = 0.8, tether_length: Range = 1000.0,
                  tether_linear_density: Range = 1.0e-3, tether_diameter: Range = 0.69e-3,
                  goal_drop: Range = 50.0e3, eccentricity: Range = 0.0,
-                 arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0):
+                 arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0,
+                 log_uniform: tuple[str, ...] = ()):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
                     HIGH_V1)
