@@ -106,4 +106,17 @@ edt-gym:
         hinge_limit_deg: 30.0
         libration_deg: 30.0
         libration_rate: 0.3
-        log_uniform: [main_mass, sub_mass, tether_length, tether_linear_density, max_current]
+        log_uniform: &log-systems [main_mass, sub_mass, tether_length, tether_linear_density, max_current]
+    # The third: the second's, plus the libration-energy shaping (the second still tumbled
+    # on the near-polar designs: its current pumped the pitch over two weeks, with a
+    # Lorentz torque 2 % of the gravity gradient's, and never learned that it did).
+    generalist3:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *v1-ranges
+        hinge_limit_deg: 30.0
+        libration_deg: 30.0
+        libration_rate: 0.3
+        log_uniform: *log-systems
+        libration_energy_weight: 10.0

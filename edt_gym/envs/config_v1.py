@@ -50,14 +50,19 @@ class EnvConfigV1(EnvConfig):
     start_progress: float | tuple = 0.0
     """[-] fraction of the drop already flown at the start (training episodes of a few
     days see the whole way down when it is drawn in [0, 0.9]); 0 at evaluation."""
+    libration_energy_weight: float = 0.0
+    """The reward's libration-energy shaping: minus this times each step's increase of the
+    libration energy h (``edt_gym.envs.reward.libration_energy``); 0: none."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
     almost never visits its low end (light sub-satellites, short tethers), where the
     control authority C_u I_max is largest."""
 
-    NUMBERS: ClassVar[dict] = {k: v for k, v in EnvConfig.NUMBERS.items()
-                               if k not in ("max_current", "initial_altitude")}
+    NUMBERS: ClassVar[dict] = dict(
+        {k: v for k, v in EnvConfig.NUMBERS.items()
+         if k not in ("max_current", "initial_altitude")},
+        libration_energy_weight=(0.0, 1e6, False))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
@@ -101,6 +106,10 @@ class EnvConfigV1(EnvConfig):
     @property
     def n_obs(self) -> int:
         return N_OBS_V1
+
+    @property
+    def energy_weight(self) -> float:
+        return self.libration_energy_weight
 
     def draw(self, rng: np.random.Generator) -> EpisodeDraw:
         """One episode: the system, orbit, libration, environment and goal, all drawn.

@@ -159,6 +159,11 @@ class EnvConfig:
         """The observation's length."""
         return N_OBS
 
+    @property
+    def energy_weight(self) -> float:
+        """The weight of the reward's libration-energy term (none in v0)."""
+        return 0.0
+
     def _check_epochs(self):
         """Every drawn epoch must lie inside the field model's span (episodes are
         truncated where they reach its end)."""
@@ -306,7 +311,7 @@ class EpisodeBatch:
         c = self.config
         o = self.out
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
-                     c.tumble_penalty, self._goal_col, self.a0, self.steps, self.limits,
+                     c.tumble_penalty, c.energy_weight, self._goal_col, self.a0, self.steps, self.limits,
                      o.obs, o.rewards, o.terminated, o.truncated, o.info)
         if self._static is not None:
             observe_features(self._after, self._static, o.obs)

@@ -54,7 +54,10 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     ## Rewards
 
     As v0 (`reward="paper"` or `"hinge"`, every term in `info`); the deorbit term is
-    scaled by the episode's own I_max.
+    scaled by the episode's own I_max. With `libration_energy_weight` w > 0, plus
+    `info["libration_energy"]` = -w (h' - h), h the libration's Jacobi energy
+    (`edt_gym.envs.reward`): a potential-based shaping that charges each step with the
+    energy it pumps into the libration.
 
     ## Starting State
 
@@ -84,6 +87,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | arg_perigee_deg | float or (low, high) | 0 | argument of perigee [deg] |
     | start_progress | float or (low, high) | 0 | fraction of the drop flown at the start |
     | log_uniform | list of names | () | ranges drawn uniformly in their logarithm (masses, tether, I_max, goal_drop) |
+    | libration_energy_weight | float | 0 | the reward's shaping on the libration energy |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -92,8 +96,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
 
     ## Version History
 
-    - v1 (later addition, same observations and rewards): `log_uniform`, ranges drawn
-      log-uniformly; without it every draw is as before.
+    - v1 (later additions; without them observations, rewards and draws are as before):
+      `log_uniform`, ranges drawn log-uniformly; `libration_energy_weight`, the
+      libration-energy shaping (and `info["libration_energy"]`, 0 without it, in v0 too).
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -114,7 +119,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  tether_linear_density: Range = 1.0e-3, tether_diameter: Range = 0.69e-3,
                  goal_drop: Range = 50.0e3, eccentricity: Range = 0.0,
                  arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0,
-                 log_uniform: tuple[str, ...] = ()):
+                 log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
                     HIGH_V1)

@@ -9,11 +9,25 @@ integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid 
   current deorbits);
 - ``libration_hinge``: minus ``hinge_weight`` times the integral of
   max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2;
-- ``tumble_penalty``: minus the penalty on the step that tumbles, else 0.
+- ``tumble_penalty``: minus the penalty on the step that tumbles, else 0;
+- ``libration_energy``: minus ``libration_energy_weight`` times the step's increase of the
+  libration energy h (``libration_energy``; 0 when the weight is 0, as in v0).
 
 reward = libration + deorbit_work + tumble_penalty (``"paper"``), or
-libration_hinge + deorbit_work + tumble_penalty (``"hinge"``).
+libration_hinge + deorbit_work + tumble_penalty (``"hinge"``), plus libration_energy.
+
+The energy term charges each step with the energy it pumps into the libration (and
+credits the energy it takes out). A current that pumps the libration a little every
+orbit tumbles the tether only after days to weeks, far beyond the discount's horizon
+(gamma 0.995: 3 hours), and one step's share of that is lost in the noise of the
+return; the term makes it immediate. It is the shaping of Ng, Harada and Russell (1999)
+with the potential -weight h but without the discount on the next state's potential:
+over an episode it sums to minus the weight times h's net change, and in the discounted
+return it adds to their (policy-invariant) shaping a state cost of weight (1 - gamma) h
+per step, a preference for low libration energy.
 """
+
+import math
 
 import numba as nb
 
@@ -30,8 +44,11 @@ from edt_gym.core.layout import (
     O_J_DEORBIT,
     O_J_HINGE,
     O_J_LIBRATION,
+    O_OMEGA_ORBIT,
     O_PHI,
+    O_PHI_DOT,
     O_THETA,
+    O_THETA_DOT,
     O_TIME,
     O_TUMBLED,
 )
@@ -43,16 +60,35 @@ GOAL_COLUMNS = {"osculating": O_GOAL_OSC, "mean": O_GOAL_MEAN}
 
 INFO_KEYS = ("libration", "deorbit_work", "libration_hinge", "tumble_penalty",
              "semi_major_axis", "mean_semi_major_axis", "altitude", "current", "emf",
-             "time_days", "deorbit_progress", "theta", "phi", "goal_osculating", "goal_mean")
+             "time_days", "deorbit_progress", "theta", "phi", "goal_osculating", "goal_mean",
+             "libration_energy")
 """The info entries of a step, in the columns of the info array (flags are 0.0 or 1.0)."""
 (I_LIBRATION, I_DEORBIT, I_HINGE, I_PENALTY, I_A_OSC, I_A_MEAN, I_ALTITUDE, I_CURRENT,
- I_EMF, I_TIME_DAYS, I_PROGRESS, I_THETA, I_PHI, I_GOAL_OSC, I_GOAL_MEAN) = range(15)
+ I_EMF, I_TIME_DAYS, I_PROGRESS, I_THETA, I_PHI, I_GOAL_OSC, I_GOAL_MEAN,
+ I_ENERGY) = range(16)
 N_INFO = len(INFO_KEYS)
 
 
 @nb.njit(cache=True)
-def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, goal_col, a0,
-                 steps, limits, obs, rewards, terminated, truncated, info):
+def libration_energy(theta, phi, theta_dot, phi_dot, omega):
+    """h = H / omega^2 + 2 >= 0: the Jacobi integral of the libration on a circular orbit
+    (H = (thd^2 cos^2 phi + phd^2)/2 - omega^2 cos^2 phi (1 + 3 cos^2 theta)/2, conserved
+    without perturbations), zero at rest in the local vertical, 1.5 sin^2 of a pure pitch
+    amplitude, 2 sin^2 of a pure roll amplitude; rates [rad/s], omega the orbital rate."""
+    c2 = math.cos(phi) ** 2
+    kinetic = 0.5 * (theta_dot * theta_dot * c2 + phi_dot * phi_dot) / (omega * omega)
+    return kinetic - 0.5 * c2 * (1.0 + 3.0 * math.cos(theta) ** 2) + 2.0
+
+
+@nb.njit(cache=True)
+def _energy(x):
+    return libration_energy(x[O_THETA], x[O_PHI], x[O_THETA_DOT], x[O_PHI_DOT],
+                            x[O_OMEGA_ORBIT])
+
+
+@nb.njit(cache=True)
+def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, energy_weight,
+                 goal_col, a0, steps, limits, obs, rewards, terminated, truncated, info):
     """Observations, rewards, end flags and info of a step (or of a reset, with no system
     active) for every system.
 
@@ -72,11 +108,13 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, goa
             hin = hinge_weight * (before[i, O_J_HINGE] - x[O_J_HINGE])
             tumbled = x[O_TUMBLED] != 0.0
             pen = -tumble_penalty if tumbled else 0.0
-            rewards[i] = (hin if hinge else lib) + dep + pen
+            eng = -energy_weight * (_energy(x) - _energy(before[i])) \
+                if energy_weight != 0.0 else 0.0
+            rewards[i] = (hin if hinge else lib) + dep + pen + eng
             terminated[i] = tumbled or x[goal_col] != 0.0
             truncated[i] = (not terminated[i]) and steps[i] >= limits[i]
         else:
-            lib = dep = hin = pen = 0.0
+            lib = dep = hin = pen = eng = 0.0
             rewards[i] = 0.0
             terminated[i] = False
             truncated[i] = False
@@ -95,6 +133,7 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, goa
         row[I_PHI] = x[O_PHI]
         row[I_GOAL_OSC] = x[O_GOAL_OSC]
         row[I_GOAL_MEAN] = x[O_GOAL_MEAN]
+        row[I_ENERGY] = eng
 
 
 @nb.njit(cache=True)
