@@ -184,3 +184,47 @@ def test_log_uniform_draws_are_uniform_in_the_logarithm_and_change_nothing_else(
     sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
     sb3.seed(11)
     np.testing.assert_allclose(sb3.reset()[0], obs, rtol=1e-6)
+
+
+def test_libration_energy_shaping_is_the_jacobi_integrals_change():
+    """libration_energy_weight w: each step's term is -w (h' - h), h = H / n^2 + 2 with H the
+    Jacobi integral of test_analytic (recomputed here from the simulator's state, not from
+    the kernel): the terms sum to -w (h_end - h_start) (1e-9), they are part of the
+    reward (the reward less the other terms, 1e-12), and h is 1.5 sin^2 of a pitch held
+    at rest and 2 sin^2 of a roll (1e-12). With w = 0 the reward has no such term."""
+    from edt_gym.envs.reward import libration_energy
+
+    assert libration_energy(0.3, 0.0, 0.0, 0.0, 1.1e-3) == pytest.approx(1.5 * math.sin(0.3) ** 2,
+                                                                           rel=1e-12)
+    assert libration_energy(0.0, 0.2, 0.0, 0.0, 1.1e-3) == pytest.approx(2.0 * math.sin(0.2) ** 2,
+                                                                           rel=1e-12)
+
+    from edt_gym.core import layout as L
+
+    def h_of(env):
+        sim = env.unwrapped.simulator
+        s = sim.states[0]
+        th, ph, thd, phd, w = s[6], s[7], s[8], s[9], sim.readout()[0, L.O_OMEGA_ORBIT]
+        jacobi = (0.5 * (thd**2 * math.cos(ph) ** 2 + phd**2) - 0.5 * w**2 * math.cos(ph) ** 2
+                  - 1.5 * w**2 * math.cos(ph) ** 2 * math.cos(th) ** 2)
+        return jacobi / w**2 + 2.0
+
+    weight = 7.0
+    env = gym.make("EDTDeorbit-v1", libration_deg=20.0, libration_rate=0.2,
+                   libration_energy_weight=weight)
+    env.reset(seed=4)
+    h0 = h_of(env)
+    total = 0.0
+    for k in range(300):
+        _, r, te, tr, info = env.step(np.array([0.8 * math.sin(0.03 * k)], dtype=np.float32))
+        total += info["libration_energy"]
+        others = info["libration"] + info["deorbit_work"] + info["tumble_penalty"]
+        assert r - others == pytest.approx(info["libration_energy"], abs=1e-12)
+    assert total == pytest.approx(-weight * (h_of(env) - h0), rel=1e-9)
+    assert abs(total) > 1e-3  # the current did change the libration's energy
+    plain = gym.make("EDTDeorbit-v1", libration_deg=20.0, libration_rate=0.2)
+    plain.reset(seed=4)
+    _, r, *_, info = plain.step(np.array([0.5], dtype=np.float32))
+    assert info["libration_energy"] == 0.0
+    with pytest.raises(ValueError, match="libration_energy_weight"):
+        EDTDeorbitEnvV1(libration_energy_weight=-1.0)

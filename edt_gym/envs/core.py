@@ -311,8 +311,8 @@ class EpisodeBatch:
         c = self.config
         o = self.out
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
-                     c.tumble_penalty, c.energy_weight, self._goal_col, self.a0, self.steps, self.limits,
-                     o.obs, o.rewards, o.terminated, o.truncated, o.info)
+                     c.tumble_penalty, c.energy_weight, self._goal_col, self.a0, self.steps,
+                     self.limits, o.obs, o.rewards, o.terminated, o.truncated, o.info)
         if self._static is not None:
             observe_features(self._after, self._static, o.obs)
         if not np.all(np.isfinite(o.rewards)):
