@@ -64,8 +64,10 @@ class TrainedAgent:
 
     def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
                  obs_indices=None, name: str = "agent", fast: bool = True,
-                 n_obs: int = N_OBS):
+                 n_obs: int = N_OBS, action_frame: str = "current"):
         self.model = model
+        self.action_frame = action_frame
+        """How the action becomes a current (``edt_gym.actions``): the training env's."""
         self.obs_rms = obs_rms
         self.clip_obs = float(clip_obs)
         self.epsilon = float(epsilon)
@@ -113,7 +115,8 @@ class TrainedAgent:
         # Runs made before the zoo format kept the selection as obs_indices.
         indices = hp["obs_indices"] if "obs_indices" in hp else observation_indices(hp)
         return cls(model, obs_rms, clip_obs, eps, indices, label, fast,
-                   env_observation_size(config.get("env_id", ENV_ID)))
+                   env_observation_size(config.get("env_id", ENV_ID)),
+                   (hp.get("env_kwargs") or {}).get("action_frame", "current"))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC

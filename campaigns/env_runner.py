@@ -24,6 +24,8 @@ def run_in_env(spec: str, case: Case, distribution: str, seed: int, index: int,
     kwargs = {**START_DISTRIBUTIONS[distribution], **case.env,
               "inclination_deg": case.inclination_deg, "goal": "mean"}
     kwargs.update(case.system if v1 else {"max_current": case.max_current})
+    if v1:
+        kwargs["action_frame"] = getattr(policy, "action_frame", "current")
     env = gym.make("EDTDeorbitFull-v1" if v1 else "EDTDeorbitFull-v0",
                    max_episode_steps=int(round(max_days * STEPS_PER_DAY)), **kwargs)
     # The campaign's own generator for this start, so the env draws the same start.

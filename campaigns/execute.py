@@ -20,6 +20,8 @@ import numpy as np
 
 from campaigns.policies import build, describe
 from campaigns.starts import Case, draw_starts
+from edt_gym.actions import action_currents
+from edt_gym.core.layout import O_EMF
 from edt_gym.observation import (
     N_OBS,
     N_OBS_V1,
@@ -38,12 +40,13 @@ METRICS = ("days_goal_osculating", "days_goal_mean", "tumbled", "days_tumble",
 class PredictPolicy:
     """A ``predict`` policy as a Python policy on a Simulator: one batched call on the
     observations of the running systems per control period; actions are the current
-    over each system's I_max. A policy with ``n_obs = N_OBS_V1`` gets EDTDeorbit-v1's
-    observation, its static entries from each system's design (``drops``: the drop from
-    the start to the goal [m])."""
+    over each system's I_max, in the policy's action frame (``edt_gym.actions``). A
+    policy with ``n_obs = N_OBS_V1`` gets EDTDeorbit-v1's observation, its static entries
+    from each system's design (``drops``: the drop from the start to the goal [m])."""
 
     def __init__(self, policy, n: int, sim=None, drops=None):
         self.policy = policy
+        self.frame = getattr(policy, "action_frame", "current")
         width = getattr(policy, "n_obs", N_OBS)
         self.obs = np.zeros((n, width), dtype=np.float32)
         self.static = None
@@ -62,8 +65,9 @@ class PredictPolicy:
         currents = np.zeros(sim.n)
         if running.any():
             action, _ = self.policy.predict(self.obs[running], None, None, True)
-            currents[running] = np.asarray(action, dtype=np.float64).reshape(-1) * \
-                sim.max_current[running]
+            currents[running] = action_currents(
+                np.asarray(action, dtype=np.float64).reshape(-1), sim.max_current[running],
+                readout[running, O_EMF], self.frame)
         return currents
 
 

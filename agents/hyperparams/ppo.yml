@@ -120,3 +120,18 @@ edt-gym:
         libration_rate: 0.3
         log_uniform: *log-systems
         libration_energy_weight: 10.0
+    # The fourth: the action in the EMF's frame (a = 1 is the rigid tether's drag current,
+    # whatever the inclination; the third still thrust a quarter of the time on a
+    # retrograde design, where E_m changes sign along the orbit) and a lighter shaping
+    # (the third's weight 10 made it 6 % slower than strategy 2 where that never tumbles).
+    generalist4:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *v1-ranges
+        hinge_limit_deg: 30.0
+        libration_deg: 30.0
+        libration_rate: 0.3
+        log_uniform: *log-systems
+        libration_energy_weight: 3.0
+        action_frame: emf

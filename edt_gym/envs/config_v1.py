@@ -11,6 +11,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from edt_gym.actions import ACTION_FRAMES
 from edt_gym.constants import R_EARTH
 from edt_gym.envs.core import (
     EnvConfig,
@@ -20,7 +21,7 @@ from edt_gym.envs.core import (
     uniform,
 )
 from edt_gym.observation import N_OBS_V1, static_features
-from edt_gym.params import ATMOSPHERE_FLOOR, InitialOrbit, TetherSystem
+from edt_gym.params import ATMOSPHERE_FLOOR, InitialOrbit, TetherSystem, check_choice
 
 
 @dataclass(frozen=True)
@@ -50,6 +51,9 @@ class EnvConfigV1(EnvConfig):
     start_progress: float | tuple = 0.0
     """[-] fraction of the drop already flown at the start (training episodes of a few
     days see the whole way down when it is drawn in [0, 0.9]); 0 at evaluation."""
+    action_frame: str = "current"  # a field here, where v0's EnvConfig has a property
+    """How an action a becomes the current (``edt_gym.actions``): 'current', I = a I_max;
+    'emf', I = a I_max sgn(E_m)."""
     libration_energy_weight: float = 0.0
     """The reward's libration-energy shaping: minus this times each step's increase of the
     libration energy h (``edt_gym.envs.reward.libration_energy``); 0: none."""
@@ -76,6 +80,7 @@ class EnvConfigV1(EnvConfig):
 
     def __post_init__(self):
         super().__post_init__()
+        check_choice("action_frame", self.action_frame, ACTION_FRAMES)
         names = (self.log_uniform,) if isinstance(self.log_uniform, str) else self.log_uniform
         try:
             names = tuple(names)

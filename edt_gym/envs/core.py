@@ -15,6 +15,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from edt_gym.actions import action_currents
 from edt_gym.constants import MU_EARTH, R_EARTH, SECONDS_PER_DAY
 from edt_gym.core import layout as L
 from edt_gym.core.igrf import decimal_year, load_igrf
@@ -163,6 +164,11 @@ class EnvConfig:
     def energy_weight(self) -> float:
         """The weight of the reward's libration-energy term (none in v0)."""
         return 0.0
+
+    @property
+    def action_frame(self) -> str:
+        """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
+        return "current"
 
     def _check_epochs(self):
         """Every drawn epoch must lie inside the field model's span (episodes are
@@ -354,8 +360,9 @@ class EpisodeBatch:
 
     def step_actions(self, actions, active=None) -> StepArrays:
         """Advance the active systems with actions (N,) in [-1, 1] (currents over each
-        episode's I_max)."""
-        return self.step(actions * self.max_currents, active)
+        episode's I_max, in the configuration's action frame: ``edt_gym.actions``)."""
+        return self.step(action_currents(actions, self.max_currents, self._after[:, L.O_EMF],
+                                         self.config.action_frame), active)
 
     def step(self, currents, active=None) -> StepArrays:
         """Advance the active systems (all if None) with currents (N,) [A]."""

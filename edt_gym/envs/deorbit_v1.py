@@ -31,7 +31,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     ## Action Space
 
     `Box(-1, 1, (1,), float32)`: the current over the episode's I_max, held for the 60 s
-    step. Outside [-1, 1] or non-finite raises `ValueError`.
+    step; with `action_frame="emf"`, the current over I_max sgn(E_m) (a = 1 always a
+    drag: `edt_gym.actions`). Outside [-1, 1] or non-finite raises `ValueError`.
 
     ## Observation Space
 
@@ -88,6 +89,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | start_progress | float or (low, high) | 0 | fraction of the drop flown at the start |
     | log_uniform | list of names | () | ranges drawn uniformly in their logarithm (masses, tether, I_max, goal_drop) |
     | libration_energy_weight | float | 0 | the reward's shaping on the libration energy |
+    | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m) |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -98,7 +100,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
 
     - v1 (later additions; without them observations, rewards and draws are as before):
       `log_uniform`, ranges drawn log-uniformly; `libration_energy_weight`, the
-      libration-energy shaping (and `info["libration_energy"]`, 0 without it, in v0 too).
+      libration-energy shaping (and `info["libration_energy"]`, 0 without it, in v0 too);
+      `action_frame`, the action as a fraction of the drag current I_max sgn(E_m).
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -119,7 +122,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  tether_linear_density: Range = 1.0e-3, tether_diameter: Range = 0.69e-3,
                  goal_drop: Range = 50.0e3, eccentricity: Range = 0.0,
                  arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0,
-                 log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0):
+                 log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0,
+                 action_frame: str = "current"):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
                     HIGH_V1)
