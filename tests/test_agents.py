@@ -298,20 +298,23 @@ def test_rl_zoo3_trains_and_enjoys_with_the_project_files(tmp_path):
 @pytest.mark.slow
 def test_a_generalist_trains_on_v1_and_evaluates_on_a_design(tmp_path):
     """The EDTDeorbit-v1 entry of ppo.yml (21 observations, randomised systems) trains on
-    the batched v1 adapter, and the saved agent flies a non-paper design in a campaign
-    task (the v1 observation built from the design)."""
+    the batched v1 adapter (its generalist4 variant: EMF action frame, shaping, log-uniform
+    draws), and the saved agent, which carries its action frame, flies a non-paper design
+    in a campaign task (the v1 observation built from the design)."""
     import torch
 
     from campaigns.execute import run_task
     from campaigns.starts import Case
 
     torch.set_num_threads(1)
-    config = build_config("ppo", n_timesteps=512, seed=0, env_id="EDTDeorbit-v1",
-                          overrides=dict(TINY["ppo"], eval_freq=10_000))
+    config = build_config("ppo", variant="generalist4", n_timesteps=512, seed=0,
+                          env_id="EDTDeorbit-v1", overrides=dict(TINY["ppo"], eval_freq=10_000))
     summary = train(config, tmp_path / "v1")
     assert summary["num_timesteps"] >= 512
     agent = TrainedAgent.load(tmp_path / "v1")
-    assert agent.n_obs == 21
+    assert agent.n_obs == 21 and agent.action_frame == "emf"
+    assert TrainedAgent.load(ROOT / "results" / "agents" / "generalist").action_frame == \
+        "current"
     case = Case(60.0, system={"main_mass": 300.0, "sub_mass": 5.0, "tether_length": 2000.0,
                               "max_current": 0.2},
                 env={"initial_altitude": 600e3, "goal_drop": 40e3, "field_model": "igrf14"})

@@ -373,3 +373,30 @@ def test_best_stable_chi_finds_the_papers_boundary_for_strategy_1(tmp_path):
     best = best_stable_chi(result.rows, "44 deg", family="strategy 1")
     assert best["chi_deg"] == 18.0 and best["stable"] == ["strategy1:15", "strategy1:18"]
     assert best["switch_binds"]  # strategy 1 at chi 18 is on about 76 % of the time
+
+
+def test_campaigns_fly_an_agent_in_its_action_frame():
+    """PredictPolicy turns a policy's actions into currents in the policy's action frame:
+    a constant 0.5 from a policy trained in the EMF frame gives 0.5 I_max sgn(E_m) at every
+    period (E_m of the period's start, as recorded), over a retrograde orbit where E_m
+    changes sign; a policy without a frame (the first agents) gives 0.5 I_max."""
+    from campaigns.execute import PredictPolicy
+    from edt_gym import InitialOrbit, Simulator
+
+    class Constant:
+        n_obs = 14
+
+        def __init__(self, frame=None):
+            if frame:
+                self.action_frame = frame
+
+        def predict(self, obs, *args):
+            return np.full((len(obs), 1), 0.5, dtype=np.float32), None
+
+    for frame, signed in (("emf", True), (None, False)):
+        sim = Simulator(orbit=InitialOrbit(inclination_deg=97.0))
+        h = sim.run_deorbit(PredictPolicy(Constant(frame), 1), max_days=0.2,
+                            record_interval=60.0, progress=False).history[0]
+        expected = 0.05 * (np.sign(h["emf"]) if signed else 1.0)
+        np.testing.assert_allclose(h["current"], expected, rtol=1e-6)
+        assert not signed or set(np.sign(h["emf"])) == {-1.0, 1.0}

@@ -228,3 +228,39 @@ def test_libration_energy_shaping_is_the_jacobi_integrals_change():
     assert info["libration_energy"] == 0.0
     with pytest.raises(ValueError, match="libration_energy_weight"):
         EDTDeorbitEnvV1(libration_energy_weight=-1.0)
+
+
+def test_the_emf_action_frame_makes_a_positive_action_a_drag():
+    """action_frame='emf': the current is a I_max sgn(E_m), E_m the EMF at the start of the
+    step (the previous step's info), exactly, through gym.make and the SB3 adapter, over a
+    retrograde orbit where E_m changes sign; the default frame is a I_max; a bad frame is
+    refused by name. And the function both the envs and the campaigns use."""
+    from edt_gym.actions import action_currents
+
+    np.testing.assert_array_equal(
+        action_currents(np.array([0.5, 0.5, -1.0]), np.array([0.1, 0.2, 0.1]),
+                        np.array([-0.3, 0.0, 0.2]), "emf"), [-0.05, 0.0, -0.1])
+    np.testing.assert_array_equal(
+        action_currents(np.array([0.5]), np.array([0.2]), np.array([-0.3]), "current"), [0.1])
+    with pytest.raises(ValueError, match="action_frame"):
+        EDTDeorbitEnvV1(action_frame="voltage")
+    kwargs = dict(inclination_deg=97.0, arg_latitude_deg=(0.0, 360.0))
+    for frame in ("emf", "current"):
+        env = gym.make("EDTDeorbit-v1", action_frame=frame, **kwargs)
+        _, info = env.reset(seed=2)
+        signs = set()
+        for _ in range(120):
+            emf = info["emf"]
+            _, _, _, _, info = env.step(np.array([0.7], dtype=np.float32))
+            expected = 0.07 * (np.sign(emf) if frame == "emf" else 1.0)
+            assert info["current"] == pytest.approx(expected, rel=1e-6)  # a is float32
+            signs.add(np.sign(emf))
+        assert signs == {-1.0, 1.0}  # the EMF did change sign along the orbit
+    pytest.importorskip("stable_baselines3")
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, action_frame="emf", **kwargs)
+    sb3.seed(2)
+    emf = sb3.reset()[:, 7]  # the observation's E_m / 0.5 V/m
+    _, _, _, infos = sb3.step(np.full((2, 1), 0.7, dtype=np.float32))
+    assert [i["current"] for i in infos] == pytest.approx(list(0.07 * np.sign(emf)), rel=1e-6)
