@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from campaigns.starts import Case
+from edt_gym.envs.core import loguniform, uniform
 from edt_gym.observation import PAPER_DEORBIT_AUTHORITY
 
 HELDOUT_SEED = 2026
@@ -69,8 +70,7 @@ def draw_designs(n: int = 12, seed: int = HELDOUT_SEED) -> list[dict]:
     for _ in range(CANDIDATES):
         d = {}
         for k, (lo, hi) in DESIGN_RANGES.items():
-            d[k] = float(math.exp(rng.uniform(math.log(lo), math.log(hi)))) if k in LOG_RANGES \
-                else float(rng.uniform(lo, hi))
+            d[k] = (loguniform if k in LOG_RANGES else uniform)((lo, hi), rng)
         days = estimated_rigid_days(d)
         if MIN_ESTIMATED_DAYS <= days <= MAX_ESTIMATED_DAYS:
             d["estimated_rigid_days"] = days

@@ -5,7 +5,6 @@ masses positive, the goal below the start)."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -18,6 +17,7 @@ from edt_gym.envs.core import (
     EpisodeDraw,
     draw_environment,
     draw_libration,
+    loguniform,
     uniform,
 )
 from edt_gym.observation import N_OBS_V1, static_features
@@ -123,10 +123,7 @@ class EnvConfigV1(EnvConfig):
         v0's order: with the design fixed (no draws), a v1 draw is the v0 draw of the same
         generator."""
         def draw(name):
-            pair = getattr(self, name)
-            if name in self.log_uniform and pair[0] != pair[1]:
-                return float(math.exp(rng.uniform(math.log(pair[0]), math.log(pair[1]))))
-            return uniform(pair, rng)
+            return (loguniform if name in self.log_uniform else uniform)(getattr(self, name), rng)
 
         system = TetherSystem(main_mass=draw("main_mass"), sub_mass=draw("sub_mass"),
                               tether_length=draw("tether_length"),

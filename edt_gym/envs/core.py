@@ -230,6 +230,14 @@ def uniform(pair, rng: np.random.Generator) -> float:
     return float(lo) + 0.0 if lo == hi else float(rng.uniform(lo, hi))
 
 
+def loguniform(pair, rng: np.random.Generator) -> float:
+    """A draw uniform in the logarithm of a positive (low, high) range, from the same single
+    generator draw as ``uniform`` (the number itself when low == high, drawing nothing)."""
+    lo, hi = pair
+    return float(lo) + 0.0 if lo == hi else \
+        float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
+
+
 def draw_libration(config: EnvConfig, rng: np.random.Generator, altitude: float):
     """The initial libration: angles and rates (over the circular orbital rate at the
     altitude) uniform within their bounds."""

@@ -57,8 +57,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     As v0 (`reward="paper"` or `"hinge"`, every term in `info`); the deorbit term is
     scaled by the episode's own I_max. With `libration_energy_weight` w > 0, plus
     `info["libration_energy"]` = -w (h' - h), h the libration's Jacobi energy
-    (`edt_gym.envs.reward`): a potential-based shaping that charges each step with the
-    energy it pumps into the libration.
+    (`edt_gym.envs.reward`): a shaping that charges each step with the energy it pumps
+    into the libration (potential-based but for the discount on the next state's
+    potential, which leaves a small state cost on h: see `edt_gym.envs.reward`).
 
     ## Starting State
 
