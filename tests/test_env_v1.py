@@ -230,6 +230,51 @@ def test_libration_energy_shaping_is_the_jacobi_integrals_change():
         EDTDeorbitEnvV1(libration_energy_weight=-1.0)
 
 
+def test_libration_energy_threshold_leaves_the_energy_below_it_free():
+    """libration_energy_threshold_deg A: the term is -w times the change of
+    max(0, h - 1.5 sin^2 A), h recomputed from the simulator's state (1e-9): zero on every
+    step while h stays below the floor, and the same as the plain shaping's, less the
+    floor, once h is above it. A threshold outside 0-89 deg is refused by name."""
+    from edt_gym.core import layout as L
+
+    def h_of(env):
+        sim = env.unwrapped.simulator
+        s = sim.states[0]
+        th, ph, thd, phd, w = s[6], s[7], s[8], s[9], sim.readout()[0, L.O_OMEGA_ORBIT]
+        return (0.5 * (thd**2 * math.cos(ph) ** 2 + phd**2) / w**2
+                - 0.5 * math.cos(ph) ** 2 * (1.0 + 3.0 * math.cos(th) ** 2) + 2.0)
+
+    weight = 5.0
+    for threshold, libration in ((40.0, 10.0), (10.0, 25.0)):
+        env = gym.make("EDTDeorbit-v1", libration_deg=libration, libration_rate=0.1,
+                       libration_energy_weight=weight,
+                       libration_energy_threshold_deg=threshold)
+        env.reset(seed=3)
+        floor = 1.5 * math.sin(math.radians(threshold)) ** 2
+        h_start = h_of(env)
+        terms, h_max = [], h_start
+        for k in range(30):  # 30 min: the 10 deg libration stays below 25 deg
+            *_, info = env.step(np.array([0.9 * math.sin(0.05 * k)], dtype=np.float32))
+            terms.append(info["libration_energy"])
+            h_max = max(h_max, h_of(env))
+        expected = -weight * (max(0.0, h_of(env) - floor) - max(0.0, h_start - floor))
+        assert sum(terms) == pytest.approx(expected, rel=1e-9, abs=1e-12)
+        if threshold == 40.0:
+            assert h_max < floor and all(t == 0.0 for t in terms)
+        else:
+            assert h_start > floor and abs(sum(terms)) > 1e-4
+    # The same steps with the plain shaping (no threshold) are charged.
+    plain = gym.make("EDTDeorbit-v1", libration_deg=10.0, libration_rate=0.1,
+                     libration_energy_weight=weight)
+    plain.reset(seed=3)
+    charged = [plain.step(np.array([0.9 * math.sin(0.05 * k)], dtype=np.float32))[4]
+               ["libration_energy"] for k in range(30)]
+    assert max(abs(t) for t in charged) > 1e-4
+    for bad in (-1.0, 95.0):
+        with pytest.raises(ValueError, match="libration_energy_threshold_deg"):
+            EDTDeorbitEnvV1(libration_energy_threshold_deg=bad)
+
+
 def test_the_emf_action_frame_makes_a_positive_action_a_drag():
     """action_frame='emf': the current is a I_max sgn(E_m), E_m the EMF at the start of the
     step (the previous step's info), exactly, through gym.make and the SB3 adapter, over a

@@ -135,3 +135,19 @@ edt-gym:
         log_uniform: *log-systems
         libration_energy_weight: 3.0
         action_frame: emf
+    # The fifth: the fourth's, with the shaping leaving the energy of a 30 deg libration
+    # free (the fourth kept the paper's system at p95 peaks of 20-25 deg, where the
+    # specialists fly 45 without a tumble, and took 23-43 % longer; the shaping's state
+    # cost damped librations that never come near a tumble).
+    generalist5:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *v1-ranges
+        hinge_limit_deg: 30.0
+        libration_deg: 30.0
+        libration_rate: 0.3
+        log_uniform: *log-systems
+        libration_energy_weight: 3.0
+        libration_energy_threshold_deg: 30.0
+        action_frame: emf

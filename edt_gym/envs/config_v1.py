@@ -5,6 +5,7 @@ masses positive, the goal below the start)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -57,6 +58,9 @@ class EnvConfigV1(EnvConfig):
     libration_energy_weight: float = 0.0
     """The reward's libration-energy shaping: minus this times each step's increase of the
     libration energy h (``edt_gym.envs.reward.libration_energy``); 0: none."""
+    libration_energy_threshold_deg: float = 0.0
+    """[deg] the shaping charges only the energy above that of a pure pitch libration of this
+    amplitude (h_0 = 1.5 sin^2); 0: all of it."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -66,7 +70,8 @@ class EnvConfigV1(EnvConfig):
     NUMBERS: ClassVar[dict] = dict(
         {k: v for k, v in EnvConfig.NUMBERS.items()
          if k not in ("max_current", "initial_altitude")},
-        libration_energy_weight=(0.0, 1e6, False))
+        libration_energy_weight=(0.0, 1e6, False),
+        libration_energy_threshold_deg=(0.0, 89.0, False))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
@@ -115,6 +120,10 @@ class EnvConfigV1(EnvConfig):
     @property
     def energy_weight(self) -> float:
         return self.libration_energy_weight
+
+    @property
+    def energy_floor(self) -> float:
+        return 1.5 * math.sin(math.radians(self.libration_energy_threshold_deg)) ** 2
 
     def draw(self, rng: np.random.Generator) -> EpisodeDraw:
         """One episode: the system, orbit, libration, environment and goal, all drawn.

@@ -166,6 +166,11 @@ class EnvConfig:
         return 0.0
 
     @property
+    def energy_floor(self) -> float:
+        """The libration energy below which the energy term charges nothing (none in v0)."""
+        return 0.0
+
+    @property
     def action_frame(self) -> str:
         """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
         return "current"
@@ -325,8 +330,9 @@ class EpisodeBatch:
         c = self.config
         o = self.out
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
-                     c.tumble_penalty, c.energy_weight, self._goal_col, self.a0, self.steps,
-                     self.limits, o.obs, o.rewards, o.terminated, o.truncated, o.info)
+                     c.tumble_penalty, c.energy_weight, c.energy_floor, self._goal_col,
+                     self.a0, self.steps, self.limits, o.obs, o.rewards, o.terminated,
+                     o.truncated, o.info)
         if self._static is not None:
             observe_features(self._after, self._static, o.obs)
         if not np.all(np.isfinite(o.rewards)):

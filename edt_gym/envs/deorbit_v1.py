@@ -59,7 +59,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     `info["libration_energy"]` = -w (h' - h), h the libration's Jacobi energy
     (`edt_gym.envs.reward`): a shaping that charges each step with the energy it pumps
     into the libration (potential-based but for the discount on the next state's
-    potential, which leaves a small state cost on h: see `edt_gym.envs.reward`).
+    potential, which leaves a small state cost on h: see `edt_gym.envs.reward`). With
+    `libration_energy_threshold_deg` > 0, only the energy above that of a pitch libration
+    of that amplitude is charged (h replaced by max(0, h - 1.5 sin^2 amplitude)).
 
     ## Starting State
 
@@ -90,6 +92,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | start_progress | float or (low, high) | 0 | fraction of the drop flown at the start |
     | log_uniform | list of names | () | ranges drawn uniformly in their logarithm (masses, tether, I_max, goal_drop) |
     | libration_energy_weight | float | 0 | the reward's shaping on the libration energy |
+    | libration_energy_threshold_deg | float | 0 | pitch amplitude [deg, 0-89] whose energy the shaping leaves free |
     | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m) |
 
     Every range is checked against physics at construction: positive masses, the goal
@@ -102,7 +105,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     - v1 (later additions; without them observations, rewards and draws are as before):
       `log_uniform`, ranges drawn log-uniformly; `libration_energy_weight`, the
       libration-energy shaping (and `info["libration_energy"]`, 0 without it, in v0 too);
-      `action_frame`, the action as a fraction of the drag current I_max sgn(E_m).
+      `action_frame`, the action as a fraction of the drag current I_max sgn(E_m);
+      `libration_energy_threshold_deg`, the energy the shaping leaves free.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -124,7 +128,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  goal_drop: Range = 50.0e3, eccentricity: Range = 0.0,
                  arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0,
                  log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0,
-                 action_frame: str = "current"):
+                 libration_energy_threshold_deg: float = 0.0, action_frame: str = "current"):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
                     HIGH_V1)

@@ -10,8 +10,10 @@ integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid 
 - ``libration_hinge``: minus ``hinge_weight`` times the integral of
   max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2;
 - ``tumble_penalty``: minus the penalty on the step that tumbles, else 0;
-- ``libration_energy``: minus ``libration_energy_weight`` times the step's increase of the
-  libration energy h (``libration_energy``; 0 when the weight is 0, as in v0).
+- ``libration_energy``: minus ``libration_energy_weight`` times the step's increase of
+  max(0, h - h_0), h the libration energy (``libration_energy``) and h_0 the energy floor
+  below which pumping is free (0 by default: the increase of h itself; the term is 0 when
+  the weight is 0, as in v0).
 
 reward = libration + deorbit_work + tumble_penalty (``"paper"``), or
 libration_hinge + deorbit_work + tumble_penalty (``"hinge"``), plus libration_energy.
@@ -25,6 +27,10 @@ with the potential -weight h but without the discount on the next state's potent
 over an episode it sums to minus the weight times h's net change, and in the discounted
 return it adds to their (policy-invariant) shaping a state cost of weight (1 - gamma) h
 per step, a preference for low libration energy.
+
+The floor h_0 (v1's ``libration_energy_threshold_deg``: h_0 = 1.5 sin^2 of that pitch
+amplitude) leaves a small libration free: a libration that never comes near a tumble costs
+deorbit speed to damp, and with h_0 = 0 the state cost does damp it.
 """
 
 import math
@@ -81,14 +87,16 @@ def libration_energy(theta, phi, theta_dot, phi_dot, omega):
 
 
 @nb.njit(cache=True)
-def _energy(x):
-    return libration_energy(x[O_THETA], x[O_PHI], x[O_THETA_DOT], x[O_PHI_DOT],
-                            x[O_OMEGA_ORBIT])
+def _energy_excess(x, floor):
+    h = libration_energy(x[O_THETA], x[O_PHI], x[O_THETA_DOT], x[O_PHI_DOT],
+                         x[O_OMEGA_ORBIT])
+    return max(0.0, h - floor)
 
 
 @nb.njit(cache=True)
 def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, energy_weight,
-                 goal_col, a0, steps, limits, obs, rewards, terminated, truncated, info):
+                 energy_floor, goal_col, a0, steps, limits, obs, rewards, terminated,
+                 truncated, info):
     """Observations, rewards, end flags and info of a step (or of a reset, with no system
     active) for every system.
 
@@ -108,7 +116,8 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, ene
             hin = hinge_weight * (before[i, O_J_HINGE] - x[O_J_HINGE])
             tumbled = x[O_TUMBLED] != 0.0
             pen = -tumble_penalty if tumbled else 0.0
-            eng = -energy_weight * (_energy(x) - _energy(before[i])) \
+            eng = -energy_weight * (_energy_excess(x, energy_floor)
+                                    - _energy_excess(before[i], energy_floor)) \
                 if energy_weight != 0.0 else 0.0
             rewards[i] = (hin if hinge else lib) + dep + pen + eng
             terminated[i] = tumbled or x[goal_col] != 0.0
