@@ -119,4 +119,47 @@ def answers_markdown(answers: dict, labels: dict) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["answer", "answers_markdown", "parse_references"]
+def design_table_markdown(designs: list[dict], properties: dict, max_days: float) -> str:
+    """One row per held-out design (the report's ``answers["designs"]``): its inclination,
+    sub-satellite mass and control authority (properties {name: held-out design}), the
+    rigid tether, strategy 2 at its best stable chi, the first generalist listed (the
+    shipped one) with its paired ratio, and the others' tumbles and medians. A median
+    that is not a number reads "tumbles" when most starts tumbled, else "> max_days"
+    (most did not arrive within the campaign's days)."""
+    def days(g):
+        if g["median_days"] is None:
+            return "tumbles" if 2 * g["tumbles"] > g["runs"] else f"> {max_days:g}"
+        return _f(g["median_days"], ".1f")
+
+    lines = ["| design | i [deg] | sub mass [kg] | C_u I_max | rigid: median d | "
+             "strategy 2 best chi: chi, median d, p95 peak, off-time | first generalist: "
+             "tumbles, median d, p95 peak, ratio to best chi [95 % CI] | others: tumbles, "
+             "median d |", "|" + "---|" * 8]
+    for d in designs:
+        if d.get("best"):
+            best = (f"{d['chi_deg']:.0f}, {_f(d['median_days'], '.1f')}, "
+                    f"{_f(d.get('best_p95_peak'), '.1f')}, {100 * d['off_fraction']:.0f} %")
+        elif d.get("stable"):
+            best = "no tumble at any chi, but most starts do not arrive"
+        else:
+            best = "none stable"
+        cells = []
+        for g in d["generalists"]:
+            if not g["runs"]:
+                cells.append("not flown")
+            elif not cells:
+                cells.append(f"{g['tumbles']} / {g['runs']}, {days(g)}, "
+                             f"{_f(g['p95_peak'], '.1f')}, {_f(g.get('ratio_vs_best_chi'))} "
+                             f"{_ci(g.get('ratio_vs_best_chi_ci'))}")
+            else:
+                cells.append(f"{g['tumbles']} / {g['runs']}, {days(g)}")
+        p = properties.get(d["case"], {})
+        lines.append(
+            f"| {d['case'].removeprefix('design ')} | {_f(p.get('inclination_deg'), '.0f')} | "
+            f"{_f(p.get('sub_mass'), '.1f')} | {_f(p.get('control_authority'), '.2f')} | "
+            f"{_f(d.get('rigid_median_days'), '.1f')} | {best} | "
+            f"{cells[0] if cells else '-'} | {'; '.join(cells[1:]) or '-'} |")
+    return "\n".join(lines) + "\n"
+
+
+__all__ = ["answer", "answers_markdown", "design_table_markdown", "parse_references"]

@@ -117,6 +117,13 @@ def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = 
     (out_dir / "table.md").write_text(markdown_table(result.summary, spec.starts, reference))
     labels = {r["policy"]: r["label"] for r in rows}
     (out_dir / "answers.md").write_text(answers_markdown(answers, labels))
+    if answers.get("designs"):
+        from campaigns.designs import heldout_designs
+        from campaigns.questions import design_table_markdown
+
+        properties = {d["name"]: d for d in heldout_designs()}
+        (out_dir / "design_table.md").write_text(
+            design_table_markdown(answers["designs"], properties, spec.max_days))
     if figures:
         from campaigns.figures import campaign_figures, profile_figure
 

@@ -309,6 +309,40 @@ def test_analysis_against_hand_computed_cases():
     assert fast_but_tumbling["tumbles"] == 1 and not fast_but_tumbling["met"]
 
 
+def test_design_table_rows_from_hand_made_runs():
+    """The per-design table: strategy 2's best stable chi (s2 at 18, the chi-25 member
+    tumbled once), the first generalist with its mean paired ratio (80-86 over 100 days:
+    0.830, its bootstrap interval inside the ratios' range) and
+    the second's tumbles; a design where every start of the generalist tumbled reads
+    "tumbles", one where most never arrived "> 365"."""
+    from campaigns.analysis import design_report
+    from campaigns.questions import design_table_markdown
+
+    rows = []
+    for k in range(4):
+        rows += [_row("s2", "strategy 2", "design 01", k, 100.0, 50.0, on=0.8,
+                      parameter=18.0),
+                 _row("s2fast", "strategy 2", "design 01", k, 90.0, 60.0, parameter=25.0,
+                      tumbled=k == 0),
+                 _row("rigid", "rigid tether", "design 01", k, 70.0, 0.0),
+                 _row("g0", "PPO hinge", "design 01", k, 80.0 + 2.0 * k, 45.0),
+                 _row("g1", "PPO hinge", "design 01", k, math.nan if k == 1 else 85.0,
+                      40.0, tumbled=k == 1),
+                 _row("g0", "PPO hinge", "design 02", k, math.nan, 90.0, tumbled=True),
+                 _row("g1", "PPO hinge", "design 02", k, math.nan, 20.0)]
+    designs = design_report(rows, ["g0", "g1"], ["design 01", "design 02"])
+    props = {"design 01": {"inclination_deg": 47.1, "sub_mass": 1.56,
+                           "control_authority": 0.277}}
+    table = design_table_markdown(designs, props, 365.0).splitlines()
+    assert table[2].startswith("| 01 | 47 | 1.6 | 0.28 | 70.0 | 18, 100.0, 50.0, 20 % | "
+                               "0 / 4, 83.0, 45.0, 0.830 [")
+    lo, hi = (float(v) for v in table[2].split("0.830 [")[1].split("]")[0].split(", "))
+    assert 0.80 <= lo < 0.83 < hi <= 0.86
+    assert table[2].endswith("| 1 / 4, 85.0 |")
+    assert "| 02 | - | - | - | - | none stable | 4 / 4, tumbles," in table[3]
+    assert table[3].endswith("| 0 / 4, > 365 |")
+
+
 def test_a_killed_campaign_resumes(tmp_path):
     """Resumed, a campaign runs only the tasks not all recorded: here the table of a
     complete run with one task's rows removed from runs.jsonl gives the same table again,
