@@ -107,6 +107,23 @@ def design_case(design: dict) -> Case:
                 name=design["name"])
 
 
+def select_designs(designs: list[dict], numbers) -> list[dict]:
+    """The designs named by number ('02', '2' or 'design 02'), in the file's order; all of
+    them when numbers is empty. An unknown number is refused with the valid ones."""
+    if not numbers:
+        return list(designs)
+    by_number = {d["name"].removeprefix("design ").strip(): d for d in designs}
+    wanted = []
+    for n in numbers:
+        key = str(n).removeprefix("design ").strip()
+        key = key.zfill(2) if key.isdigit() else key
+        if key not in by_number:
+            raise ValueError(f"--designs {n!r} is not a held-out design; valid: "
+                             f"{', '.join(by_number)}")
+        wanted.append(key)
+    return [d for k, d in by_number.items() if k in wanted]
+
+
 def heldout_designs() -> list[dict]:
     """The committed held-out designs."""
     return json.loads(HELDOUT_FILE.read_text())["designs"]

@@ -59,9 +59,10 @@ for its best evaluation model). With none: the shipped agents but hinge 20, stra
 starts.""")
     p.add_argument("policies", nargs="*", help="policy specs (see above)")
     p.add_argument("--inclinations", nargs="+", type=float, default=[44.0, 65.0])
-    p.add_argument("--designs", action="store_true",
+    p.add_argument("--designs", nargs="*", default=None, metavar="NN",
                    help="fly the held-out designs (campaigns/heldout_designs.json) instead "
-                        "of the paper's system at --inclinations")
+                        "of the paper's system at --inclinations: all of them, or those "
+                        "numbered (--designs 02 07)")
     p.add_argument("--starts", choices=("random", "paper"), default="random",
                    help="the start distribution (paper: the paper's single start)")
     p.add_argument("-k", "--count", type=int, default=None,
@@ -92,10 +93,14 @@ def _run_evaluate(args) -> int:
     policies = args.policies or default_policies()
     count = args.count if args.count is not None else (1 if args.starts == "paper" else 16)
     env = {"field_model": args.field_model} if args.field_model else {}
-    if args.designs:
-        from campaigns.designs import design_case, heldout_designs
+    if args.designs is not None:
+        from campaigns.designs import design_case, heldout_designs, select_designs
 
-        cases = [design_case(d) for d in heldout_designs()]
+        try:
+            cases = [design_case(d) for d in select_designs(heldout_designs(), args.designs)]
+        except ValueError as exc:
+            print(f"edt-gym evaluate: {exc}", file=sys.stderr)
+            return 2
     else:
         cases = [Case(inc, env=env) for inc in args.inclinations]
     spec = CampaignSpec(policies, cases, count, args.starts, args.seed, None, args.max_days,

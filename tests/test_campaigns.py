@@ -242,6 +242,21 @@ def test_heldout_designs_are_the_committed_draw():
     assert min(authority) < 0.1 and sum(a > 2 for a in authority) >= 3
 
 
+def test_a_subset_of_the_heldout_designs_by_number():
+    """--designs 07 2 'design 10': those three, in the file's order; none: all twelve; an
+    unknown number is refused with the valid ones, also by the command line (exit 2)."""
+    from campaigns.designs import heldout_designs, select_designs
+    from edt_gym.cli import main
+
+    designs = heldout_designs()
+    picked = select_designs(designs, ["07", "2", "design 10"])
+    assert [d["name"] for d in picked] == ["design 02", "design 07", "design 10"]
+    assert select_designs(designs, []) == designs
+    with pytest.raises(ValueError, match="valid: 01, 02"):
+        select_designs(designs, ["13"])
+    assert main(["evaluate", "rigid", "--designs", "13", "--quiet"]) == 2
+
+
 @pytest.mark.slow
 def test_the_embedded_ray_listens_on_loopback_only():
     """Every listening socket of the embedded instance's processes is on 127.0.0.1."""
