@@ -119,18 +119,22 @@ def aim_65(rows, agent: str, reference: str, case: str, speedup: float = 0.25,
 
 def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     """The family's fastest member (median deorbit days) with no tumble over the case's
-    starts; its current's off fraction says whether the switch binds (> 5 %)."""
+    starts; its current's off fraction says whether the switch binds (> 5 %). With none,
+    the members that never tumbled but did not arrive in most starts (``untumbled``)."""
     members = {}
     for r in rows:
         if r["case"] == case and r["family"] == family:
             members.setdefault(r["policy"], []).append(r)
-    stable = []
+    stable, untumbled = [], []
     for spec, mine in members.items():
         s = policy_summary(mine)
-        if s["runs"] and s["tumbles"] == 0 and s["days_osculating_median"] is not None:
-            stable.append((s["days_osculating_median"], spec, mine[0]["parameter"], s))
+        if s["runs"] and s["tumbles"] == 0:
+            untumbled.append(spec)
+            if s["days_osculating_median"] is not None:
+                stable.append((s["days_osculating_median"], spec, mine[0]["parameter"], s))
     if not stable:
-        return {"case": case, "best": None, "stable": []}
+        # untumbled: members that never tumbled but whose median start never arrived.
+        return {"case": case, "best": None, "stable": [], "untumbled": sorted(untumbled)}
     days, spec, chi, s = min(stable)
     off = 1.0 - s["on_fraction_median"]
     return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,

@@ -139,8 +139,9 @@ def design_table_markdown(designs: list[dict], properties: dict, max_days: float
         if d.get("best"):
             best = (f"{d['chi_deg']:.0f}, {_f(d['median_days'], '.1f')}, "
                     f"{_f(d.get('best_p95_peak'), '.1f')}, {100 * d['off_fraction']:.0f} %")
-        elif d.get("stable"):
-            best = "no tumble at any chi, but most starts do not arrive"
+        elif d.get("untumbled"):
+            best = (f"{len(d['untumbled'])} chi without a tumble, but most starts do not "
+                    f"arrive within {max_days:g} days")
         else:
             best = "none stable"
         cells = []
@@ -148,9 +149,10 @@ def design_table_markdown(designs: list[dict], properties: dict, max_days: float
             if not g["runs"]:
                 cells.append("not flown")
             elif not cells:
+                ratio = "-" if g.get("ratio_vs_best_chi") is None else \
+                    f"{_f(g['ratio_vs_best_chi'])} {_ci(g.get('ratio_vs_best_chi_ci'))}"
                 cells.append(f"{g['tumbles']} / {g['runs']}, {days(g)}, "
-                             f"{_f(g['p95_peak'], '.1f')}, {_f(g.get('ratio_vs_best_chi'))} "
-                             f"{_ci(g.get('ratio_vs_best_chi_ci'))}")
+                             f"{_f(g['p95_peak'], '.1f')}, {ratio}")
             else:
                 cells.append(f"{g['tumbles']} / {g['runs']}, {days(g)}")
         p = properties.get(d["case"], {})

@@ -354,8 +354,12 @@ def test_design_table_rows_from_hand_made_runs():
     lo, hi = (float(v) for v in table[2].split("0.830 [")[1].split("]")[0].split(", "))
     assert 0.80 <= lo < 0.83 < hi <= 0.86
     assert table[2].endswith("| 1 / 4, 85.0 |")
-    assert "| 02 | - | - | - | - | none stable | 4 / 4, tumbles," in table[3]
+    assert "| 02 | - | - | - | - | none stable | 4 / 4, tumbles, 90.0, - |" in table[3]
     assert table[3].endswith("| 0 / 4, > 365 |")
+    rows += [_row("s2", "strategy 2", "design 03", k, math.nan, 20.0, parameter=18.0)
+             for k in range(4)]
+    calm = design_table_markdown(design_report(rows, ["g0"], ["design 03"]), {}, 365.0)
+    assert "| 1 chi without a tumble, but most starts do not arrive within 365 days |" in calm
 
 
 def test_a_killed_campaign_resumes(tmp_path):
