@@ -104,7 +104,7 @@ def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = 
     spec = CampaignSpec(policies, cases, max(s["starts"] for s in specs), specs[0]["distribution"],
                         specs[0]["seed"], reference, max(s["max_days"] for s in specs),
                         name=name)
-    from campaigns.questions import answer, answers_markdown
+    from campaigns.questions import answer, answers_markdown, design_table_markdown
 
     summary = summarize(rows, reference)
     answers = answer(rows, summary, seed_references, generalists, aim_reference)
@@ -119,7 +119,6 @@ def merge_campaigns(folders, out_dir, reference: str | None = None, name: str = 
     (out_dir / "answers.md").write_text(answers_markdown(answers, labels))
     if answers.get("designs"):
         from campaigns.designs import heldout_designs
-        from campaigns.questions import design_table_markdown
 
         properties = {d["name"]: d for d in heldout_designs()}
         (out_dir / "design_table.md").write_text(

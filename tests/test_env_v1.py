@@ -186,6 +186,19 @@ def test_log_uniform_draws_are_uniform_in_the_logarithm_and_change_nothing_else(
     np.testing.assert_allclose(sb3.reset()[0], obs, rtol=1e-6)
 
 
+def _jacobi_energy(env) -> float:
+    """h = H / n^2 + 2 of the env's first system, H the Jacobi integral of test_analytic,
+    recomputed from the simulator's state (not from the reward kernel)."""
+    from edt_gym.core import layout as L
+
+    sim = env.unwrapped.simulator
+    s = sim.states[0]
+    th, ph, thd, phd, w = s[6], s[7], s[8], s[9], sim.readout()[0, L.O_OMEGA_ORBIT]
+    jacobi = (0.5 * (thd**2 * math.cos(ph) ** 2 + phd**2) - 0.5 * w**2 * math.cos(ph) ** 2
+              - 1.5 * w**2 * math.cos(ph) ** 2 * math.cos(th) ** 2)
+    return jacobi / w**2 + 2.0
+
+
 def test_libration_energy_shaping_is_the_jacobi_integrals_change():
     """libration_energy_weight w: each step's term is -w (h' - h), h = H / n^2 + 2 with H the
     Jacobi integral of test_analytic (recomputed here from the simulator's state, not from
@@ -199,28 +212,18 @@ def test_libration_energy_shaping_is_the_jacobi_integrals_change():
     assert libration_energy(0.0, 0.2, 0.0, 0.0, 1.1e-3) == pytest.approx(2.0 * math.sin(0.2) ** 2,
                                                                            rel=1e-12)
 
-    from edt_gym.core import layout as L
-
-    def h_of(env):
-        sim = env.unwrapped.simulator
-        s = sim.states[0]
-        th, ph, thd, phd, w = s[6], s[7], s[8], s[9], sim.readout()[0, L.O_OMEGA_ORBIT]
-        jacobi = (0.5 * (thd**2 * math.cos(ph) ** 2 + phd**2) - 0.5 * w**2 * math.cos(ph) ** 2
-                  - 1.5 * w**2 * math.cos(ph) ** 2 * math.cos(th) ** 2)
-        return jacobi / w**2 + 2.0
-
     weight = 7.0
     env = gym.make("EDTDeorbit-v1", libration_deg=20.0, libration_rate=0.2,
                    libration_energy_weight=weight)
     env.reset(seed=4)
-    h0 = h_of(env)
+    h0 = _jacobi_energy(env)
     total = 0.0
     for k in range(300):
         _, r, te, tr, info = env.step(np.array([0.8 * math.sin(0.03 * k)], dtype=np.float32))
         total += info["libration_energy"]
         others = info["libration"] + info["deorbit_work"] + info["tumble_penalty"]
         assert r - others == pytest.approx(info["libration_energy"], abs=1e-12)
-    assert total == pytest.approx(-weight * (h_of(env) - h0), rel=1e-9)
+    assert total == pytest.approx(-weight * (_jacobi_energy(env) - h0), rel=1e-9)
     assert abs(total) > 1e-3  # the current did change the libration's energy
     plain = gym.make("EDTDeorbit-v1", libration_deg=20.0, libration_rate=0.2)
     plain.reset(seed=4)
@@ -235,15 +238,6 @@ def test_libration_energy_threshold_leaves_the_energy_below_it_free():
     max(0, h - 1.5 sin^2 A), h recomputed from the simulator's state (1e-9): zero on every
     step while h stays below the floor, and the same as the plain shaping's, less the
     floor, once h is above it. A threshold outside 0-89 deg is refused by name."""
-    from edt_gym.core import layout as L
-
-    def h_of(env):
-        sim = env.unwrapped.simulator
-        s = sim.states[0]
-        th, ph, thd, phd, w = s[6], s[7], s[8], s[9], sim.readout()[0, L.O_OMEGA_ORBIT]
-        return (0.5 * (thd**2 * math.cos(ph) ** 2 + phd**2) / w**2
-                - 0.5 * math.cos(ph) ** 2 * (1.0 + 3.0 * math.cos(th) ** 2) + 2.0)
-
     weight = 5.0
     for threshold, libration in ((40.0, 10.0), (10.0, 25.0)):
         env = gym.make("EDTDeorbit-v1", libration_deg=libration, libration_rate=0.1,
@@ -251,13 +245,13 @@ def test_libration_energy_threshold_leaves_the_energy_below_it_free():
                        libration_energy_threshold_deg=threshold)
         env.reset(seed=3)
         floor = 1.5 * math.sin(math.radians(threshold)) ** 2
-        h_start = h_of(env)
+        h_start = _jacobi_energy(env)
         terms, h_max = [], h_start
         for k in range(30):  # 30 min: the 10 deg libration stays below 25 deg
             *_, info = env.step(np.array([0.9 * math.sin(0.05 * k)], dtype=np.float32))
             terms.append(info["libration_energy"])
-            h_max = max(h_max, h_of(env))
-        expected = -weight * (max(0.0, h_of(env) - floor) - max(0.0, h_start - floor))
+            h_max = max(h_max, _jacobi_energy(env))
+        expected = -weight * (max(0.0, _jacobi_energy(env) - floor) - max(0.0, h_start - floor))
         assert sum(terms) == pytest.approx(expected, rel=1e-9, abs=1e-12)
         if threshold == 40.0:
             assert h_max < floor and all(t == 0.0 for t in terms)

@@ -127,7 +127,7 @@ edt-gym:
     generalist4:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
+      env_kwargs: &generalist4-kwargs
         <<: *v1-ranges
         hinge_limit_deg: 30.0
         libration_deg: 30.0
@@ -143,25 +143,13 @@ edt-gym:
       n_timesteps: !!float 5e6
       episode_steps: 14400
       env_kwargs:
-        <<: *v1-ranges
-        hinge_limit_deg: 30.0
-        libration_deg: 30.0
-        libration_rate: 0.3
-        log_uniform: *log-systems
-        libration_energy_weight: 3.0
+        <<: *generalist4-kwargs
         libration_energy_threshold_deg: 30.0
-        action_frame: emf
     # The sixth: the fifth's, with 45 deg free (the fifth's p95 peak on the paper's system
     # is 32 deg, and it took 22 % longer than the hinge-30 specialist, whose p95 is 45).
     generalist6:
       n_timesteps: !!float 5e6
       episode_steps: 14400
       env_kwargs:
-        <<: *v1-ranges
-        hinge_limit_deg: 30.0
-        libration_deg: 30.0
-        libration_rate: 0.3
-        log_uniform: *log-systems
-        libration_energy_weight: 3.0
+        <<: *generalist4-kwargs
         libration_energy_threshold_deg: 45.0
-        action_frame: emf
