@@ -55,11 +55,10 @@ def estimated_rigid_days(design: dict) -> float:
 
 def control_authority(design: dict) -> float:
     """C_u I_max of a design (the v1 observation's entry 14)."""
-    from edt_gym.observation import static_features
-    from edt_gym.params import Environment, TetherSystem
+    from edt_gym.observation import control_authority as authority
+    from edt_gym.params import TetherSystem
 
-    system = TetherSystem(**{k: design[k] for k in SYSTEM_KEYS})
-    return float(static_features(system, Environment(), 1.0)[1])
+    return authority(TetherSystem(**{k: design[k] for k in SYSTEM_KEYS}))
 
 
 def draw_designs(n: int = 12, seed: int = HELDOUT_SEED) -> list[dict]:

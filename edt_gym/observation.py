@@ -171,16 +171,21 @@ ECCENTRICITY_SCALE = 0.01
 N_FEATURES = 5
 
 
-def static_features(system, environment, goal_drop: float) -> np.ndarray:
-    """The per-episode entries of a v1 observation (N_FEATURES,): the drop to the goal
-    [m] (for index 12), C_u I_max, I_max / 0.1 A, the deorbit authority and F10.7 / 150."""
+def control_authority(system) -> float:
+    """C_u I_max: the Lorentz torque at full current over the gravity gradient's scale."""
     from edt_gym.constants import DIPOLE_MOMENT_PAPER, MU_EARTH
 
     c_u = DIPOLE_MOMENT_PAPER * (system.main_mass - system.sub_mass) / (
         2.0 * system.total_mass * system.reduced_mass * MU_EARTH)
+    return c_u * system.max_current
+
+
+def static_features(system, environment, goal_drop: float) -> np.ndarray:
+    """The per-episode entries of a v1 observation (N_FEATURES,): the drop to the goal
+    [m] (for index 12), C_u I_max, I_max / 0.1 A, the deorbit authority and F10.7 / 150."""
     out = np.empty(N_FEATURES)
     out[F_DROP] = goal_drop
-    out[F_CONTROL] = c_u * system.max_current
+    out[F_CONTROL] = control_authority(system)
     out[F_CURRENT] = system.max_current / 0.1
     out[F_DEORBIT] = system.max_current * system.tether_length / system.total_mass / \
         PAPER_DEORBIT_AUTHORITY

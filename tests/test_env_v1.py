@@ -62,6 +62,10 @@ BAD = [
     ({"epoch_offset_days": (0.0, 400.0)}, "span"),  # IGRF-13 ends 2025-01-01
     ({"log_uniform": ["inclination_deg"]}, "log_uniform"),
     ({"log_uniform": 3}, "log_uniform"),
+    ({"high_authority_fraction": 1.5}, "high_authority_fraction"),
+    ({"high_authority_fraction": 0.2, "high_authority_min": 0.0}, "high_authority_min"),
+    # The paper's fixed system has C_u I_max = 0.88: no redraw can reach 2.
+    ({"high_authority_fraction": 0.2, "high_authority_min": 2.0}, "reach"),
 ]
 
 
@@ -184,6 +188,38 @@ def test_log_uniform_draws_are_uniform_in_the_logarithm_and_change_nothing_else(
     sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
     sb3.seed(11)
     np.testing.assert_allclose(sb3.reset()[0], obs, rtol=1e-6)
+
+
+def test_high_authority_draws_reach_the_fraction_asked_and_nothing_else_changes():
+    """high_authority_fraction f: over 4000 draws, the share of systems with C_u I_max >= 2
+    is f plus the ranges' own share (measured with f = 0 on the same ranges) times 1 - f,
+    to 3 standard errors; f = 0 consumes no extra generator draw (the same systems as a
+    configuration without the option); the draws are reproducible and pass through
+    gym.make."""
+    from edt_gym.envs.config_v1 import EnvConfigV1
+    from edt_gym.observation import control_authority
+
+    kwargs = dict(SYSTEMS, log_uniform=["sub_mass", "max_current"])
+    plain = EnvConfigV1(**kwargs)
+    assert EnvConfigV1(**kwargs, high_authority_fraction=0.0).draw(
+        np.random.default_rng(5)) == plain.draw(np.random.default_rng(5))
+
+    def share(config, n=4000):
+        rng = np.random.default_rng(1)
+        return np.mean([control_authority(config.draw(rng).system) >= 2.0 for _ in range(n)])
+
+    base = share(plain)
+    assert 0.005 < base < 0.2  # the ranges do reach it, rarely
+    f = 0.3
+    mixed = EnvConfigV1(**kwargs, high_authority_fraction=f, high_authority_min=2.0)
+    expected = f + (1.0 - f) * base
+    assert abs(share(mixed) - expected) < 3.0 * math.sqrt(expected * (1 - expected) / 4000)
+    kwargs.update(high_authority_fraction=f, high_authority_min=2.0)
+    env = gym.make("EDTDeorbit-v1", **kwargs)
+    obs = _first(env, 4)
+    assert env.unwrapped.simulator.systems[0] == \
+        EnvConfigV1(**kwargs).draw(np.random.default_rng(4)).system
+    np.testing.assert_array_equal(_first(gym.make("EDTDeorbit-v1", **kwargs), 4), obs)
 
 
 def _jacobi_energy(env) -> float:

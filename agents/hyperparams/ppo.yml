@@ -153,3 +153,15 @@ edt-gym:
       env_kwargs:
         <<: *generalist4-kwargs
         libration_energy_threshold_deg: 45.0
+    # The seventh: the sixth's, with 30 % of the episodes' systems redrawn until their
+    # C_u I_max is at least 2 (the ranges alone give that in 4 % of the episodes, above 4
+    # in 0.5 %; every generalist tumbled within 0.1-0.4 days on design 04, at 4.3, and
+    # where the switch binds, designs 07 and 10, it was the slowest).
+    generalist7:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist4-kwargs
+        libration_energy_threshold_deg: 45.0
+        high_authority_fraction: 0.3
+        high_authority_min: 2.0

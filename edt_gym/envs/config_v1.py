@@ -21,8 +21,14 @@ from edt_gym.envs.core import (
     loguniform,
     uniform,
 )
-from edt_gym.observation import N_OBS_V1, static_features
-from edt_gym.params import ATMOSPHERE_FLOOR, InitialOrbit, TetherSystem, check_choice
+from edt_gym.observation import N_OBS_V1, control_authority, static_features
+from edt_gym.params import (
+    ATMOSPHERE_FLOOR,
+    InitialOrbit,
+    TetherSystem,
+    check_choice,
+    check_range,
+)
 
 
 @dataclass(frozen=True)
@@ -61,6 +67,13 @@ class EnvConfigV1(EnvConfig):
     libration_energy_threshold_deg: float = 0.0
     """[deg] the shaping charges only the energy above that of a pure pitch libration of this
     amplitude (h_0 = 1.5 sin^2); 0: all of it."""
+    high_authority_fraction: float = 0.0
+    """The fraction of episodes whose system is redrawn (from the same ranges) until its
+    control authority C_u I_max is at least ``high_authority_min``: the ranges' draws
+    reach C_u I_max > 2, where the Lorentz torque at full current overpowers the gravity
+    gradient, in only a few per cent of the episodes. 0: every system as drawn."""
+    high_authority_min: float = 1.0
+    """[-] the least C_u I_max of those episodes' systems."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -71,7 +84,8 @@ class EnvConfigV1(EnvConfig):
         {k: v for k, v in EnvConfig.NUMBERS.items()
          if k not in ("max_current", "initial_altitude")},
         libration_energy_weight=(0.0, 1e6, False),
-        libration_energy_threshold_deg=(0.0, 89.0, False))
+        libration_energy_threshold_deg=(0.0, 89.0, False),
+        high_authority_min=(0.0, 100.0, True))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
@@ -97,6 +111,10 @@ class EnvConfigV1(EnvConfig):
             raise ValueError(f"log_uniform = {list(names)!r}: {unknown} cannot be drawn "
                              f"log-uniformly; valid: {', '.join(self.LOG_UNIFORM_FIELDS)}")
         object.__setattr__(self, "log_uniform", names)
+        object.__setattr__(self, "high_authority_fraction", check_range(
+            "high_authority_fraction", self.high_authority_fraction, 0.0, 1.0))
+        if self.high_authority_fraction > 0.0:
+            self._check_high_authority_reachable()
         if self.max_current[0] <= 0.0:
             raise ValueError(f"max_current = {self.max_current!r}: I_max must be > 0")
         floor = ATMOSPHERE_FLOOR[self.atmosphere]
@@ -112,6 +130,25 @@ class EnvConfigV1(EnvConfig):
                 f"atmosphere model {self.atmosphere!r} ({floor / 1e3:.0f} km); valid: "
                 "(R_E + lowest start - largest drop)(1 - largest e) - R_E - longest tether "
                 f">= {floor / 1e3:.0f} km")
+
+    def _control_authority_bound(self) -> float:
+        """The largest C_u I_max the system ranges allow (C_u falls with m_S and rises
+        with m_M, I_max scales it, and the tether's mass only lowers it)."""
+        extreme = TetherSystem(main_mass=self.main_mass[1], sub_mass=self.sub_mass[0],
+                               tether_length=self.tether_length[0],
+                               tether_linear_density=self.tether_linear_density[0],
+                               tether_diameter=self.tether_diameter[0],
+                               max_current=self.max_current[1])
+        return control_authority(extreme)
+
+    def _check_high_authority_reachable(self):
+        bound = self._control_authority_bound()
+        if bound < 1.05 * self.high_authority_min:
+            raise ValueError(
+                f"high_authority_min = {self.high_authority_min}: the system ranges reach "
+                f"C_u I_max = {bound:.3g} at most (lightest sub-satellite, heaviest main "
+                "satellite, strongest current); valid: high_authority_min < "
+                f"{bound / 1.05:.3g}, or wider ranges")
 
     @property
     def n_obs(self) -> int:
@@ -134,11 +171,19 @@ class EnvConfigV1(EnvConfig):
         def draw(name):
             return (loguniform if name in self.log_uniform else uniform)(getattr(self, name), rng)
 
-        system = TetherSystem(main_mass=draw("main_mass"), sub_mass=draw("sub_mass"),
-                              tether_length=draw("tether_length"),
-                              tether_linear_density=draw("tether_linear_density"),
-                              tether_diameter=draw("tether_diameter"),
-                              max_current=draw("max_current"))
+        def draw_system():
+            return TetherSystem(main_mass=draw("main_mass"), sub_mass=draw("sub_mass"),
+                                tether_length=draw("tether_length"),
+                                tether_linear_density=draw("tether_linear_density"),
+                                tether_diameter=draw("tether_diameter"),
+                                max_current=draw("max_current"))
+
+        # No generator draw for the coin when the fraction is 0: such configurations keep
+        # their draws as before the option existed.
+        high = self.high_authority_fraction > 0.0 and rng.random() < self.high_authority_fraction
+        system = draw_system()
+        while high and control_authority(system) < self.high_authority_min:
+            system = draw_system()
         start = uniform(self.initial_altitude, rng)
         drop = draw("goal_drop")
         altitude = start - uniform(self.start_progress, rng) * drop

@@ -93,6 +93,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | log_uniform | list of names | () | ranges drawn uniformly in their logarithm (masses, tether, I_max, goal_drop) |
     | libration_energy_weight | float | 0 | the reward's shaping on the libration energy |
     | libration_energy_threshold_deg | float | 0 | pitch amplitude [deg, 0-89] whose energy the shaping leaves free |
+    | high_authority_fraction | float | 0 | fraction [0-1] of episodes whose system is redrawn until C_u I_max >= high_authority_min |
+    | high_authority_min | float | 1 | the least C_u I_max of those systems (below what the ranges can reach) |
     | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m) |
 
     Every range is checked against physics at construction: positive masses, the goal
@@ -106,7 +108,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       `log_uniform`, ranges drawn log-uniformly; `libration_energy_weight`, the
       libration-energy shaping (and `info["libration_energy"]`, 0 without it, in v0 too);
       `action_frame`, the action as a fraction of the drag current I_max sgn(E_m);
-      `libration_energy_threshold_deg`, the energy the shaping leaves free.
+      `libration_energy_threshold_deg`, the energy the shaping leaves free;
+      `high_authority_fraction` and `high_authority_min`, more episodes where the Lorentz
+      torque overpowers the gravity gradient.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -128,7 +132,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  goal_drop: Range = 50.0e3, eccentricity: Range = 0.0,
                  arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0,
                  log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0,
-                 libration_energy_threshold_deg: float = 0.0, action_frame: str = "current"):
+                 libration_energy_threshold_deg: float = 0.0, action_frame: str = "current",
+                 high_authority_fraction: float = 0.0, high_authority_min: float = 1.0):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
                     HIGH_V1)
