@@ -11,6 +11,11 @@ deorbit authority I_max l / m and the field's r^-3, between ``MIN_ESTIMATED_DAYS
 matters to a controller: the control authority C_u I_max (the switch binds where it is
 large), the deorbit authority, the inclination and the altitude. Each design's epoch is
 in 2000-2028, so that a whole deorbit stays inside IGRF-14's span.
+
+A second, smaller set, the validation designs (``validation_designs.json``, drawn the same
+way by ``draw_designs(6, VALIDATION_SEED)`` and named "validation NN"), is the one a
+generalist's seed is chosen on (``agents.validation``), so that the held-out set is flown
+only by the seed already chosen.
 """
 
 from __future__ import annotations
@@ -27,6 +32,9 @@ from edt_gym.observation import PAPER_DEORBIT_AUTHORITY
 
 HELDOUT_SEED = 2026
 HELDOUT_FILE = Path(__file__).resolve().parent / "heldout_designs.json"
+VALIDATION_SEED = 2027
+VALIDATION_COUNT = 6
+VALIDATION_FILE = Path(__file__).resolve().parent / "validation_designs.json"
 MIN_ESTIMATED_DAYS = 20.0
 MAX_ESTIMATED_DAYS = 160.0
 CANDIDATES = 4000
@@ -111,13 +119,13 @@ def select_designs(designs: list[dict], numbers) -> list[dict]:
     them when numbers is empty. An unknown number is refused with the valid ones."""
     if not numbers:
         return list(designs)
-    by_number = {d["name"].removeprefix("design ").strip(): d for d in designs}
+    by_number = {d["name"].split()[-1]: d for d in designs}
     wanted = []
     for n in numbers:
-        key = str(n).removeprefix("design ").strip()
+        key = str(n).split()[-1] if str(n).strip() else str(n)
         key = key.zfill(2) if key.isdigit() else key
         if key not in by_number:
-            raise ValueError(f"--designs {n!r} is not a held-out design; valid: "
+            raise ValueError(f"--designs {n!r} is not a design of the set; valid: "
                              f"{', '.join(by_number)}")
         wanted.append(key)
     return [d for k, d in by_number.items() if k in wanted]
@@ -126,6 +134,36 @@ def select_designs(designs: list[dict], numbers) -> list[dict]:
 def heldout_designs() -> list[dict]:
     """The committed held-out designs."""
     return json.loads(HELDOUT_FILE.read_text())["designs"]
+
+
+def draw_validation_designs() -> list[dict]:
+    """The validation designs: drawn as the held-out ones, from another seed, and named
+    "validation NN" so that no campaign table can mistake one for a held-out design."""
+    designs = draw_designs(VALIDATION_COUNT, VALIDATION_SEED)
+    for d in designs:
+        d["name"] = d["name"].replace("design", "validation")
+    return designs
+
+
+def validation_designs() -> list[dict]:
+    """The committed validation designs."""
+    return json.loads(VALIDATION_FILE.read_text())["designs"]
+
+
+DESIGN_SETS = {"heldout": heldout_designs, "validation": validation_designs}
+"""The design sets by name: the held-out set, flown by a chosen seed, and the validation
+set, on which the seed is chosen."""
+
+
+def write_validation_designs(path: Path = VALIDATION_FILE) -> Path:
+    """Write the validation set (done once, before any generalist is chosen on it)."""
+    from edt_gym.io import write_json
+
+    return write_json(path, {"about": "validation designs of the generalist (campaigns."
+                                      "designs.draw_validation_designs(): draw_designs("
+                                      f"{VALIDATION_COUNT}, {VALIDATION_SEED})); a seed is "
+                                      "chosen on them, never on the held-out designs",
+                             "designs": draw_validation_designs()})
 
 
 def write_heldout_designs(path: Path = HELDOUT_FILE) -> Path:

@@ -63,6 +63,10 @@ starts.""")
                    help="fly the held-out designs (campaigns/heldout_designs.json) instead "
                         "of the paper's system at --inclinations: all of them, or those "
                         "numbered (--designs 02 07)")
+    p.add_argument("--design-set", choices=("heldout", "validation"), default="heldout",
+                   help="which designs --designs flies: the held-out set (the default) or "
+                        "the validation set a generalist's seed is chosen on "
+                        "(campaigns/validation_designs.json)")
     p.add_argument("--starts", choices=("random", "paper"), default="random",
                    help="the start distribution (paper: the paper's single start)")
     p.add_argument("-k", "--count", type=int, default=None,
@@ -94,10 +98,11 @@ def _run_evaluate(args) -> int:
     count = args.count if args.count is not None else (1 if args.starts == "paper" else 16)
     env = {"field_model": args.field_model} if args.field_model else {}
     if args.designs is not None:
-        from campaigns.designs import design_case, heldout_designs, select_designs
+        from campaigns.designs import DESIGN_SETS, design_case, select_designs
 
         try:
-            cases = [design_case(d) for d in select_designs(heldout_designs(), args.designs)]
+            cases = [design_case(d) for d in select_designs(DESIGN_SETS[args.design_set](),
+                                                              args.designs)]
         except ValueError as exc:
             print(f"edt-gym evaluate: {exc}", file=sys.stderr)
             return 2
@@ -264,6 +269,44 @@ def _run_sweep(args) -> int:
     return 0
 
 
+def _add_select(sub):
+    p = sub.add_parser("select", help="choose a generalist's seed on the validation designs",
+                       description="Rank the seeds of each training configuration by their "
+                       "campaign over the validation designs (edt-gym evaluate RUN... "
+                       "--designs --design-set validation) and name the one the rule "
+                       "(agents.validation.VALIDATION_RULE) ships. Campaigns over held-out "
+                       "designs are refused.")
+    p.add_argument("folders", nargs="+", type=Path, help="validation campaign folders")
+    p.add_argument("--out", type=Path, default=None,
+                   help="the ranking's JSON (FOLDER/validation_selection.json of the first)")
+    p.set_defaults(run=_run_select)
+
+
+def _run_select(args) -> int:
+    from agents.validation import (
+        VALIDATION_RULE,
+        load_validation_runs,
+        scores_markdown,
+        select_on_validation,
+        validation_scores,
+    )
+    from edt_gym.io import write_json
+
+    rows, max_days = load_validation_runs(args.folders)
+    scores = validation_scores(rows, max_days)
+    chosen = select_on_validation(scores)
+    print(f"rule: {VALIDATION_RULE} (max_days {max_days:g})\n")
+    print(scores_markdown(scores, chosen))
+    for config, s in chosen.items():
+        print(f"chosen for {config}: seed {s['seed']} ({s['policy']})")
+    out = args.out or args.folders[0] / "validation_selection.json"
+    write_json(out, {"rule": VALIDATION_RULE, "max_days": max_days,
+                     "campaigns": [str(f) for f in args.folders], "scores": scores,
+                     "chosen": {c: s["policy"] for c, s in chosen.items()}})
+    print(f"wrote {out}")
+    return 0
+
+
 # ---------------------------------------------------------------- reproduce
 
 
@@ -321,8 +364,8 @@ def parser() -> argparse.ArgumentParser:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_reproduce,
-                _add_benchmark):
+    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_select,
+                _add_reproduce, _add_benchmark):
         add(sub)
     return ap
 

@@ -1,0 +1,128 @@
+"""Choosing a generalist's shipped seed on the validation designs, never on the held-out
+ones.
+
+The sweep's own rule (``agents.sweep.SELECTION_RULE``) ranks seeds by a training
+evaluation of 8 short episodes; over generalist5's and generalist6's two seeds it chose the
+slower one on the paper's system and where the switch binds. This rule ranks them by full
+deorbits of the validation designs (``campaigns.designs.validation_designs``), flown by
+``edt-gym evaluate --designs --design-set validation`` from the same paired starts. It is
+fixed here before the seeds it chooses among are flown on the held-out set.
+
+The protocol: every seed of a configuration flies K = 8 paired starts (seed 0) of each of
+the six validation designs, to 150 days::
+
+    edt-gym evaluate RUN-seed0 RUN-seed1 RUN-seed2 --designs --design-set validation \
+        -k 8 --max-days 150 --name NAME
+    edt-gym select runs/NAME
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+from edt_gym.io import read_json
+
+VALIDATION_RULE = (
+    "validation designs: of a configuration's seeds, flown from the same paired starts of "
+    "every validation design, the one with the fewest tumbles, then the least geometric "
+    "mean over the designs of the median deorbit days (a start that tumbles or does not "
+    "arrive within the campaign's max_days counts as max_days), then the lower seed")
+
+_SEED = re.compile(r"^(?P<config>.+)-seed(?P<seed>\d+)$")
+
+
+def _configuration(policy: str) -> tuple[str, int]:
+    """('ppo-generalist7', 0) of a training run folder's spec .../ppo-generalist7-seed0."""
+    name = Path(policy.split("@")[0]).name
+    match = _SEED.match(name)
+    if not match:
+        raise ValueError(f"policy {policy!r} is not a training run folder named "
+                         "ALGO-VARIANT-seedN; the validation rule chooses among seeds")
+    return match["config"], int(match["seed"])
+
+
+def load_validation_runs(folders) -> tuple[list[dict], float]:
+    """The runs of one or more campaign folders over the validation designs, and their
+    max_days (which must agree)."""
+    from campaigns.engine import read_runs
+
+    rows, max_days = [], set()
+    for folder in map(Path, folders):
+        spec = read_json(folder / "campaign.json", "campaign specification")
+        names = [c.get("name") or "" for c in spec["cases"]]
+        if not all(n.startswith("validation ") for n in names):
+            raise ValueError(f"{folder}: cases {names} are not all validation designs; the "
+                             "rule never chooses on held-out designs (fly them with "
+                             "--designs --design-set validation)")
+        max_days.add(float(spec["max_days"]))
+        rows += read_runs(folder / "runs.parquet")
+    if len(max_days) != 1:
+        raise ValueError(f"the campaigns' max_days differ ({sorted(max_days)}): fly every "
+                         "seed to the same horizon")
+    return rows, max_days.pop()
+
+
+def _capped_days(row, max_days: float) -> float:
+    days = row["days_goal_osculating"]
+    return max_days if row["tumbled"] or not math.isfinite(days) else min(days, max_days)
+
+
+def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
+    """Per policy: tumbles, runs, median days per design and their geometric mean, ranked
+    by VALIDATION_RULE (best first). Every policy must have flown the same starts."""
+    import numpy as np
+
+    failed = sorted({r["policy"] for r in rows if r["status"] != "ok"})
+    if failed:
+        raise ValueError(f"validation runs of {failed} failed; rerun them before choosing")
+    by_policy: dict = {}
+    for r in rows:
+        by_policy.setdefault(r["policy"], []).append(r)
+    pairs = {p: sorted((r["case"], r["start"]) for r in g) for p, g in by_policy.items()}
+    if len({tuple(v) for v in pairs.values()}) > 1:
+        raise ValueError("the policies did not fly the same (design, start) pairs; the rule "
+                         "compares seeds on paired starts only")
+    scores = []
+    for policy, group in by_policy.items():
+        config, seed = _configuration(policy)
+        cases = sorted({r["case"] for r in group})
+        medians = {c: float(np.median([_capped_days(r, max_days) for r in group
+                                       if r["case"] == c])) for c in cases}
+        scores.append({
+            "policy": policy, "configuration": config, "seed": seed, "runs": len(group),
+            "tumbles": sum(bool(r["tumbled"]) for r in group),
+            "not_arrived": sum(not r["tumbled"] and not math.isfinite(r["days_goal_osculating"])
+                               for r in group),
+            "median_days": medians,
+            "geometric_mean_days": float(np.exp(np.mean(np.log(list(medians.values())))))})
+    scores.sort(key=lambda s: (s["tumbles"], s["geometric_mean_days"], s["seed"]))
+    return scores
+
+
+def select_on_validation(scores: list[dict]) -> dict:
+    """{configuration: its best-ranked score} (scores as ``validation_scores`` ranks them)."""
+    chosen: dict = {}
+    for s in scores:
+        chosen.setdefault(s["configuration"], s)
+    return chosen
+
+
+def scores_markdown(scores: list[dict], chosen: dict) -> str:
+    """The ranking as a Markdown table, one row per seed."""
+    designs = sorted(scores[0]["median_days"]) if scores else []
+    head = ["configuration", "seed", "tumbles", "not arrived", "geometric mean [d]",
+            *[f"{d} [d]" for d in designs], "chosen"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in scores:
+        row = [s["configuration"], str(s["seed"]), f"{s['tumbles']} / {s['runs']}",
+               str(s["not_arrived"]), f"{s['geometric_mean_days']:.1f}",
+               *[f"{s['median_days'][d]:.1f}" for d in designs],
+               "yes" if chosen[s["configuration"]] is s else ""]
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines) + "\n"
+
+
+__all__ = ["VALIDATION_RULE", "load_validation_runs", "scores_markdown",
+           "select_on_validation", "validation_scores"]

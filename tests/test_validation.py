@@ -1,0 +1,127 @@
+"""The validation designs and the rule that chooses a generalist's seed on them: the
+committed set is its seeded draw, apart from the held-out set; the rule ranks hand-made
+paired runs as written (tumbles first, then the geometric mean of the per-design medians,
+a non-arrival counted as max_days) and refuses held-out campaigns, unpaired starts and
+failed runs, also through `edt-gym select`."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from agents.validation import select_on_validation, validation_scores
+from campaigns.engine import write_parquet
+
+
+def test_validation_designs_are_their_draw_inside_the_training_ranges_and_apart():
+    """The committed file is draw_validation_designs() (draw_designs(6, 2027), renamed),
+    every design inside the generalist's training ranges, none of them a held-out design,
+    and some where the switch must bind (C_u I_max > 2)."""
+    from agents.config import load_hyperparams
+    from campaigns.designs import (
+        DESIGN_SETS,
+        draw_validation_designs,
+        heldout_designs,
+        validation_designs,
+    )
+
+    committed = validation_designs()
+    assert committed == json.loads(json.dumps(draw_validation_designs()))
+    assert [d["name"] for d in committed] == [f"validation {k:02d}" for k in range(1, 7)]
+    assert DESIGN_SETS["validation"]() == committed
+    held = {d["main_mass"] for d in heldout_designs()}
+    assert not held & {d["main_mass"] for d in committed}
+    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
+    for d in committed:
+        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
+                    "initial_altitude", "inclination_deg", "f107"):
+            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
+    assert sum(d["control_authority"] > 2 for d in committed) >= 2
+
+
+def _row(policy, case, start, days, tumbled=False, status="ok"):
+    return {"policy": policy, "case": case, "start": start, "status": status,
+            "days_goal_osculating": days, "tumbled": tumbled}
+
+
+RUN = "runs/sweeps/g/runs/ppo-generalist7-seed{}"
+
+
+def _rows():
+    """Seed 0: fastest, but one tumble. Seed 1: 40 and 100 days. Seed 2: 30 days on
+    validation 01, and on 02 two starts that never arrive (counted as 200 d) of three."""
+    rows = []
+    for k in range(3):
+        rows += [_row(RUN.format(0), "validation 01", k, 10.0, tumbled=False),
+                 _row(RUN.format(0), "validation 02", k, math.nan if k == 0 else 20.0,
+                      tumbled=k == 0),
+                 _row(RUN.format(1), "validation 01", k, 40.0),
+                 _row(RUN.format(1), "validation 02", k, 100.0),
+                 _row(RUN.format(2), "validation 01", k, 30.0),
+                 _row(RUN.format(2), "validation 02", k, 150.0 if k == 2 else math.nan)]
+    return rows
+
+
+def test_the_rule_ranks_tumbles_first_then_the_geometric_mean_of_medians():
+    scores = validation_scores(_rows(), max_days=200.0)
+    assert [s["seed"] for s in scores] == [1, 2, 0]
+    one, two, zero = scores
+    assert one["geometric_mean_days"] == pytest.approx(math.sqrt(40.0 * 100.0))
+    assert two["median_days"] == {"validation 01": 30.0, "validation 02": 200.0}
+    assert two["not_arrived"] == 2 and two["tumbles"] == 0
+    assert zero["tumbles"] == 1 and zero["runs"] == 6
+    chosen = select_on_validation(scores)
+    assert list(chosen) == ["ppo-generalist7"] and chosen["ppo-generalist7"]["seed"] == 1
+
+
+def test_the_rule_refuses_unpaired_starts_failed_runs_and_other_policies():
+    rows = _rows()
+    with pytest.raises(ValueError, match="same"):
+        validation_scores(rows[:-1], 200.0)
+    failed = [dict(r, status="error") if i == 0 else r for i, r in enumerate(rows)]
+    with pytest.raises(ValueError, match="failed"):
+        validation_scores(failed, 200.0)
+    with pytest.raises(ValueError, match="seedN"):
+        validation_scores([dict(r, policy="strategy2:18") for r in rows], 200.0)
+
+
+def _campaign(folder, rows, names, max_days=200.0):
+    folder.mkdir()
+    (folder / "campaign.json").write_text(json.dumps(
+        {"cases": [{"name": n} for n in names], "max_days": max_days}))
+    write_parquet(folder / "runs.parquet", rows)
+    return folder
+
+
+def test_edt_gym_select_writes_the_ranking_and_refuses_held_out_campaigns(tmp_path, capsys):
+    from edt_gym.cli import main
+
+    names = ["validation 01", "validation 02"]
+    rows = _rows()
+    half = [r for r in rows if r["policy"] != RUN.format(2)]
+    a = _campaign(tmp_path / "a", half, names)
+    b = _campaign(tmp_path / "b", [r for r in rows if r["policy"] == RUN.format(2)], names)
+    assert main(["select", str(a), str(b)]) == 0
+    out = json.loads((a / "validation_selection.json").read_text())
+    assert out["chosen"] == {"ppo-generalist7": RUN.format(1)}
+    assert [s["seed"] for s in out["scores"]] == [1, 2, 0]
+    assert "chosen for ppo-generalist7: seed 1" in capsys.readouterr().out
+    held = _campaign(tmp_path / "held", half, ["design 04"])
+    assert main(["select", str(held)]) == 2
+    assert "not all validation designs" in capsys.readouterr().err
+    other = _campaign(tmp_path / "other", half, names, max_days=365.0)
+    assert main(["select", str(a), str(other)]) == 2
+
+
+def test_evaluate_flies_the_validation_set_by_number(capsys):
+    """--design-set validation numbers its six designs; a seventh is refused by name."""
+    from campaigns.designs import select_designs, validation_designs
+    from edt_gym.cli import main
+
+    picked = select_designs(validation_designs(), ["3", "validation 05"])
+    assert [d["name"] for d in picked] == ["validation 03", "validation 05"]
+    assert main(["evaluate", "rigid", "--designs", "07", "--design-set", "validation",
+                 "--quiet"]) == 2
+    assert "valid: 01, 02, 03, 04, 05, 06" in capsys.readouterr().err
