@@ -34,7 +34,12 @@ _SEED = re.compile(r"^(?P<config>.+)-seed(?P<seed>\d+)$")
 
 
 def _configuration(policy: str) -> tuple[str, int]:
-    """('ppo-generalist7', 0) of a training run folder's spec .../ppo-generalist7-seed0."""
+    """('ppo-generalist7', 0) of a training run folder's spec .../ppo-generalist7-seed0;
+    ('ppo-generalist7 shield 10', 0) of shield:10:.../ppo-generalist7-seed0."""
+    if policy.startswith("shield:"):
+        chi, _, agent = policy.removeprefix("shield:").partition(":")
+        config, seed = _configuration(agent)
+        return f"{config} shield {float(chi):g}", seed
     name = Path(policy.split("@")[0]).name
     match = _SEED.match(name)
     if not match:

@@ -8,7 +8,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
   (``baselines.optimal.OptimalStrategy``, default w_E = 0.25);
 - ``rigid``: the rigid-tether reference (``baselines.reference``);
 - the path of a training run folder (or model .zip), ``PATH@best`` for its best
-  evaluation model: a trained agent (``agents.policy.TrainedAgent``).
+  evaluation model: a trained agent (``agents.policy.TrainedAgent``);
+- ``shield:CHI:AGENT``: that agent behind the paper's energy switch with limit chi
+  (``agents.shield.SwitchShield``).
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -79,6 +81,19 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "strategy 3", w, f"strategy 3, w_E {w:g}")
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
+    if head == "shield":
+        chi_text, _, agent = rest.partition(":")
+        if not agent:
+            raise ValueError(f"policy {spec!r}: write shield:CHI:AGENT (a training run "
+                             "folder)")
+        chi = check_range("shield chi", _number(chi_text, spec), 0.0, 90.0, low_open=True,
+                          high_open=True)
+        inner = describe(agent)
+        if inner.family.split()[0] in ("strategy", "rigid"):
+            raise ValueError(f"policy {spec!r}: the shield wraps a trained agent, not "
+                             f"{inner.label}")
+        return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
+                          f"{inner.label}, shield chi {chi:g}")
     path = Path(s[:-5] if s.endswith("@best") else s)
     run_dir = path if path.is_dir() else path.parent
     config_path = run_dir / "config.json"
@@ -126,6 +141,11 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.reference import RigidTetherReference
 
         return RigidTetherReference(max_current)
+    if head == "shield":
+        from agents.shield import SwitchShield
+
+        chi_text, _, agent = rest.partition(":")
+        return SwitchShield(build(agent, max_current), float(chi_text), desc.label)
     from agents.policy import TrainedAgent
 
     best = s.endswith("@best")

@@ -1,0 +1,70 @@
+"""A trained agent behind the paper's energy switch: the agent chooses the current, and the
+switch of the direct strategies (MODEL.md section 8, the physical test) lets it through
+only while |theta| and |phi| are within the limit chi, or while the Lorentz torque it makes
+takes energy out of the libration.
+
+Every generalist tumbled within a day on the near-polar systems with a strong current
+(C_u I_max above 2): its currents pumped the roll to 40 deg in an orbit. Strategy 2's
+switch keeps those systems flying (at chi 5 on the validation design 02, peaks of
+38-41 deg over 20 days). The shield is that switch and nothing else: the same compiled
+decision function (``edt_gym.core.propagate.direct_current``), with the agent's current
+as the candidate.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from edt_gym import observation as obs_layout
+from edt_gym.core import layout as L
+from edt_gym.core.propagate import direct_current
+from edt_gym.params import check_range
+
+
+class SwitchShield:
+    """``agent`` (any ``predict`` policy on EDTDeorbit observations) with its current
+    switched off outside chi unless it takes energy out of the libration."""
+
+    def __init__(self, agent, chi_deg: float, name: str | None = None):
+        self.agent = agent
+        self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
+                                   high_open=True)
+        self.n_obs = getattr(agent, "n_obs", obs_layout.N_OBS)
+        self.action_frame = getattr(agent, "action_frame", "current")
+        self.name = name or f"{getattr(agent, 'name', 'agent')}, shield chi {chi_deg:g}"
+        self.switched_off = 0
+        """How many of the agent's non-zero actions the switch has withheld."""
+        self.decisions = 0
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        """SB3-style: the agent's action, or 0 where the switch withholds it."""
+        action, state = self.agent.predict(observation, state, episode_start, deterministic)
+        batch, single = obs_layout.check_observations(observation, self.n_obs)
+        q = obs_layout.physical(batch)
+        a = np.array(action, dtype=np.float32).reshape(batch.shape[0], -1)
+        chi = math.radians(self.chi_deg)
+        for j in range(batch.shape[0]):
+            # The switch needs the current's sign only: in the EMF frame a > 0 drags.
+            candidate = float(a[j, 0]) * (np.sign(q["emf"][j]) if self.action_frame == "emf"
+                                          else 1.0)
+            if candidate == 0.0:
+                continue
+            self.decisions += 1
+            if direct_current(L.KIND_CONSTANT_SWITCHED, candidate, chi, L.TEST_PHYSICAL,
+                              q["theta"][j], q["phi"][j], q["theta_dot"][j], q["phi_dot"][j],
+                              q["emf"][j], q["b_theta"][j], q["b_phi"][j]) == 0.0:
+                a[j, 0] = 0.0
+                self.switched_off += 1
+        return (a[0] if single else a), state
+
+    def summary(self) -> dict:
+        """The share of the agent's currents the switch withheld (a campaign row's
+        policy_summary)."""
+        return {"shield_chi_deg": self.chi_deg,
+                "withheld_fraction": self.switched_off / self.decisions if self.decisions
+                else 0.0}
+
+
+__all__ = ["SwitchShield"]
