@@ -28,7 +28,9 @@ VALIDATION_RULE = (
     "validation designs: of a configuration's seeds, flown from the same paired starts of "
     "every validation design, the one with the fewest tumbles, then the least geometric "
     "mean over the designs of the median deorbit days (a start that tumbles or does not "
-    "arrive within the campaign's max_days counts as max_days), then the lower seed")
+    "arrive within the campaign's max_days counts as max_days), then the lower seed; "
+    "among configurations (a variant, or a variant behind the shield at a chi), the same "
+    "order ranks their chosen seeds, and the first is the one flown on the held-out set")
 
 _SEED = re.compile(r"^(?P<config>.+)-seed(?P<seed>\d+)$")
 

@@ -302,7 +302,10 @@ def _run_select(args) -> int:
     out = args.out or args.folders[0] / "validation_selection.json"
     write_json(out, {"rule": VALIDATION_RULE, "max_days": max_days,
                      "campaigns": [str(f) for f in args.folders], "scores": scores,
-                     "chosen": {c: s["policy"] for c, s in chosen.items()}})
+                     "chosen": {c: s["policy"] for c, s in chosen.items()},
+                     "first": scores[0]["policy"] if scores else None})
+    if scores:
+        print(f"first of all configurations: {scores[0]['policy']}")
     print(f"wrote {out}")
     return 0
 

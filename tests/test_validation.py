@@ -74,6 +74,11 @@ def test_the_rule_ranks_tumbles_first_then_the_geometric_mean_of_medians():
     assert zero["tumbles"] == 1 and zero["runs"] == 6
     chosen = select_on_validation(scores)
     assert list(chosen) == ["ppo-generalist7"] and chosen["ppo-generalist7"]["seed"] == 1
+    # The same runs behind the shield at chi 10 are another configuration, ranked with it.
+    shielded = [dict(r, policy=f"shield:10:{r['policy']}") for r in _rows()
+                if r["policy"] == RUN.format(0)]
+    both = validation_scores(_rows() + [dict(r, policy=r["policy"]) for r in shielded], 200.0)
+    assert select_on_validation(both)["ppo-generalist7 shield 10"]["seed"] == 0
 
 
 def test_the_rule_refuses_unpaired_starts_failed_runs_and_other_policies():
@@ -106,6 +111,7 @@ def test_edt_gym_select_writes_the_ranking_and_refuses_held_out_campaigns(tmp_pa
     assert main(["select", str(a), str(b)]) == 0
     out = json.loads((a / "validation_selection.json").read_text())
     assert out["chosen"] == {"ppo-generalist7": RUN.format(1)}
+    assert out["first"] == RUN.format(1)
     assert [s["seed"] for s in out["scores"]] == [1, 2, 0]
     assert "chosen for ppo-generalist7: seed 1" in capsys.readouterr().out
     held = _campaign(tmp_path / "held", half, ["design 04"])
