@@ -42,12 +42,15 @@ def _configuration(policy: str) -> tuple[str, int]:
         chi, _, agent = policy.removeprefix("shield:").partition(":")
         config, seed = _configuration(agent)
         return f"{config} shield {float(chi):g}", seed
-    name = Path(policy.split("@")[0]).name
-    match = _SEED.match(name)
-    if not match:
-        raise ValueError(f"policy {policy!r} is not a training run folder named "
-                         "ALGO-VARIANT-seedN; the validation rule chooses among seeds")
-    return match["config"], int(match["seed"])
+    path = Path(policy.split("@")[0])
+    match = _SEED.match(path.name)
+    if match:
+        return match["config"], int(match["seed"])
+    if (path / "config.json").exists():  # a shipped model's folder, named otherwise
+        config = read_json(path / "config.json", "run configuration")
+        return f"{config['algo']}-{config['variant']}", int(config["seed"])
+    raise ValueError(f"policy {policy!r} is not a training run folder (ALGO-VARIANT-seedN, "
+                     "or one with its config.json); the validation rule chooses among seeds")
 
 
 def load_validation_runs(folders) -> tuple[list[dict], float]:

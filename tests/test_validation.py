@@ -92,6 +92,16 @@ def test_the_rule_refuses_unpaired_starts_failed_runs_and_other_policies():
         validation_scores([dict(r, policy="strategy2:18") for r in rows], 200.0)
 
 
+def test_a_shipped_folder_is_named_by_its_configuration():
+    """results/agents/generalist4 holds seed 1 of ppo generalist4 (its config.json)."""
+    from agents.validation import _configuration
+    from edt_gym.cli import REPO
+
+    assert _configuration(str(REPO / "results/agents/generalist4")) == ("ppo-generalist4", 1)
+    assert _configuration(f"shield:5:{REPO / 'results/agents/generalist4'}") == \
+        ("ppo-generalist4 shield 5", 1)
+
+
 def _campaign(folder, rows, names, max_days=200.0):
     folder.mkdir()
     (folder / "campaign.json").write_text(json.dumps(
