@@ -76,7 +76,8 @@ def load_validation_runs(folders) -> tuple[list[dict], float]:
 
 def _capped_days(row, max_days: float) -> float:
     days = row["days_goal_osculating"]
-    return max_days if row["tumbled"] or not math.isfinite(days) else min(days, max_days)
+    arrived = days is not None and math.isfinite(days)
+    return min(days, max_days) if arrived and not row["tumbled"] else max_days
 
 
 def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
@@ -103,7 +104,7 @@ def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
         scores.append({
             "policy": policy, "configuration": config, "seed": seed, "runs": len(group),
             "tumbles": sum(bool(r["tumbled"]) for r in group),
-            "not_arrived": sum(not r["tumbled"] and not math.isfinite(r["days_goal_osculating"])
+            "not_arrived": sum(not r["tumbled"] and _capped_days(r, math.inf) == math.inf
                                for r in group),
             "median_days": medians,
             "geometric_mean_days": float(np.exp(np.mean(np.log(list(medians.values())))))})
