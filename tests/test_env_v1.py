@@ -220,6 +220,17 @@ def test_high_authority_draws_reach_the_fraction_asked_and_nothing_else_changes(
     assert env.unwrapped.simulator.systems[0] == \
         EnvConfigV1(**kwargs).draw(np.random.default_rng(4)).system
     np.testing.assert_array_equal(_first(gym.make("EDTDeorbit-v1", **kwargs), 4), obs)
+    # A floor inside the bound but practically out of reach is refused, not looped on.
+    import edt_gym.envs.config_v1 as config_v1
+
+    near = EnvConfigV1(**dict(kwargs, high_authority_fraction=1.0, high_authority_min=50.0,
+                              sub_mass=(0.011, 20.0)))
+    old, config_v1.MAX_HIGH_AUTHORITY_TRIES = config_v1.MAX_HIGH_AUTHORITY_TRIES, 50
+    try:
+        with pytest.raises(ValueError, match="no system of the ranges reached it"):
+            near.draw(np.random.default_rng(0))
+    finally:
+        config_v1.MAX_HIGH_AUTHORITY_TRIES = old
 
 
 def _jacobi_energy(env) -> float:

@@ -30,6 +30,9 @@ from edt_gym.params import (
     check_range,
 )
 
+MAX_HIGH_AUTHORITY_TRIES = 100_000
+"""Redraws of one episode's system before a high-authority floor is declared out of reach."""
+
 
 @dataclass(frozen=True)
 class EnvConfigV1(EnvConfig):
@@ -182,8 +185,15 @@ class EnvConfigV1(EnvConfig):
         # their draws as before the option existed.
         high = self.high_authority_fraction > 0.0 and rng.random() < self.high_authority_fraction
         system = draw_system()
+        tries = 1
         while high and control_authority(system) < self.high_authority_min:
+            if tries == MAX_HIGH_AUTHORITY_TRIES:
+                raise ValueError(
+                    f"high_authority_min = {self.high_authority_min}: no system of the "
+                    f"ranges reached it in {tries} draws; valid: a lower floor or wider "
+                    "ranges")
             system = draw_system()
+            tries += 1
         start = uniform(self.initial_altitude, rng)
         drop = draw("goal_drop")
         altitude = start - uniform(self.start_progress, rng) * drop
