@@ -38,8 +38,11 @@ _SEED = re.compile(r"^(?P<config>.+)-seed(?P<seed>\d+)$")
 def _configuration(policy: str) -> tuple[str, int]:
     """('ppo-generalist7', 0) of a training run folder's spec .../ppo-generalist7-seed0;
     ('ppo-generalist7 shield 10', 0) of shield:10:.../ppo-generalist7-seed0."""
-    if policy.startswith("shield:"):
-        chi, _, agent = policy.removeprefix("shield:").partition(":")
+    from campaigns.policies import split_shield
+
+    shield = split_shield(policy)
+    if shield:
+        chi, agent = shield
         config, seed = _configuration(agent)
         return f"{config} shield {float(chi):g}", seed
     path = Path(policy.split("@")[0])
@@ -56,18 +59,18 @@ def _configuration(policy: str) -> tuple[str, int]:
 def load_validation_runs(folders) -> tuple[list[dict], float]:
     """The runs of one or more campaign folders over the validation designs, and their
     max_days (which must agree)."""
-    from campaigns.engine import read_runs
+    from campaigns.report import load_campaign
 
     rows, max_days = [], set()
     for folder in map(Path, folders):
-        spec = read_json(folder / "campaign.json", "campaign specification")
+        runs, spec = load_campaign(folder)
         names = [c.get("name") or "" for c in spec["cases"]]
         if not all(n.startswith("validation ") for n in names):
             raise ValueError(f"{folder}: cases {names} are not all validation designs; the "
                              "rule never chooses on held-out designs (fly them with "
                              "--designs --design-set validation)")
         max_days.add(float(spec["max_days"]))
-        rows += read_runs(folder / "runs.parquet")
+        rows += runs
     if len(max_days) != 1:
         raise ValueError(f"the campaigns' max_days differ ({sorted(max_days)}): fly every "
                          "seed to the same horizon")

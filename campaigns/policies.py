@@ -58,6 +58,15 @@ def expand(specs) -> list[str]:
     return out
 
 
+def split_shield(spec: str) -> tuple[str, str] | None:
+    """(CHI text, AGENT spec) of a ``shield:CHI:AGENT`` spec; None for any other spec."""
+    s = str(spec)
+    if not s.startswith("shield:"):
+        return None
+    chi_text, _, agent = s.removeprefix("shield:").partition(":")
+    return chi_text, agent
+
+
 def describe(spec: str) -> PolicySpec:
     """The family of a spec; raises ``ValueError`` for a spec that names no policy."""
     s = str(spec)
@@ -82,7 +91,7 @@ def describe(spec: str) -> PolicySpec:
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
     if head == "shield":
-        chi_text, _, agent = rest.partition(":")
+        chi_text, agent = split_shield(s)
         if not agent:
             raise ValueError(f"policy {spec!r}: write shield:CHI:AGENT (a training run "
                              "folder)")
@@ -144,7 +153,7 @@ def build(spec: str, max_current: float = 0.1):
     if head == "shield":
         from agents.shield import SwitchShield
 
-        chi_text, _, agent = rest.partition(":")
+        chi_text, agent = split_shield(s)
         return SwitchShield(build(agent, max_current), float(chi_text), desc.label)
     from agents.policy import TrainedAgent
 

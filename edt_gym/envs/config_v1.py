@@ -27,7 +27,6 @@ from edt_gym.params import (
     InitialOrbit,
     TetherSystem,
     check_choice,
-    check_range,
 )
 
 MAX_HIGH_AUTHORITY_TRIES = 100_000
@@ -88,6 +87,7 @@ class EnvConfigV1(EnvConfig):
          if k not in ("max_current", "initial_altitude")},
         libration_energy_weight=(0.0, 1e6, False),
         libration_energy_threshold_deg=(0.0, 89.0, False),
+        high_authority_fraction=(0.0, 1.0, False),
         high_authority_min=(0.0, 100.0, True))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
@@ -114,8 +114,6 @@ class EnvConfigV1(EnvConfig):
             raise ValueError(f"log_uniform = {list(names)!r}: {unknown} cannot be drawn "
                              f"log-uniformly; valid: {', '.join(self.LOG_UNIFORM_FIELDS)}")
         object.__setattr__(self, "log_uniform", names)
-        object.__setattr__(self, "high_authority_fraction", check_range(
-            "high_authority_fraction", self.high_authority_fraction, 0.0, 1.0))
         if self.high_authority_fraction > 0.0:
             self._check_high_authority_reachable()
         if self.max_current[0] <= 0.0:
