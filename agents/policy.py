@@ -64,10 +64,15 @@ class TrainedAgent:
 
     def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
                  obs_indices=None, name: str = "agent", fast: bool = True,
-                 n_obs: int = N_OBS, action_frame: str = "current"):
+                 n_obs: int = N_OBS, action_frame: str = "current",
+                 training_switch_chi_deg: float = 0.0):
         self.model = model
         self.action_frame = action_frame
         """How the action becomes a current (``edt_gym.actions``): the training env's."""
+        self.training_switch_chi_deg = float(training_switch_chi_deg)
+        """[deg] the energy switch the agent was trained behind (the env's
+        ``switch_chi_deg``; 0: none). ``predict`` does not apply it: the campaigns fly
+        such an agent behind ``agents.shield.SwitchShield`` at that chi."""
         self.obs_rms = obs_rms
         self.clip_obs = float(clip_obs)
         self.epsilon = float(epsilon)
@@ -114,9 +119,11 @@ class TrainedAgent:
         hp = config["hyperparams"]
         # Runs made before the zoo format kept the selection as obs_indices.
         indices = hp["obs_indices"] if "obs_indices" in hp else observation_indices(hp)
+        env_kwargs = hp.get("env_kwargs") or {}
         return cls(model, obs_rms, clip_obs, eps, indices, label, fast,
                    env_observation_size(config.get("env_id", ENV_ID)),
-                   (hp.get("env_kwargs") or {}).get("action_frame", "current"))
+                   env_kwargs.get("action_frame", "current"),
+                   env_kwargs.get("switch_chi_deg", 0.0))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC

@@ -7,8 +7,8 @@ Every generalist tumbled within a day on the near-polar systems with a strong cu
 (C_u I_max above 2): its currents pumped the roll to 40 deg in an orbit. Strategy 2's
 switch keeps those systems flying (at chi 5 on the validation design 02, peaks of
 38-41 deg over 20 days). The shield is that switch and nothing else: the same compiled
-decision function (``edt_gym.core.propagate.direct_current``), with the agent's current
-as the candidate.
+decision function (``edt_gym.actions.energy_switch``), with the agent's current as the
+candidate; ``EDTDeorbit-v1``'s ``switch_chi_deg`` applies the same function in training.
 """
 
 from __future__ import annotations
@@ -18,8 +18,7 @@ import math
 import numpy as np
 
 from edt_gym import observation as obs_layout
-from edt_gym.core import layout as L
-from edt_gym.core.propagate import direct_current
+from edt_gym.actions import energy_switch
 from edt_gym.params import check_range
 
 
@@ -42,21 +41,15 @@ class SwitchShield:
         """SB3-style: the agent's action, or 0 where the switch withholds it."""
         action, state = self.agent.predict(observation, state, episode_start, deterministic)
         batch, single = obs_layout.check_observations(observation, self.n_obs)
-        q = obs_layout.physical(batch)
         a = np.array(action, dtype=np.float32).reshape(batch.shape[0], -1)
-        chi = math.radians(self.chi_deg)
-        for j in range(batch.shape[0]):
-            # The switch needs the current's sign only: in the EMF frame a > 0 drags.
-            candidate = float(a[j, 0]) * (np.sign(q["emf"][j]) if self.action_frame == "emf"
-                                          else 1.0)
-            if candidate == 0.0:
-                continue
-            self.decisions += 1
-            if direct_current(L.KIND_CONSTANT_SWITCHED, candidate, chi, L.TEST_PHYSICAL,
-                              q["theta"][j], q["phi"][j], q["theta_dot"][j], q["phi_dot"][j],
-                              q["emf"][j], q["b_theta"][j], q["b_phi"][j]) == 0.0:
-                a[j, 0] = 0.0
-                self.switched_off += 1
+        # The switch needs the current's sign only: in the EMF frame a > 0 drags.
+        candidates = a[:, 0].astype(np.float64)
+        if self.action_frame == "emf":
+            candidates = candidates * np.sign(batch[:, obs_layout.INDEX["emf"]])
+        allowed = energy_switch(candidates, batch, math.radians(self.chi_deg))
+        self.decisions += int(np.count_nonzero(candidates))
+        self.switched_off += int(np.count_nonzero(~allowed))
+        a[~allowed, 0] = 0.0
         return (a[0] if single else a), state
 
     def summary(self) -> dict:

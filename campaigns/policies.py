@@ -10,7 +10,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
 - the path of a training run folder (or model .zip), ``PATH@best`` for its best
   evaluation model: a trained agent (``agents.policy.TrainedAgent``);
 - ``shield:CHI:AGENT``: that agent behind the paper's energy switch with limit chi
-  (``agents.shield.SwitchShield``).
+  (``agents.shield.SwitchShield``). An agent trained behind the switch (the env's
+  ``switch_chi_deg``) flies behind it at its training chi unless a shield spec names
+  another.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -97,12 +99,22 @@ def describe(spec: str) -> PolicySpec:
                              "folder)")
         chi = check_range("shield chi", _number(chi_text, spec), 0.0, 90.0, low_open=True,
                           high_open=True)
-        inner = describe(agent)
-        if inner.family.split()[0] in ("strategy", "rigid"):
-            raise ValueError(f"policy {spec!r}: the shield wraps a trained agent, not "
-                             f"{inner.label}")
+        if split_shield(agent) or agent.partition(":")[0] in (*DIRECT, "strategy3") or \
+                agent == "rigid":
+            raise ValueError(f"policy {spec!r}: the shield wraps a trained agent (a run "
+                             f"folder), not {agent!r}")
+        inner, _ = _describe_run(agent, spec)
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
                           f"{inner.label}, shield chi {chi:g}")
+    inner, training_chi = _describe_run(s, spec)
+    if training_chi:
+        return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
+                          f"{inner.label}, shield chi {training_chi:g}")
+    return inner
+
+
+def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float]:
+    """A trained agent's spec, and the switch chi it was trained behind (0: none)."""
     path = Path(s[:-5] if s.endswith("@best") else s)
     run_dir = path if path.is_dir() else path.parent
     config_path = run_dir / "config.json"
@@ -121,7 +133,7 @@ def describe(spec: str) -> PolicySpec:
     parameter = float(limit if limit is not None else 45.0) if reward == "hinge" else None
     label = f"{family}" + (f" {parameter:g}" if parameter is not None else "") + \
         f" ({run_dir.name}{'@best' if s.endswith('@best') else ''})"
-    return PolicySpec(s, family, parameter, label)
+    return PolicySpec(s, family, parameter, label), float(kwargs.get("switch_chi_deg", 0.0))
 
 
 def _number(text, spec):
@@ -154,8 +166,18 @@ def build(spec: str, max_current: float = 0.1):
         from agents.shield import SwitchShield
 
         chi_text, agent = split_shield(s)
-        return SwitchShield(build(agent, max_current), float(chi_text), desc.label)
+        return SwitchShield(_load_agent(agent, desc.label), float(chi_text), desc.label)
+    agent = _load_agent(s, desc.label)
+    if agent.training_switch_chi_deg > 0.0:
+        from agents.shield import SwitchShield
+
+        return SwitchShield(agent, agent.training_switch_chi_deg, desc.label)
+    return agent
+
+
+def _load_agent(s: str, label: str):
+    """The trained agent of a run-folder spec, without any switch."""
     from agents.policy import TrainedAgent
 
     best = s.endswith("@best")
-    return TrainedAgent.load(Path(s[:-5] if best else s), best=best, name=desc.label)
+    return TrainedAgent.load(Path(s[:-5] if best else s), best=best, name=label)

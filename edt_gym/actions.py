@@ -7,11 +7,21 @@ defined, for the environments and for the campaigns that fly trained agents.
   the field's direction), a < 1 less of it, a < 0 a thrust. On near-polar and retrograde
   orbits E_m changes sign along the orbit, and a policy in the current frame must learn
   every one of those switches from a small observation entry.
+
+``energy_switch`` is the paper's energy switch (MODEL.md section 8, the physical test) on
+any candidate current: the env's ``switch_chi_deg`` and the campaigns' shield
+(``agents.shield.SwitchShield``) both apply it, to the same observation, so that an agent
+trained behind the switch flies behind the same decisions.
 """
 
 from __future__ import annotations
 
+import numba as nb
 import numpy as np
+
+from edt_gym.core.layout import KIND_CONSTANT_SWITCHED, TEST_PHYSICAL
+from edt_gym.core.propagate import direct_current
+from edt_gym.observation import ANGLE_SCALE, EMF_SCALE, FIELD_SCALE
 
 ACTION_FRAMES = ("current", "emf")
 
@@ -25,3 +35,25 @@ def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:
     if frame != "current":
         raise ValueError(f"action_frame = {frame!r}; valid: {', '.join(ACTION_FRAMES)}")
     return currents
+
+
+@nb.njit(cache=True)
+def energy_switch(candidates, obs, chi):
+    """(N,) bool: which candidate currents (N,) (any unit; only the sign matters) the
+    energy switch with limit chi [rad] lets through, given the observations (N, >= 10)
+    the policy saw (``edt_gym.observation``'s scales): all while |theta| and |phi| are
+    within chi, and outside it only those whose Lorentz torque takes energy out of the
+    libration. A zero candidate is let through (it is already off)."""
+    allowed = np.ones(candidates.shape[0], dtype=np.bool_)
+    for j in range(candidates.shape[0]):
+        c = candidates[j]
+        if c == 0.0:
+            continue
+        o = obs[j]
+        # obs entries are float32: promoted exactly, as observation.physical does.
+        allowed[j] = direct_current(
+            KIND_CONSTANT_SWITCHED, c, chi, TEST_PHYSICAL, np.float64(o[0]) * ANGLE_SCALE,
+            np.float64(o[1]) * ANGLE_SCALE, np.float64(o[2]), np.float64(o[3]),
+            np.float64(o[7]) * EMF_SCALE, np.float64(o[8]) * FIELD_SCALE,
+            np.float64(o[9]) * FIELD_SCALE) != 0.0
+    return allowed

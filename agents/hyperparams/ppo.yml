@@ -165,3 +165,16 @@ edt-gym:
         libration_energy_threshold_deg: 45.0
         high_authority_fraction: 0.3
         high_authority_min: 2.0
+    # The eighth: the seventh's, trained behind the paper's energy switch at chi 20 (the
+    # seventh was shipped behind it at chi 20 after training without it: it had learned
+    # to act on currents that the switch then withheld, and flew 5-10 % slower than
+    # strategy 2 on designs 01 and 02).
+    generalist8:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist4-kwargs
+        libration_energy_threshold_deg: 45.0
+        high_authority_fraction: 0.3
+        high_authority_min: 2.0
+        switch_chi_deg: 20.0

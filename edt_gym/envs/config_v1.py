@@ -27,6 +27,7 @@ from edt_gym.params import (
     InitialOrbit,
     TetherSystem,
     check_choice,
+    check_range,
 )
 
 MAX_HIGH_AUTHORITY_TRIES = 100_000
@@ -76,6 +77,12 @@ class EnvConfigV1(EnvConfig):
     gradient, in only a few per cent of the episodes. 0: every system as drawn."""
     high_authority_min: float = 1.0
     """[-] the least C_u I_max of those episodes' systems."""
+    switch_chi_deg: float = 0.0
+    """[deg] the paper's energy switch on the agent's current (MODEL.md section 8, the
+    physical test; ``edt_gym.actions.energy_switch``): the current passes while |theta|
+    and |phi| are within this limit, and outside it only while its torque takes energy
+    out of the libration. An agent trained so flies behind the same switch (the
+    campaigns' ``shield:CHI:AGENT``). 0: no switch, the current as the action asks."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -103,6 +110,10 @@ class EnvConfigV1(EnvConfig):
     def __post_init__(self):
         super().__post_init__()
         check_choice("action_frame", self.action_frame, ACTION_FRAMES)
+        if self.switch_chi_deg != 0.0:
+            object.__setattr__(self, "switch_chi_deg", check_range(
+                "switch_chi_deg", self.switch_chi_deg, 0.0, 90.0, low_open=True,
+                high_open=True))
         names = (self.log_uniform,) if isinstance(self.log_uniform, str) else self.log_uniform
         try:
             names = tuple(names)
@@ -158,6 +169,10 @@ class EnvConfigV1(EnvConfig):
     @property
     def energy_weight(self) -> float:
         return self.libration_energy_weight
+
+    @property
+    def switch_chi(self) -> float:
+        return math.radians(self.switch_chi_deg)
 
     @property
     def energy_floor(self) -> float:

@@ -15,7 +15,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from edt_gym.actions import action_currents
+from edt_gym.actions import action_currents, energy_switch
 from edt_gym.constants import MU_EARTH, R_EARTH, SECONDS_PER_DAY
 from edt_gym.core import layout as L
 from edt_gym.core.igrf import decimal_year, load_igrf
@@ -174,6 +174,12 @@ class EnvConfig:
     def action_frame(self) -> str:
         """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
         return "current"
+
+    @property
+    def switch_chi(self) -> float:
+        """[rad] the energy switch's limit on the agent's current (0: no switch; v0 has
+        none)."""
+        return 0.0
 
     def _check_epochs(self):
         """Every drawn epoch must lie inside the field model's span (episodes are
@@ -374,9 +380,15 @@ class EpisodeBatch:
 
     def step_actions(self, actions, active=None) -> StepArrays:
         """Advance the active systems with actions (N,) in [-1, 1] (currents over each
-        episode's I_max, in the configuration's action frame: ``edt_gym.actions``)."""
-        return self.step(action_currents(actions, self.max_currents, self._after[:, L.O_EMF],
-                                         self.config.action_frame), active)
+        episode's I_max, in the configuration's action frame: ``edt_gym.actions``),
+        behind the configuration's energy switch if it has one."""
+        currents = action_currents(actions, self.max_currents, self._after[:, L.O_EMF],
+                                   self.config.action_frame)
+        chi = self.config.switch_chi
+        if chi > 0.0:
+            # Decided on the observation the policy saw, as the campaigns' shield does.
+            currents = np.where(energy_switch(currents, self.out.obs, chi), currents, 0.0)
+        return self.step(currents, active)
 
     def step(self, currents, active=None) -> StepArrays:
         """Advance the active systems (all if None) with currents (N,) [A]."""

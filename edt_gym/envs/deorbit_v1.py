@@ -32,7 +32,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
 
     `Box(-1, 1, (1,), float32)`: the current over the episode's I_max, held for the 60 s
     step; with `action_frame="emf"`, the current over I_max sgn(E_m) (a = 1 always a
-    drag: `edt_gym.actions`). Outside [-1, 1] or non-finite raises `ValueError`.
+    drag: `edt_gym.actions`). Outside [-1, 1] or non-finite raises `ValueError`. With
+    `switch_chi_deg` > 0 the paper's energy switch, decided on the observation the agent
+    saw, sets the current to 0 outside that libration limit unless it damps.
 
     ## Observation Space
 
@@ -96,6 +98,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | high_authority_fraction | float | 0 | fraction [0-1] of episodes whose system is redrawn until C_u I_max >= high_authority_min |
     | high_authority_min | float | 1 | the least C_u I_max of those systems (below what the ranges can reach) |
     | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m) |
+    | switch_chi_deg | float | 0 | the paper's energy switch [deg, 0-90] on the current (0: none) |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -110,7 +113,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       `action_frame`, the action as a fraction of the drag current I_max sgn(E_m);
       `libration_energy_threshold_deg`, the energy the shaping leaves free;
       `high_authority_fraction` and `high_authority_min`, more episodes where the Lorentz
-      torque overpowers the gravity gradient.
+      torque overpowers the gravity gradient; `switch_chi_deg`, the agent's current
+      behind the paper's energy switch (index 13 shows the current that flowed).
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -133,7 +137,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  arg_perigee_deg: Range = 0.0, start_progress: Range = 0.0,
                  log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0,
                  libration_energy_threshold_deg: float = 0.0, action_frame: str = "current",
-                 high_authority_fraction: float = 0.0, high_authority_min: float = 1.0):
+                 high_authority_fraction: float = 0.0, high_authority_min: float = 1.0,
+                 switch_chi_deg: float = 0.0):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
                     HIGH_V1)
