@@ -66,6 +66,8 @@ BAD = [
     ({"high_authority_fraction": 0.2, "high_authority_min": 0.0}, "high_authority_min"),
     # The paper's fixed system has C_u I_max = 0.88: no redraw can reach 2.
     ({"high_authority_fraction": 0.2, "high_authority_min": 2.0}, "reach"),
+    ({"switch_chi_deg": 90.0}, "switch_chi_deg"),
+    ({"switch_chi_deg": -5.0}, "switch_chi_deg"),
 ]
 
 

@@ -86,3 +86,109 @@ def test_shield_specs_parse_build_and_fly(tmp_path):
     assert len(rows) == 2 and all(r["status"] == "ok" for r in rows)
     summary = json.loads(rows[0]["policy_summary"])
     assert summary["shield_chi_deg"] == 10.0 and 0.0 <= summary["withheld_fraction"] <= 1.0
+
+
+class WavingAgent:
+    """A deterministic agent whose action changes with the observation (both signs), so
+    that the switch sees every kind of candidate."""
+
+    action_frame, n_obs, name = "emf", N_OBS_V1, "waving"
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        o = np.atleast_2d(observation)
+        a = np.clip(1.5 * np.cos(3.0 * o[:, 10] + o[:, 0]), -1.0, 1.0)[:, None]
+        return a.astype(np.float32)[0] if np.ndim(observation) == 1 else a, state
+
+
+STRONG = dict(main_mass=1000.0, sub_mass=0.5, max_current=0.2, inclination_deg=85.0,
+              libration_deg=25.0, libration_rate=0.3, action_frame="emf")
+
+
+def test_the_envs_switch_is_the_shield_step_for_step():
+    """EDTDeorbit-v1 with switch_chi_deg = 15, stepped by an agent, flies the same
+    trajectory, float for float, as the env without it stepped by that agent behind
+    SwitchShield at 15 (the same decisions on the same observations: an agent trained
+    behind the switch flies behind it unchanged). Over 600 steps of a system whose Lorentz
+    torque overpowers the gravity gradient, the switch withholds some currents and passes
+    others, and without any switch the trajectory is another."""
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401
+
+    def fly(policy, **extra):
+        env = gym.make("EDTDeorbit-v1", **STRONG, **extra)
+        obs, _ = env.reset(seed=4)
+        out = [obs]
+        for _ in range(600):
+            action, _ = policy.predict(obs)
+            obs, _, terminated, truncated, _ = env.step(action)
+            out.append(obs)
+            if terminated or truncated:
+                break
+        return np.array(out)
+
+    agent = WavingAgent()
+    trained_behind = fly(agent, switch_chi_deg=15.0)
+    shield = SwitchShield(agent, 15.0)
+    shielded = fly(shield)
+    np.testing.assert_array_equal(trained_behind, shielded)
+    assert 0.05 < shield.summary()["withheld_fraction"] < 0.95
+    unswitched = fly(agent)
+    assert not np.array_equal(unswitched[:len(shielded)], shielded[:len(unswitched)])
+    # Index 13 shows the current that flowed: 0 where the switch withheld it.
+    assert np.any(trained_behind[1:, 13] == 0.0) and np.any(trained_behind[1:, 13] != 0.0)
+
+
+def test_the_switch_reaches_make_vec_and_the_sb3_adapter():
+    """The same first steps through gym.make_vec and the SB3 adapter as through gym.make
+    (episode i of a vector env seeded s is the single env seeded s + i)."""
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    def single(seed):
+        env = gym.make("EDTDeorbit-v1", switch_chi_deg=10.0, **STRONG)
+        obs, _ = env.reset(seed=seed)
+        for _ in range(50):
+            obs, *_ = env.step(np.ones(1, np.float32))
+        return obs
+
+    expected = np.array([single(7), single(8)])
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, switch_chi_deg=10.0, **STRONG)
+    vec.reset(seed=7)
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, switch_chi_deg=10.0, **STRONG)
+    sb3.seed(7)
+    sb3.reset()
+    for _ in range(50):
+        obs_vec, *_ = vec.step(np.ones((2, 1), np.float32))
+        obs_sb3, *_ = sb3.step(np.ones((2, 1), np.float32))
+    np.testing.assert_array_equal(obs_vec, expected)
+    np.testing.assert_array_equal(obs_sb3, expected)
+    assert np.any(expected[:, 13] == 0.0)  # the switch acted within the 50 steps
+
+
+def test_an_agent_trained_behind_the_switch_flies_behind_it(tmp_path):
+    """A run whose env had switch_chi_deg = 15 builds as that agent behind SwitchShield at
+    15, in the '(shield)' family; shield:25:RUN flies the same agent behind 25 instead
+    (not behind both)."""
+    import json
+    import shutil
+
+    from agents.policy import TrainedAgent
+    from campaigns.policies import build, describe
+    from edt_gym.cli import REPO
+
+    run = tmp_path / "ppo-trained-behind-seed0"
+    shutil.copytree(REPO / "results" / "agents" / "generalist", run)
+    config = json.loads((run / "config.json").read_text())
+    config["hyperparams"].setdefault("env_kwargs", {})["switch_chi_deg"] = 15.0
+    (run / "config.json").write_text(json.dumps(config))
+    desc = describe(str(run))
+    assert desc.family.endswith("(shield)") and desc.label.endswith("shield chi 15")
+    policy = build(str(run))
+    assert isinstance(policy, SwitchShield) and policy.chi_deg == 15.0
+    assert isinstance(policy.agent, TrainedAgent)
+    other = build(f"shield:25:{run}")
+    assert other.chi_deg == 25.0 and isinstance(other.agent, TrainedAgent)
+    assert describe(f"shield:25:{run}").label.endswith("shield chi 25")
