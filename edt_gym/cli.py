@@ -33,10 +33,21 @@ would take the default past its 5 minutes on 2 cores (it is in the README's camp
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
+def in_source_tree(spec: str) -> str | None:
+    """An agent spec relative to the source tree (a run folder, ``PATH@best`` or
+    ``shield:CHI:PATH``) with its path made absolute; None if its model is not there."""
+    prefix, path = "", spec
+    if spec.startswith("shield:"):
+        chi, _, path = spec.removeprefix("shield:").partition(":")
+        prefix = f"shield:{chi}:"
+    if not (REPO / path.split("@")[0] / "model.zip").exists():
+        return None
+    return prefix + str(REPO / path)
+
+
 def default_policies() -> list[str]:
     """The default campaign's policies: the default agents present and the baselines."""
-    agents = [str(REPO / p) for p in DEFAULT_AGENTS
-              if (REPO / p.split("@")[0] / "model.zip").exists()]
+    agents = [a for a in map(in_source_tree, DEFAULT_AGENTS) if a is not None]
     return agents + list(DEFAULT_BASELINES)
 
 

@@ -192,3 +192,15 @@ def test_an_agent_trained_behind_the_switch_flies_behind_it(tmp_path):
     other = build(f"shield:25:{run}")
     assert other.chi_deg == 25.0 and isinstance(other.agent, TrainedAgent)
     assert describe(f"shield:25:{run}").label.endswith("shield chi 25")
+
+
+def test_default_agent_specs_resolve_in_the_source_tree():
+    """The default campaign's agent lists may name shielded agents: shield:CHI:PATH keeps
+    its chi and gets the absolute path; a missing model is left out."""
+    from edt_gym.cli import REPO, in_source_tree
+
+    assert in_source_tree("shield:20:results/agents/generalist7") == \
+        f"shield:20:{REPO / 'results/agents/generalist7'}"
+    assert in_source_tree("results/agents/generalist@best") == \
+        str(REPO / "results/agents/generalist@best")
+    assert in_source_tree("shield:20:results/agents/no-such-agent") is None

@@ -10,7 +10,6 @@ from pathlib import Path
 
 from edt_gym.benchmark.harness import figure
 
-REPO = Path(__file__).resolve().parents[2]
 PLAN = {"full": {"starts": 64, "max_days": 365.0, "repeats": 1},
         "quick": {"starts": 4, "max_days": 0.5, "repeats": 1}}
 
@@ -33,12 +32,9 @@ def _campaign(policy, plan, executor):
 
 def shipped_agent() -> str | None:
     """The first shipped agent of the default campaign, if this tree has one."""
-    from edt_gym.cli import SHIPPED_AGENTS
+    from edt_gym.cli import SHIPPED_AGENTS, in_source_tree
 
-    for spec in SHIPPED_AGENTS:
-        if (REPO / spec.split("@")[0] / "model.zip").exists():
-            return str(REPO / spec)
-    return None
+    return next((a for a in map(in_source_tree, SHIPPED_AGENTS) if a is not None), None)
 
 
 def run_campaign_figures(quick: bool, log) -> dict:
