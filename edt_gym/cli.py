@@ -22,12 +22,14 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
-                  "results/agents/ppo_hinge40", "results/agents/generalist")
-"""The shipped agents the default campaign evaluates (relative to the source tree): of
-each configuration, the seed that agents.sweep.SELECTION_RULE chose from the training
-evaluations (results/agents/selection.json)."""
+                  "results/agents/ppo_hinge40", "results/agents/generalist8")
+"""The shipped agents the default campaign evaluates (relative to the source tree; a spec
+may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
+agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
+agents.validation.VALIDATION_RULE put first on the validation designs
+(results/agents/selection.json). generalist8 flies behind its training switch (chi 20)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "results/agents/generalist")
+                  "results/agents/generalist8")
 """The shipped agents of the default campaign: all but hinge 20, the slowest, whose runs
 would take the default past its 5 minutes on 2 cores (it is in the README's campaigns)."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
@@ -64,8 +66,9 @@ starts of each inclination, in batches on Ray (an embedded local instance bound 
 figures into runs/NAME/ (or --out) and prints the table. Exits 1 if any run failed.
 
 Policies: strategy1:CHI, strategy2:CHI (comma lists sweep chi: strategy2:12,15,18),
-strategy3[:W_E], rigid (the rigid-tether reference), or a training run folder (PATH@best
-for its best evaluation model). With none: the shipped agents but hinge 20, strategies 1
+strategy3[:W_E], rigid (the rigid-tether reference), a training run folder (PATH@best
+for its best evaluation model; an agent trained behind the energy switch flies behind it),
+or shield:CHI:RUN (that agent behind the paper's energy switch at chi). With none: the shipped agents but hinge 20, strategies 1
 (chi 18) and 2 (chi 18, 25) and the rigid reference, at 44 and 65 deg, K = 16 random
 starts.""")
     p.add_argument("policies", nargs="*", help="policy specs (see above)")
