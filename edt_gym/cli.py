@@ -30,8 +30,9 @@ agents.validation.VALIDATION_RULE put first on the validation designs
 (results/agents/selection.json). generalist8 flies behind its training switch (chi 20)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
                   "results/agents/generalist8")
-"""The shipped agents of the default campaign: all but hinge 20, the slowest, whose runs
-would take the default past its 5 minutes on 2 cores (it is in the README's campaigns)."""
+"""The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
+README's campaigns). With the others the default takes 8.5 minutes on 2 cores (511 s
+wall, nothing else running; the agents' runs take 6-11 s each, the baselines' 0-3 s)."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
@@ -68,9 +69,9 @@ figures into runs/NAME/ (or --out) and prints the table. Exits 1 if any run fail
 Policies: strategy1:CHI, strategy2:CHI (comma lists sweep chi: strategy2:12,15,18),
 strategy3[:W_E], rigid (the rigid-tether reference), a training run folder (PATH@best
 for its best evaluation model; an agent trained behind the energy switch flies behind it),
-or shield:CHI:RUN (that agent behind the paper's energy switch at chi). With none: the shipped agents but hinge 20, strategies 1
-(chi 18) and 2 (chi 18, 25) and the rigid reference, at 44 and 65 deg, K = 16 random
-starts.""")
+or shield:CHI:RUN (that agent behind the paper's energy switch at chi). With none: the
+shipped agents but hinge 20, strategies 1 (chi 18) and 2 (chi 18, 25) and the rigid
+reference, at 44 and 65 deg, K = 16 random starts.""")
     p.add_argument("policies", nargs="*", help="policy specs (see above)")
     p.add_argument("--inclinations", nargs="+", type=float, default=[44.0, 65.0])
     p.add_argument("--designs", nargs="*", default=None, metavar="NN",
