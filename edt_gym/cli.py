@@ -39,13 +39,13 @@ DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 def in_source_tree(spec: str) -> str | None:
     """An agent spec relative to the source tree (a run folder, ``PATH@best`` or
     ``shield:CHI:PATH``) with its path made absolute; None if its model is not there."""
-    prefix, path = "", spec
-    if spec.startswith("shield:"):
-        chi, _, path = spec.removeprefix("shield:").partition(":")
-        prefix = f"shield:{chi}:"
+    from campaigns.policies import split_shield
+
+    shield = split_shield(spec)
+    chi, path = shield if shield else (None, spec)
     if not (REPO / path.split("@")[0] / "model.zip").exists():
         return None
-    return prefix + str(REPO / path)
+    return (f"shield:{chi}:" if shield else "") + str(REPO / path)
 
 
 def default_policies() -> list[str]:
