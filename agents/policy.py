@@ -65,19 +65,26 @@ class TrainedAgent:
     def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
                  obs_indices=None, name: str = "agent", fast: bool = True,
                  n_obs: int = N_OBS, action_frame: str = "current",
-                 training_switch_chi_deg: float = 0.0):
+                 training_switch_chi_deg=0.0, observes_switch_chi: bool = False):
         self.model = model
         self.action_frame = action_frame
         """How the action becomes a current (``edt_gym.actions``): the training env's."""
-        self.training_switch_chi_deg = float(training_switch_chi_deg)
+        chi = training_switch_chi_deg
+        self.training_switch_chi_deg = tuple(float(c) for c in chi) \
+            if isinstance(chi, list | tuple) else float(chi)
         """[deg] the energy switch the agent was trained behind (the env's
-        ``switch_chi_deg``; 0: none). ``predict`` does not apply it: the campaigns fly
-        such an agent behind ``agents.shield.SwitchShield`` at that chi."""
+        ``switch_chi_deg``: a number, 0 for none, or a (low, high) range). ``predict`` does
+        not apply it: the campaigns fly such an agent behind
+        ``agents.shield.SwitchShield``."""
+        self.observes_switch_chi = bool(observes_switch_chi)
+        """Whether its observation ends with the switch's limit (the env's
+        ``observe_switch_chi``): the shield then tells it the limit it flies behind."""
         self.obs_rms = obs_rms
         self.clip_obs = float(clip_obs)
         self.epsilon = float(epsilon)
         self.n_obs = int(n_obs)
-        """The raw observation's length: 14 (EDTDeorbit-v0) or 21 (v1)."""
+        """The raw observation's length: 14 (EDTDeorbit-v0), 21 (v1) or 22 (v1 observing
+        the switch's limit)."""
         self.indices = np.asarray(check_indices(obs_indices, self.n_obs), dtype=np.int64)
         self.name = name
         self._layers = self._extract() if fast else None
@@ -121,9 +128,10 @@ class TrainedAgent:
         indices = hp["obs_indices"] if "obs_indices" in hp else observation_indices(hp)
         env_kwargs = hp.get("env_kwargs") or {}
         return cls(model, obs_rms, clip_obs, eps, indices, label, fast,
-                   env_observation_size(config.get("env_id", ENV_ID)),
+                   env_observation_size(config.get("env_id", ENV_ID), env_kwargs),
                    env_kwargs.get("action_frame", "current"),
-                   env_kwargs.get("switch_chi_deg", 0.0))
+                   env_kwargs.get("switch_chi_deg", 0.0),
+                   env_kwargs.get("observe_switch_chi", False))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC

@@ -30,7 +30,10 @@ class SwitchShield:
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
-        self.n_obs = getattr(agent, "n_obs", obs_layout.N_OBS)
+        self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
+        """The agent observes the limit (its last entry): the shield appends it to the
+        observations it is given, which are the env's without it."""
+        self.n_obs = getattr(agent, "n_obs", obs_layout.N_OBS) - int(self.tells_chi)
         self.action_frame = getattr(agent, "action_frame", "current")
         self.name = name or f"{getattr(agent, 'name', 'agent')}, shield chi {chi_deg:g}"
         self.switched_off = 0
@@ -39,14 +42,23 @@ class SwitchShield:
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3-style: the agent's action, or 0 where the switch withholds it."""
-        action, state = self.agent.predict(observation, state, episode_start, deterministic)
         batch, single = obs_layout.check_observations(observation, self.n_obs)
+        chis = np.full(batch.shape[0], math.radians(self.chi_deg))
+        if self.tells_chi:
+            # float32, as the env hands the entry over.
+            told = np.hstack((batch, (chis / obs_layout.SWITCH_CHI_SCALE)[:, None])).astype(
+                np.float32)
+            action, state = self.agent.predict(told[0] if single else told, state,
+                                               episode_start, deterministic)
+        else:
+            action, state = self.agent.predict(observation, state, episode_start,
+                                               deterministic)
         a = np.array(action, dtype=np.float32).reshape(batch.shape[0], -1)
         # The switch needs the current's sign only: in the EMF frame a > 0 drags.
         candidates = a[:, 0].astype(np.float64)
         if self.action_frame == "emf":
             candidates = candidates * np.sign(batch[:, obs_layout.INDEX["emf"]])
-        allowed = energy_switch(candidates, batch, math.radians(self.chi_deg))
+        allowed = energy_switch(candidates, batch, chis)
         self.decisions += int(np.count_nonzero(candidates))
         self.switched_off += int(np.count_nonzero(~allowed))
         a[~allowed, 0] = 0.0

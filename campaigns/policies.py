@@ -12,7 +12,8 @@ in any worker, and the families they belong to (for fronts and sweeps).
 - ``shield:CHI:AGENT``: that agent behind the paper's energy switch with limit chi
   (``agents.shield.SwitchShield``). An agent trained behind the switch (the env's
   ``switch_chi_deg``) flies behind it at its training chi unless a shield spec names
-  another.
+  another; one trained over a range of limits needs a shield spec with a chi inside that
+  range (and, if it observes the limit, ``observe_switch_chi``, is told that chi).
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -103,18 +104,28 @@ def describe(spec: str) -> PolicySpec:
                 agent == "rigid":
             raise ValueError(f"policy {spec!r}: the shield wraps a trained agent (a run "
                              f"folder), not {agent!r}")
-        inner, _ = _describe_run(agent, spec)
+        inner, training_chi = _describe_run(agent, spec)
+        if isinstance(training_chi, tuple) and not \
+                training_chi[0] <= chi <= training_chi[1]:
+            raise ValueError(f"policy {spec!r}: the agent was trained behind switch limits "
+                             f"{training_chi[0]:g}-{training_chi[1]:g} deg; valid: a shield "
+                             "chi in that range")
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
                           f"{inner.label}, shield chi {chi:g}")
     inner, training_chi = _describe_run(s, spec)
+    if isinstance(training_chi, tuple):
+        raise ValueError(f"policy {spec!r}: the agent was trained behind switch limits "
+                         f"{training_chi[0]:g}-{training_chi[1]:g} deg; name the one to "
+                         "fly behind: shield:CHI:" + s)
     if training_chi:
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
                           f"{inner.label}, shield chi {training_chi:g}")
     return inner
 
 
-def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float]:
-    """A trained agent's spec, and the switch chi it was trained behind (0: none)."""
+def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple]:
+    """A trained agent's spec, and the switch chi it was trained behind (0: none; a
+    (low, high) range for a run that observes it)."""
     path = Path(s[:-5] if s.endswith("@best") else s)
     run_dir = path if path.is_dir() else path.parent
     config_path = run_dir / "config.json"
@@ -133,7 +144,10 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float]:
     parameter = float(limit if limit is not None else 45.0) if reward == "hinge" else None
     label = f"{family}" + (f" {parameter:g}" if parameter is not None else "") + \
         f" ({run_dir.name}{'@best' if s.endswith('@best') else ''})"
-    return PolicySpec(s, family, parameter, label), float(kwargs.get("switch_chi_deg", 0.0))
+    chi = kwargs.get("switch_chi_deg", 0.0)
+    if isinstance(chi, list | tuple):
+        return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1]))
+    return PolicySpec(s, family, parameter, label), float(chi)
 
 
 def _number(text, spec):

@@ -38,21 +38,22 @@ def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:
 
 
 @nb.njit(cache=True)
-def energy_switch(candidates, obs, chi):
+def energy_switch(candidates, obs, chis):
     """(N,) bool: which candidate currents (N,) (any unit; only the sign matters) the
-    energy switch with limit chi [rad] lets through, given the observations (N, >= 10)
-    the policy saw (``edt_gym.observation``'s scales): all while |theta| and |phi| are
-    within chi, and outside it only those whose Lorentz torque takes energy out of the
-    libration. A zero candidate is let through (it is already off)."""
+    energy switch with limits chis (N,) [rad] (each episode's) lets through, given the
+    observations (N, >= 10) the policy saw (``edt_gym.observation``'s scales): all while
+    |theta| and |phi| are within chi, and outside it only those whose Lorentz torque
+    takes energy out of the libration. A zero candidate is let through (it is already
+    off), and so is every candidate of a row whose limit is 0 (no switch)."""
     allowed = np.ones(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
         c = candidates[j]
-        if c == 0.0:
+        if c == 0.0 or chis[j] <= 0.0:
             continue
         o = obs[j]
         # obs entries are float32: promoted exactly, as observation.physical does.
         allowed[j] = direct_current(
-            KIND_CONSTANT_SWITCHED, c, chi, TEST_PHYSICAL, np.float64(o[0]) * ANGLE_SCALE,
+            KIND_CONSTANT_SWITCHED, c, chis[j], TEST_PHYSICAL, np.float64(o[0]) * ANGLE_SCALE,
             np.float64(o[1]) * ANGLE_SCALE, np.float64(o[2]), np.float64(o[3]),
             np.float64(o[7]) * EMF_SCALE, np.float64(o[8]) * FIELD_SCALE,
             np.float64(o[9]) * FIELD_SCALE) != 0.0

@@ -157,18 +157,28 @@ def physical(obs: np.ndarray) -> dict:
 # | 18    | orbit_rate         | omega_O over the circular rate at 500 km              | 0-5    |
 # | 19    | f107               | F10.7 / 150 sfu                                       | 0-3    |
 # | 20    | eccentricity       | e / 0.01                                              | 0-100  |
+#
+# With ``observe_switch_chi`` one more, the episode's energy-switch limit, so that a single
+# policy can be flown behind any limit a user picks:
+#
+# | 21    | switch_chi         | chi / 30 deg                                          | 0-3    |
 NAMES_V1 = NAMES + ("control_authority", "max_current", "deorbit_authority",
                     "cos_inclination", "orbit_rate", "f107", "eccentricity")
 N_OBS_V1 = len(NAMES_V1)
 HIGH_V1 = np.concatenate((HIGH, np.array([50, 100, 100, 1, 5, 3, 100], dtype=np.float32)))
 LOW_V1 = np.concatenate((LOW, np.array([-50, 0, 0, -1, 0, 0, 0], dtype=np.float32)))
+NAMES_V1_CHI = NAMES_V1 + ("switch_chi",)
+N_OBS_V1_CHI = len(NAMES_V1_CHI)
+HIGH_V1_CHI = np.concatenate((HIGH_V1, np.array([3], dtype=np.float32)))
+LOW_V1_CHI = np.concatenate((LOW_V1, np.array([0], dtype=np.float32)))
+SWITCH_CHI_SCALE = math.radians(30.0)
 
 PAPER_DEORBIT_AUTHORITY = 0.1 * 1000.0 / 601.8  # [A m / kg] the paper's I_max l / m
 ORBIT_RATE_500 = math.sqrt(3.986004418e14 / (6378.137e3 + 500.0e3) ** 3)  # [rad/s]
 F107_SCALE = 150.0  # [sfu]
 ECCENTRICITY_SCALE = 0.01
-(F_DROP, F_CONTROL, F_CURRENT, F_DEORBIT, F_F107) = range(5)
-N_FEATURES = 5
+(F_DROP, F_CONTROL, F_CURRENT, F_DEORBIT, F_F107, F_SWITCH_CHI) = range(6)
+N_FEATURES = 6
 
 
 def control_authority(system) -> float:
@@ -180,9 +190,11 @@ def control_authority(system) -> float:
     return c_u * system.max_current
 
 
-def static_features(system, environment, goal_drop: float) -> np.ndarray:
+def static_features(system, environment, goal_drop: float,
+                    switch_chi: float = 0.0) -> np.ndarray:
     """The per-episode entries of a v1 observation (N_FEATURES,): the drop to the goal
-    [m] (for index 12), C_u I_max, I_max / 0.1 A, the deorbit authority and F10.7 / 150."""
+    [m] (for index 12), C_u I_max, I_max / 0.1 A, the deorbit authority, F10.7 / 150 and
+    the energy switch's limit switch_chi [rad] over 30 deg (index 21, where observed)."""
     out = np.empty(N_FEATURES)
     out[F_DROP] = goal_drop
     out[F_CONTROL] = control_authority(system)
@@ -190,13 +202,15 @@ def static_features(system, environment, goal_drop: float) -> np.ndarray:
     out[F_DEORBIT] = system.max_current * system.tether_length / system.total_mass / \
         PAPER_DEORBIT_AUTHORITY
     out[F_F107] = environment.f107 / F107_SCALE
+    out[F_SWITCH_CHI] = switch_chi / SWITCH_CHI_SCALE
     return out
 
 
 @nb.njit(cache=True)
 def observe_features(readout, static, obs):
-    """The v1 entries of obs (N, N_OBS_V1) from the readout and the static features
-    (N, N_FEATURES); indices 0-11 and 13 are v0's (observe_readout)."""
+    """The v1 entries of obs (N, N_OBS_V1 or N_OBS_V1_CHI) from the readout and the
+    static features (N, N_FEATURES); indices 0-11 and 13 are v0's (observe_readout)."""
+    with_chi = obs.shape[1] > N_OBS_V1
     for i in range(readout.shape[0]):
         x = readout[i]
         s = static[i]
@@ -209,3 +223,5 @@ def observe_features(readout, static, obs):
         o[18] = x[O_OMEGA_ORBIT] / ORBIT_RATE_500
         o[19] = s[F_F107]
         o[20] = x[O_ECC] / ECCENTRICITY_SCALE
+        if with_chi:
+            o[21] = s[F_SWITCH_CHI]

@@ -204,3 +204,129 @@ def test_default_agent_specs_resolve_in_the_source_tree():
     assert in_source_tree("results/agents/generalist@best") == \
         str(REPO / "results/agents/generalist@best")
     assert in_source_tree("shield:20:results/agents/no-such-agent") is None
+
+
+class ChiReadingAgent(WavingAgent):
+    """A waving agent that also reads the switch's limit (the last entry of a v1
+    observation with observe_switch_chi): its action depends on it."""
+
+    n_obs, observes_switch_chi = N_OBS_V1 + 1, True
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        o = np.atleast_2d(observation)
+        assert o.shape[1] == N_OBS_V1 + 1
+        a = np.clip(1.5 * np.cos(3.0 * o[:, 10] + o[:, 0]) + 0.5 * o[:, 21] - 0.4,
+                    -1.0, 1.0)[:, None]
+        return a.astype(np.float32)[0] if np.ndim(observation) == 1 else a, state
+
+
+def test_an_observed_switch_limit_drawn_per_episode_is_the_shield_told_that_limit():
+    """EDTDeorbit-v1 with switch_chi_deg drawn from (8, 30) per episode and observed
+    (index 21 = chi / 30 deg) flies, float for float over 400 steps, as the env without
+    a switch with the agent behind SwitchShield at the episode's drawn chi, the shield
+    appending that chi to the observation. The draw is reproducible from the seed, lies in
+    the range, changes between episodes, and leaves every other entry of the first
+    observation as with a fixed limit."""
+    import math
+
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401
+
+    def fly(policy, steps=400, **extra):
+        env = gym.make("EDTDeorbit-v1", **STRONG, **extra)
+        obs, _ = env.reset(seed=5)
+        out = [obs]
+        for _ in range(steps):
+            action, _ = policy.predict(obs)
+            obs, _, terminated, truncated, _ = env.step(action)
+            out.append(obs)
+            if terminated or truncated:
+                break
+        return np.array(out), env
+
+    agent = ChiReadingAgent()
+    drawn, env = fly(agent, switch_chi_deg=(8.0, 30.0), observe_switch_chi=True)
+    assert drawn.shape[1] == N_OBS_V1 + 1 and env.observation_space.shape == (N_OBS_V1 + 1,)
+    chi_deg = math.degrees(float(env.unwrapped._batch.switch_chis[0]))
+    assert 8.0 < chi_deg < 30.0
+    np.testing.assert_array_equal(drawn[:, 21], np.float32(math.radians(chi_deg) /
+                                                           math.radians(30.0)))
+    shield = SwitchShield(agent, chi_deg)
+    assert shield.n_obs == N_OBS_V1
+    shielded, _ = fly(shield)
+    np.testing.assert_array_equal(drawn[:, :N_OBS_V1], shielded)
+    assert 0.05 < shield.summary()["withheld_fraction"] < 0.95
+    # The limit is drawn last: the first observation is the fixed limit's but for it.
+    fixed, _ = fly(agent, steps=0, switch_chi_deg=20.0, observe_switch_chi=True)
+    np.testing.assert_array_equal(fixed[0, :N_OBS_V1], drawn[0, :N_OBS_V1])
+    assert fixed[0, 21] == np.float32(math.radians(20.0) / math.radians(30.0))
+    again, _ = fly(agent, steps=0, switch_chi_deg=(8.0, 30.0), observe_switch_chi=True)
+    assert again[0, 21] == drawn[0, 21]
+    chis = {float(env.reset()[0][21]) for _ in range(5)}
+    assert len(chis) == 5
+
+
+def test_an_observed_switch_limit_reaches_make_vec_and_the_sb3_adapter():
+    """Episode i of gym.make_vec and of the SB3 adapter seeded s draws the limit of the
+    single env seeded s + i, and the spaces carry the 22nd entry (bounds 0-3)."""
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    kwargs = dict(STRONG, switch_chi_deg=(8.0, 30.0), observe_switch_chi=True)
+    expected = np.array([gym.make("EDTDeorbit-v1", **kwargs).reset(seed=s)[0]
+                         for s in (3, 4)])
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs)
+    obs_vec, _ = vec.reset(seed=3)
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
+    sb3.seed(3)
+    obs_sb3 = sb3.reset()
+    np.testing.assert_array_equal(obs_vec, expected)
+    np.testing.assert_array_equal(obs_sb3, expected)
+    assert expected[0, 21] != expected[1, 21]
+    for space in (vec.single_observation_space, sb3.observation_space):
+        assert space.shape == (N_OBS_V1 + 1,) and space.high[21] == 3.0 and space.low[21] == 0
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    (dict(observe_switch_chi=True), "needs a switch"),
+    (dict(switch_chi_deg=(0.0, 20.0)), "switch_chi_deg"),
+    (dict(switch_chi_deg=(10.0, 90.0)), "switch_chi_deg"),
+    (dict(switch_chi_deg=(25.0, 10.0)), "low must not exceed high"),
+    (dict(switch_chi_deg=20.0, observe_switch_chi="yes"), "observe_switch_chi"),
+])
+def test_bad_switch_limits_are_refused(kwargs, message):
+    import gymnasium as gym
+
+    import edt_gym  # noqa: F401
+
+    with pytest.raises(ValueError, match=message):
+        gym.make("EDTDeorbit-v1", **kwargs)
+
+
+def test_an_agent_trained_over_switch_limits_needs_a_shield_chi_inside_them(tmp_path):
+    """A run trained over switch_chi_deg (8, 30), observed, loads with 22 inputs and
+    builds only behind a shield chi in that range, which it is told; its bare spec and a
+    chi outside the range are refused with the range named."""
+    import json
+    import shutil
+
+    from campaigns.policies import build, describe
+    from edt_gym.cli import REPO
+
+    run = tmp_path / "ppo-over-limits-seed0"
+    shutil.copytree(REPO / "results" / "agents" / "generalist", run)
+    config = json.loads((run / "config.json").read_text())
+    config["hyperparams"].setdefault("env_kwargs", {}).update(
+        switch_chi_deg=[8.0, 30.0], observe_switch_chi=True)
+    (run / "config.json").write_text(json.dumps(config))
+    with pytest.raises(ValueError, match="8-30 deg"):
+        describe(str(run))
+    with pytest.raises(ValueError, match="8-30 deg"):
+        describe(f"shield:35:{run}")
+    policy = build(f"shield:25:{run}")
+    assert isinstance(policy, SwitchShield) and policy.chi_deg == 25.0
+    assert policy.agent.n_obs == N_OBS_V1 + 1 and policy.n_obs == N_OBS_V1
+    assert policy.agent.training_switch_chi_deg == (8.0, 30.0)

@@ -178,3 +178,20 @@ edt-gym:
         high_authority_fraction: 0.3
         high_authority_min: 2.0
         switch_chi_deg: 20.0
+    # The ninth: the eighth's, trained behind a switch limit drawn per episode in 8-30 deg
+    # and observed (index 21), so that a user flies it behind the limit their design
+    # wants (strategy 2's best chi is 8-25 over the held-out designs; the eighth, behind
+    # 20 only, took 7 % and 35 % longer than strategy 2 at 25 on designs 01 and 07), and
+    # with the hinge at 40 deg (the eighth's 30 held design 07 at p95 peaks of 30 deg,
+    # where strategy 2 at 25 flies 38).
+    generalist9:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist4-kwargs
+        hinge_limit_deg: 40.0
+        libration_energy_threshold_deg: 45.0
+        high_authority_fraction: 0.3
+        high_authority_min: 2.0
+        switch_chi_deg: [8.0, 30.0]
+        observe_switch_chi: true

@@ -21,13 +21,21 @@ from edt_gym.envs.core import (
     loguniform,
     uniform,
 )
-from edt_gym.observation import N_OBS_V1, control_authority, static_features
+from edt_gym.observation import (
+    HIGH_V1,
+    HIGH_V1_CHI,
+    LOW_V1,
+    LOW_V1_CHI,
+    N_OBS_V1,
+    N_OBS_V1_CHI,
+    control_authority,
+    static_features,
+)
 from edt_gym.params import (
     ATMOSPHERE_FLOOR,
     InitialOrbit,
     TetherSystem,
     check_choice,
-    check_range,
 )
 
 MAX_HIGH_AUTHORITY_TRIES = 100_000
@@ -77,12 +85,17 @@ class EnvConfigV1(EnvConfig):
     gradient, in only a few per cent of the episodes. 0: every system as drawn."""
     high_authority_min: float = 1.0
     """[-] the least C_u I_max of those episodes' systems."""
-    switch_chi_deg: float = 0.0
+    switch_chi_deg: float | tuple = 0.0
     """[deg] the paper's energy switch on the agent's current (MODEL.md section 8, the
     physical test; ``edt_gym.actions.energy_switch``): the current passes while |theta|
     and |phi| are within this limit, and outside it only while its torque takes energy
-    out of the libration. An agent trained so flies behind the same switch (the
-    campaigns' ``shield:CHI:AGENT``). 0: no switch, the current as the action asks."""
+    out of the libration; or a range in (0, 90), the limit drawn per episode. An agent
+    trained so flies behind the same switch (the campaigns' ``shield:CHI:AGENT``). 0: no
+    switch, the current as the action asks."""
+    observe_switch_chi: bool = False
+    """Append the episode's switch limit to the observation (index 21, chi / 30 deg), so
+    that one policy trained over a range of limits can be flown behind the one a user
+    picks. Needs a switch."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -101,7 +114,8 @@ class EnvConfigV1(EnvConfig):
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
         tether_linear_density=(1.0e-5, 1.0), tether_diameter=(1.0e-5, 0.1),
         goal_drop=(1.0e3, 1.0e6), eccentricity=(0.0, 0.1), arg_perigee_deg=(-360.0, 360.0),
-        start_progress=(0.0, 0.95), epoch_offset_days=(0.0, 60000.0))
+        start_progress=(0.0, 0.95), epoch_offset_days=(0.0, 60000.0),
+        switch_chi_deg=(0.0, 90.0))
 
     LOG_UNIFORM_FIELDS: ClassVar[tuple] = (
         "main_mass", "sub_mass", "tether_length", "tether_linear_density", "tether_diameter",
@@ -110,10 +124,16 @@ class EnvConfigV1(EnvConfig):
     def __post_init__(self):
         super().__post_init__()
         check_choice("action_frame", self.action_frame, ACTION_FRAMES)
-        if self.switch_chi_deg != 0.0:
-            object.__setattr__(self, "switch_chi_deg", check_range(
-                "switch_chi_deg", self.switch_chi_deg, 0.0, 90.0, low_open=True,
-                high_open=True))
+        lo, hi = self.switch_chi_deg
+        if hi > 0.0 and not 0.0 < lo <= hi < 90.0:
+            raise ValueError(f"switch_chi_deg = {self.switch_chi_deg!r}: the switch's limit "
+                             "must lie in (0, 90) deg (0 alone: no switch)")
+        if not isinstance(self.observe_switch_chi, bool | np.bool_):
+            raise ValueError(f"observe_switch_chi = {self.observe_switch_chi!r} must be "
+                             "true or false")
+        if self.observe_switch_chi and hi == 0.0:
+            raise ValueError("observe_switch_chi = True needs a switch: switch_chi_deg in "
+                             "(0, 90) deg, a number or a range")
         names = (self.log_uniform,) if isinstance(self.log_uniform, str) else self.log_uniform
         try:
             names = tuple(names)
@@ -164,15 +184,15 @@ class EnvConfigV1(EnvConfig):
 
     @property
     def n_obs(self) -> int:
-        return N_OBS_V1
+        return N_OBS_V1_CHI if self.observe_switch_chi else N_OBS_V1
+
+    @property
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return (LOW_V1_CHI, HIGH_V1_CHI) if self.observe_switch_chi else (LOW_V1, HIGH_V1)
 
     @property
     def energy_weight(self) -> float:
         return self.libration_energy_weight
-
-    @property
-    def switch_chi(self) -> float:
-        return math.radians(self.switch_chi_deg)
 
     @property
     def energy_floor(self) -> float:
@@ -217,9 +237,12 @@ class EnvConfigV1(EnvConfig):
                              inclination_deg=uniform(self.inclination_deg, rng),
                              arg_perigee_deg=argp,
                              true_anomaly_deg=uniform(self.arg_latitude_deg, rng) - argp)
-        return EpisodeDraw(system, orbit, libration, draw_environment(self, rng), start - drop,
-                           drop)
+        environment = draw_environment(self, rng)
+        # Drawn last (and only from a range), so fixed limits keep every other draw.
+        chi = math.radians(uniform(self.switch_chi_deg, rng))
+        return EpisodeDraw(system, orbit, libration, environment, start - drop, drop, chi)
 
     def static_features(self, draws) -> np.ndarray:
         """(len(draws), N_FEATURES) the per-episode observation entries."""
-        return np.array([static_features(d.system, d.environment, d.drop) for d in draws])
+        return np.array([static_features(d.system, d.environment, d.drop, d.switch_chi)
+                         for d in draws])

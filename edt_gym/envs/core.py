@@ -27,7 +27,7 @@ from edt_gym.envs.reward import (
     REWARDS,
     step_outputs,
 )
-from edt_gym.observation import N_OBS, observe_features
+from edt_gym.observation import HIGH, LOW, N_OBS, observe_features
 from edt_gym.packing import field_end_seconds
 from edt_gym.params import (
     ATMOSPHERE_MODELS,
@@ -66,6 +66,8 @@ class EpisodeDraw:
     """[m] the goal: the semi-major axis down to R_E + goal_altitude."""
     drop: float | None = None
     """[m] the drop from the nominal start to the goal (v1's observation scale)."""
+    switch_chi: float = 0.0
+    """[rad] the energy switch's limit on the agent's current this episode (0: none)."""
 
 
 def _pair(name, value, low, high):
@@ -161,6 +163,11 @@ class EnvConfig:
         return N_OBS
 
     @property
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of the observation space."""
+        return LOW, HIGH
+
+    @property
     def energy_weight(self) -> float:
         """The weight of the reward's libration-energy term (none in v0)."""
         return 0.0
@@ -174,12 +181,6 @@ class EnvConfig:
     def action_frame(self) -> str:
         """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
         return "current"
-
-    @property
-    def switch_chi(self) -> float:
-        """[rad] the energy switch's limit on the agent's current (0: no switch; v0 has
-        none)."""
-        return 0.0
 
     def _check_epochs(self):
         """Every drawn epoch must lie inside the field model's span (episodes are
@@ -322,6 +323,8 @@ class EpisodeBatch:
         self.steps = np.zeros(n, dtype=np.int64)
         self.a0 = np.zeros(n)
         self.limits = np.zeros(n, dtype=np.int64)
+        self.switch_chis = np.zeros(n)
+        """(N,) each episode's energy-switch limit [rad] (0: none)."""
         self._hinge = config.reward == "hinge"
         self._goal_col = GOAL_COLUMNS[config.goal]
         self.out = StepArrays(np.zeros((n, config.n_obs), dtype=np.float32), np.zeros(n),
@@ -358,6 +361,7 @@ class EpisodeBatch:
             self.steps[i] = 0
             self.a0[i] = self._after[i, L.O_A_OSC]
             self.max_currents[i] = d.system.max_current
+            self.switch_chis[i] = d.switch_chi
             # An episode that would outlast the field model's span (a late epoch offset
             # over a whole deorbit) is truncated at the span's end rather than fail there.
             end = field_end_seconds(d.environment)
@@ -384,10 +388,10 @@ class EpisodeBatch:
         behind the configuration's energy switch if it has one."""
         currents = action_currents(actions, self.max_currents, self._after[:, L.O_EMF],
                                    self.config.action_frame)
-        chi = self.config.switch_chi
-        if chi > 0.0:
+        if self.switch_chis.any():
             # Decided on the observation the policy saw, as the campaigns' shield does.
-            currents = np.where(energy_switch(currents, self.out.obs, chi), currents, 0.0)
+            currents = np.where(energy_switch(currents, self.out.obs, self.switch_chis),
+                                currents, 0.0)
         return self.step(currents, active)
 
     def step(self, currents, active=None) -> StepArrays:
@@ -419,6 +423,7 @@ class EpisodeBatch:
         return {"sim": self.sim.snapshot(), "before": self._before.copy(),
                 "after": self._after.copy(), "steps": self.steps.copy(), "a0": self.a0.copy(),
                 "limits": self.limits.copy(), "max_currents": self.max_currents.copy(),
+                "switch_chis": self.switch_chis.copy(),
                 "static": None if self._static is None else self._static.copy()}
 
     def restore(self, state: dict):
@@ -429,5 +434,6 @@ class EpisodeBatch:
         self.a0[:] = state["a0"]
         self.limits[:] = state["limits"]
         self.max_currents[:] = state["max_currents"]
+        self.switch_chis[:] = state["switch_chis"]
         self._static = None if state["static"] is None else state["static"].copy()
         self._outputs(self._none_active)

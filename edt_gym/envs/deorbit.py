@@ -9,7 +9,6 @@ from gymnasium.utils import EzPickle
 
 from edt_gym.envs.core import CONFIG_FIELDS, EnvConfig, EpisodeBatch
 from edt_gym.envs.reward import I_A_OSC, I_PHI, I_THETA, I_TIME_DAYS, first_bad_action
-from edt_gym.observation import HIGH, LOW
 from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
 
 
@@ -167,9 +166,9 @@ class EDTDeorbitEnv(gym.Env, EzPickle):
                  field_model: str = "igrf13", atmosphere: str = "nrlmsise00",
                  epoch: str = "2024-01-01T00:00:00"):
         self._setup(render_mode, EnvConfig,
-                    {k: v for k, v in locals().items() if k in CONFIG_FIELDS}, LOW, HIGH)
+                    {k: v for k, v in locals().items() if k in CONFIG_FIELDS})
 
-    def _setup(self, render_mode, config_class, kwargs, low, high):
+    def _setup(self, render_mode, config_class, kwargs):
         EzPickle.__init__(self, render_mode, **kwargs)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode = {render_mode!r}; valid: None, "
@@ -177,7 +176,7 @@ class EDTDeorbitEnv(gym.Env, EzPickle):
         self.config = config_class(**kwargs)
         self.render_mode = render_mode
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
-        self.observation_space = spaces.Box(low, high, dtype=np.float32)
+        self.observation_space = spaces.Box(*self.config.observation_bounds, dtype=np.float32)
         self._batch = EpisodeBatch(self.config, 1)
         self._history: list[tuple[float, float, float, float]] = []
         self._done = True

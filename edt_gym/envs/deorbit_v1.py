@@ -7,7 +7,6 @@ from dataclasses import fields
 
 from edt_gym.envs.config_v1 import EnvConfigV1
 from edt_gym.envs.deorbit import EDTDeorbitEnv
-from edt_gym.observation import HIGH_V1, LOW_V1
 from edt_gym.performance import DEFAULT_DEORBIT_WEIGHT
 
 CONFIG_FIELDS_V1 = tuple(f.name for f in fields(EnvConfigV1))
@@ -138,7 +137,6 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  log_uniform: tuple[str, ...] = (), libration_energy_weight: float = 0.0,
                  libration_energy_threshold_deg: float = 0.0, action_frame: str = "current",
                  high_authority_fraction: float = 0.0, high_authority_min: float = 1.0,
-                 switch_chi_deg: float = 0.0):
+                 switch_chi_deg: Range = 0.0, observe_switch_chi: bool = False):
         self._setup(render_mode, EnvConfigV1,
-                    {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1}, LOW_V1,
-                    HIGH_V1)
+                    {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1})

@@ -16,7 +16,7 @@ from stable_baselines3.common.vec_env import VecEnv
 from edt_gym.envs.core import TRAINING_HORIZON, EpisodeBatch
 from edt_gym.envs.deorbit import check_actions
 from edt_gym.envs.vector import check_num_envs
-from edt_gym.envs.versions import make_config, version_parts
+from edt_gym.envs.versions import make_config
 
 
 class EDTDeorbitSB3VecEnv(VecEnv):
@@ -31,7 +31,7 @@ class EDTDeorbitSB3VecEnv(VecEnv):
         self.version = version
         self.env_kwargs = dict(env_kwargs)
         self.max_episode_steps = max_episode_steps
-        _, low, high = version_parts(version)
+        low, high = self.config.observation_bounds
         super().__init__(num_envs, spaces.Box(low, high, dtype=np.float32),
                          spaces.Box(-1.0, 1.0, (1,), np.float32))
         self._batch = EpisodeBatch(self.config, self.num_envs, max_episode_steps)

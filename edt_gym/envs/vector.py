@@ -12,7 +12,7 @@ from gymnasium.vector.utils import batch_space
 from edt_gym.envs.core import TRAINING_HORIZON, EpisodeBatch
 from edt_gym.envs.deorbit import check_actions
 from edt_gym.envs.reward import INFO_KEYS
-from edt_gym.envs.versions import make_config, version_parts
+from edt_gym.envs.versions import make_config
 
 AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
@@ -68,7 +68,7 @@ class EDTDeorbitVectorEnv(VectorEnv):
         self.autoreset_mode = mode
         self.metadata = dict(self.metadata, autoreset_mode=mode)
         self.config = make_config(self.version, env_kwargs)
-        _, low, high = version_parts(self.version)
+        low, high = self.config.observation_bounds
         self.single_action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
         self.single_observation_space = spaces.Box(low, high, dtype=np.float32)
         self.action_space = batch_space(self.single_action_space, self.num_envs)

@@ -41,7 +41,8 @@ def env_version(env_id: str) -> int:
     return ENV_VERSIONS[env_id]
 
 
-def env_observation_size(env_id: str) -> int:
-    """The observation's length of a registered EDTDeorbit id."""
+def env_observation_size(env_id: str, env_kwargs: dict | None = None) -> int:
+    """The observation's length of a registered EDTDeorbit id with those arguments (v1's
+    ``observe_switch_chi`` appends one entry)."""
     low = version_parts(env_version(env_id))[1]
-    return int(low.shape[0])
+    return int(low.shape[0]) + int(bool((env_kwargs or {}).get("observe_switch_chi", False)))
