@@ -7,6 +7,7 @@ and returns plain dicts, so the reports are JSON.
 
 from __future__ import annotations
 
+import fnmatch
 import math
 
 import numpy as np
@@ -158,11 +159,26 @@ def seed_groups(rows) -> dict:
     return groups
 
 
+def spec_in_case(rows, pattern: str, case: str) -> str:
+    """The policy spec that a generalist's pattern names in a case: the spec itself, or,
+    for a pattern with a wildcard (``shield:*:RUN``, the agent flown behind a limit chosen
+    per design), the one spec of the case's rows that matches it (the pattern when none
+    does). Two matching specs in one case raise ``ValueError``."""
+    if not any(c in pattern for c in "*?["):
+        return pattern
+    found = sorted({r["policy"] for r in rows if r["case"] == case
+                    and fnmatch.fnmatchcase(r["policy"], pattern)})
+    if len(found) > 1:
+        raise ValueError(f"generalist {pattern!r} matches {found} in {case}; valid: a "
+                         "pattern that names one policy per case")
+    return found[0] if found else pattern
+
+
 def design_report(rows, generalists, cases) -> list[dict]:
     """Per design: strategy 2's best stable chi, whether the switch binds there, and each
-    generalist (policy spec) against it and against the rigid tether, paired: tumbles,
-    median days, the mean paired ratio with its interval, the 95th percentile of peak
-    libration."""
+    generalist (policy spec, or a pattern naming one spec per design: ``spec_in_case``)
+    against it and against the rigid tether, paired: tumbles, median days, the mean
+    paired ratio with its interval, the 95th percentile of peak libration."""
     out = []
     for case in cases:
         best = best_stable_chi(rows, case)
@@ -175,7 +191,8 @@ def design_report(rows, generalists, cases) -> list[dict]:
             entry["best_p95_peak"] = policy_summary(
                 [r for r in rows if r["case"] == case and r["policy"] == ref]
             )["peak_libration_p95"]
-        for g in generalists:
+        for pattern in generalists:
+            g = spec_in_case(rows, pattern, case)
             mine = [r for r in rows if r["case"] == case and r["policy"] == g]
             s = policy_summary(mine)
             item = {"policy": g, "runs": s["runs"], "tumbles": s["tumbles"],

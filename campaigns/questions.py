@@ -5,6 +5,7 @@ analytic fronts, the 65 deg aim, and per held-out design the generalists against
 
 from __future__ import annotations
 
+import fnmatch
 import math
 
 from campaigns.analysis import across_seeds, aim_65, design_report, dominance, seed_groups
@@ -36,7 +37,8 @@ def answer(rows, summary, seed_references=None, generalists=None, aim_reference=
     if aim_reference and (aim_case not in cases or aim_reference not in policies):
         raise ValueError(f"the aim needs case {aim_case!r} and policy {aim_reference!r} "
                          "in the report")
-    missing = [g for g in generalists or () if g not in policies]
+    missing = [g for g in generalists or ()
+               if not any(fnmatch.fnmatchcase(p, g) for p in policies)]
     if missing:
         raise ValueError(f"generalists {missing} are not among the report's policies")
 

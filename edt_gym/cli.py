@@ -160,7 +160,8 @@ def _add_report(sub):
                    help="the 65 deg aim of every agent against SPEC (e.g. strategy2:18)")
     p.add_argument("--generalists", nargs="*", default=[], metavar="SPEC",
                    help="per held-out design: these policies against strategy 2 at its "
-                   "best stable chi and the rigid tether")
+                   "best stable chi and the rigid tether; a pattern such as "
+                   "'shield:*:RUN' names the one spec flown on each design")
     p.set_defaults(run=_run_report)
 
 

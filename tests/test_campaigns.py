@@ -362,6 +362,28 @@ def test_design_table_rows_from_hand_made_runs():
     assert "| 1 chi without a tumble, but most starts do not arrive within 365 days |" in calm
 
 
+def test_a_generalist_pattern_names_the_limit_flown_on_each_design():
+    """'shield:*:g' picks, per design, the one spec flown there (behind 25 on design 01,
+    behind 12 on design 02) and pairs it with that design's strategy 2 (ratios 0.9 and
+    1.1); two matching specs in one design are refused."""
+    from campaigns.analysis import design_report, spec_in_case
+
+    rows = []
+    for k in range(4):
+        rows += [_row("s2", "strategy 2", "design 01", k, 100.0, 50.0, parameter=18.0),
+                 _row("s2", "strategy 2", "design 02", k, 100.0, 50.0, parameter=18.0),
+                 _row("shield:25:g", "PPO hinge (shield)", "design 01", k, 90.0, 45.0),
+                 _row("shield:12:g", "PPO hinge (shield)", "design 02", k, 110.0, 30.0)]
+    designs = design_report(rows, ["shield:*:g"], ["design 01", "design 02"])
+    assert [d["generalists"][0]["policy"] for d in designs] == ["shield:25:g", "shield:12:g"]
+    assert [d["generalists"][0]["ratio_vs_best_chi"] for d in designs] == \
+        [pytest.approx(0.9), pytest.approx(1.1)]
+    assert spec_in_case(rows, "shield:*:h", "design 01") == "shield:*:h"
+    rows.append(_row("shield:20:g", "PPO hinge (shield)", "design 01", 0, 95.0, 40.0))
+    with pytest.raises(ValueError, match="names one policy per case"):
+        design_report(rows, ["shield:*:g"], ["design 01"])
+
+
 def test_a_killed_campaign_resumes(tmp_path):
     """Resumed, a campaign runs only the tasks not all recorded: here the table of a
     complete run with one task's rows removed from runs.jsonl gives the same table again,
