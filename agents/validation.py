@@ -37,13 +37,17 @@ _SEED = re.compile(r"^(?P<config>.+)-seed(?P<seed>\d+)$")
 
 def _configuration(policy: str) -> tuple[str, int]:
     """('ppo-generalist7', 0) of a training run folder's spec .../ppo-generalist7-seed0;
-    ('ppo-generalist7 shield 10', 0) of shield:10:.../ppo-generalist7-seed0."""
+    ('ppo-generalist7 shield 10', 0) of shield:10:.../ppo-generalist7-seed0;
+    ('ppo-generalist9 shield per design', 0) of shield:CHI:.../ppo-generalist9-seed0 for an
+    agent trained over a range of limits, flown behind each design's own."""
     from campaigns.policies import split_shield
 
     shield = split_shield(policy)
     if shield:
         chi, agent = shield
         config, seed = _configuration(agent)
+        if _trained_over_limits(agent):
+            return f"{config} shield per design", seed
         return f"{config} shield {float(chi):g}", seed
     path = Path(policy.split("@")[0])
     match = _SEED.match(path.name)
@@ -77,6 +81,28 @@ def load_validation_runs(folders) -> tuple[list[dict], float]:
     return rows, max_days.pop()
 
 
+def _per_design_pattern(policy: str) -> str:
+    """shield:*:RUN for a shield spec of a run trained over a range of limits; else the
+    spec."""
+    from campaigns.policies import split_shield
+
+    shield = split_shield(policy)
+    if shield and _trained_over_limits(shield[1]):
+        return f"shield:*:{shield[1]}"
+    return policy
+
+
+def _trained_over_limits(agent: str) -> bool:
+    """Whether a run's agent was trained over a range of switch limits (a run folder
+    without its config.json, as in the rule's hand-made tests, was not)."""
+    from campaigns.policies import trained_switch_chi
+
+    run = Path(agent.split("@")[0])
+    folder = run if run.suffix != ".zip" else run.parent
+    return (folder / "config.json").exists() and isinstance(trained_switch_chi(str(run)),
+                                                             tuple)
+
+
 def _capped_days(row, max_days: float) -> float:
     days = row["days_goal_osculating"]
     arrived = days is not None and math.isfinite(days)
@@ -85,7 +111,10 @@ def _capped_days(row, max_days: float) -> float:
 
 def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
     """Per policy: tumbles, runs, median days per design and their geometric mean, ranked
-    by VALIDATION_RULE (best first). Every policy must have flown the same starts."""
+    by VALIDATION_RULE (best first). Every policy must have flown the same starts. The
+    specs of an agent flown behind a limit chosen per design (``shield:CHI:RUN`` of a run
+    trained over a range of limits, one chi per design) are one policy, named
+    ``shield:*:RUN``."""
     import numpy as np
 
     failed = sorted({r["policy"] for r in rows if r["status"] != "ok"})
@@ -93,8 +122,13 @@ def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
         raise ValueError(f"validation runs of {failed} failed; rerun them before choosing")
     by_policy: dict = {}
     for r in rows:
-        by_policy.setdefault(r["policy"], []).append(r)
+        by_policy.setdefault(_per_design_pattern(r["policy"]), []).append(r)
     pairs = {p: sorted((r["case"], r["start"]) for r in g) for p, g in by_policy.items()}
+    doubled = [p for p, v in pairs.items() if p.startswith("shield:*:") and
+               len(set(v)) < len(v)]
+    if doubled:
+        raise ValueError(f"{doubled} flew some (design, start) pairs twice (behind two "
+                         "limits on one design?); the rule takes one run per pair")
     if len({tuple(v) for v in pairs.values()}) > 1:
         raise ValueError("the policies did not fly the same (design, start) pairs; the rule "
                          "compares seeds on paired starts only")

@@ -150,6 +150,12 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple]:
     return PolicySpec(s, family, parameter, label), float(chi)
 
 
+def trained_switch_chi(run: str) -> float | tuple:
+    """The switch limit a run folder's agent was trained behind: a number (0: none) or,
+    for one trained over limits drawn per episode, their (low, high) range."""
+    return _describe_run(str(run), str(run))[1]
+
+
 def _number(text, spec):
     try:
         return float(text)

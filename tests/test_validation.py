@@ -141,3 +141,35 @@ def test_evaluate_flies_the_validation_set_by_number(capsys):
     assert main(["evaluate", "rigid", "--designs", "07", "--design-set", "validation",
                  "--quiet"]) == 2
     assert "valid: 01, 02, 03, 04, 05, 06" in capsys.readouterr().err
+
+
+def test_an_agent_behind_a_limit_chosen_per_design_is_one_configuration(tmp_path):
+    """A run trained over switch limits (8, 30), flown behind 25 on validation 01 and
+    12 on validation 02, is one policy shield:*:RUN of the configuration '... shield per
+    design', scored over both designs (geometric mean of 10 and 40 = 20); a fixed-limit
+    agent's shields stay one configuration per chi; two limits on one design are
+    refused."""
+    import shutil
+
+    from edt_gym.cli import REPO
+
+    run = tmp_path / "ppo-generalist9-seed0"
+    shutil.copytree(REPO / "results" / "agents" / "generalist", run)
+    config = json.loads((run / "config.json").read_text())
+    config["hyperparams"].setdefault("env_kwargs", {}).update(
+        switch_chi_deg=[8.0, 30.0], observe_switch_chi=True)
+    (run / "config.json").write_text(json.dumps(config))
+    rows = []
+    for k in range(3):
+        rows += [_row(f"shield:25:{run}", "validation 01", k, 10.0),
+                 _row(f"shield:12:{run}", "validation 02", k, 40.0),
+                 _row(RUN.format(1), "validation 01", k, 30.0),
+                 _row(RUN.format(1), "validation 02", k, 30.0)]
+    scores = validation_scores(rows, 200.0)
+    assert [s["policy"] for s in scores] == [f"shield:*:{run}", RUN.format(1)]
+    assert scores[0]["configuration"] == "ppo-generalist9 shield per design"
+    assert scores[0]["geometric_mean_days"] == pytest.approx(20.0)
+    assert scores[0]["runs"] == 6
+    rows += [_row(f"shield:20:{run}", "validation 01", k, 12.0) for k in range(3)]
+    with pytest.raises(ValueError, match="twice"):
+        validation_scores(rows, 200.0)
