@@ -33,7 +33,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     step; with `action_frame="emf"`, the current over I_max sgn(E_m) (a = 1 always a
     drag: `edt_gym.actions`). Outside [-1, 1] or non-finite raises `ValueError`. With
     `switch_chi_deg` > 0 the paper's energy switch, decided on the observation the agent
-    saw, sets the current to 0 outside that libration limit unless it damps.
+    saw, sets the current to 0 outside that libration limit unless it damps; given as a
+    (low, high) range, the limit is drawn per episode.
 
     ## Observation Space
 
@@ -52,6 +53,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | 18 | omega_O over the circular orbital rate at 500 km | 0 | 5 |
     | 19 | F10.7 / 150 sfu | 0 | 3 |
     | 20 | e / 0.01 | 0 | 100 |
+    | 21 | only with `observe_switch_chi`: the episode's switch limit chi / 30 deg | 0 | 3 |
+
+    With `observe_switch_chi` the space is `Box(low, high, (22,), float32)`.
 
     ## Rewards
 
@@ -97,7 +101,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | high_authority_fraction | float | 0 | fraction [0-1] of episodes whose system is redrawn until C_u I_max >= high_authority_min |
     | high_authority_min | float | 1 | the least C_u I_max of those systems (below what the ranges can reach) |
     | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m) |
-    | switch_chi_deg | float | 0 | the paper's energy switch [deg, 0-90] on the current (0: none) |
+    | switch_chi_deg | float or (low, high) | 0 | the paper's energy switch [deg, 0-90] on the current (0: none); a range is drawn per episode (also a reset option) |
+    | observe_switch_chi | bool | False | append the episode's switch limit to the observation (index 21) |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -113,7 +118,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       `libration_energy_threshold_deg`, the energy the shaping leaves free;
       `high_authority_fraction` and `high_authority_min`, more episodes where the Lorentz
       torque overpowers the gravity gradient; `switch_chi_deg`, the agent's current
-      behind the paper's energy switch (index 13 shows the current that flowed).
+      behind the paper's energy switch (index 13 shows the current that flowed), then as
+      a range drawn per episode, and `observe_switch_chi`, that limit as index 21 (a
+      22-entry observation; without it the 21 entries are as before).
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
