@@ -143,6 +143,32 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
             "stable": sorted(p for _, p, _, _ in stable)}
 
 
+FALLBACK_LIMIT_DEG = 20.0
+"""[deg] the switch limit for a design where strategy 2 tumbles at every chi."""
+
+
+def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
+                 fallback: float = FALLBACK_LIMIT_DEG) -> dict:
+    """The switch limit to fly an agent behind on a design, from strategy 2's sweep there
+    (the chi in [low, high], an agent's training range): its fastest stable chi
+    (``best_stable_chi``); where no chi arrives in most starts but some never tumble, the
+    widest of those; ``fallback`` where it tumbles at every chi. Returns {"case",
+    "chi_deg", "why"}."""
+    inside = [r for r in rows if r["case"] == case and r["family"] == "strategy 2"
+              and r["parameter"] is not None and low <= r["parameter"] <= high]
+    if not inside:
+        raise ValueError(f"{case}: no strategy 2 run with chi in [{low:g}, {high:g}] deg; "
+                         "fly strategy2:CHI,... on the design first")
+    best = best_stable_chi(inside, case)
+    chi_of = {r["policy"]: float(r["parameter"]) for r in inside}
+    if best["best"] is not None:
+        return {"case": case, "chi_deg": best["chi_deg"], "why": "fastest stable"}
+    if best["untumbled"]:
+        return {"case": case, "chi_deg": max(chi_of[p] for p in best["untumbled"]),
+                "why": "widest never tumbling (none arrives in most starts)"}
+    return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi"}
+
+
 def seed_groups(rows) -> dict:
     """{configuration label (family and parameter): [policy specs of its seeds]} of the
     agents among the rows (trained agents: their families are not the baselines')."""

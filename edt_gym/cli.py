@@ -326,6 +326,39 @@ def _run_select(args) -> int:
     return 0
 
 
+def _add_limits(sub):
+    p = sub.add_parser("limits", help="the switch limit per design from strategy 2's sweep",
+                       description="Per design of a campaign with strategy 2 over several "
+                       "chi: the limit to fly an agent trained over switch limits behind "
+                       "(campaigns.analysis.flight_limit): strategy 2's fastest stable chi; "
+                       "where none arrives but some never tumble, the widest of those; "
+                       "else the fallback. Prints the shield specs to fly.")
+    p.add_argument("folders", nargs="+", type=Path, help="campaign folders")
+    p.add_argument("--range", nargs=2, type=float, default=(8.0, 30.0), metavar=("LOW", "HIGH"),
+                   help="the agent's training range of limits [deg] (8 30)")
+    p.add_argument("--agent", default="RUN", help="the agent's run folder, for the specs")
+    p.set_defaults(run=_run_limits)
+
+
+def _run_limits(args) -> int:
+    from campaigns.analysis import flight_limit
+    from campaigns.report import load_campaign
+
+    rows = []
+    for folder in args.folders:
+        rows += load_campaign(folder)[0]
+    try:
+        limits = [flight_limit(rows, c, *args.range)
+                  for c in sorted({r["case"] for r in rows})]
+    except ValueError as exc:
+        print(f"edt-gym limits: {exc}", file=sys.stderr)
+        return 2
+    for lim in limits:
+        print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}): "
+              f"shield:{lim['chi_deg']:g}:{args.agent}")
+    return 0
+
+
 # ---------------------------------------------------------------- reproduce
 
 
@@ -383,7 +416,7 @@ def parser() -> argparse.ArgumentParser:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_select,
+    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_select, _add_limits,
                 _add_reproduce, _add_benchmark):
         add(sub)
     return ap

@@ -384,6 +384,35 @@ def test_a_generalist_pattern_names_the_limit_flown_on_each_design():
         design_report(rows, ["shield:*:g"], ["design 01"])
 
 
+def test_the_flight_limit_follows_strategy_2s_sweep():
+    """Per design: strategy 2's fastest stable chi (design 01: 20 is faster than 12, 25
+    tumbles once); where nothing arrives, the widest never-tumbling chi (design 02: 12,
+    since 16 tumbles); the fallback where every chi tumbles (design 03); chi outside the
+    training range is not considered (design 01 with range 8-15: 12), and a design
+    without strategy 2 inside the range is refused."""
+    from campaigns.analysis import flight_limit
+
+    rows = []
+    for k in range(4):
+        rows += [_row("s2:12", "strategy 2", "design 01", k, 100.0, 20.0, parameter=12.0),
+                 _row("s2:20", "strategy 2", "design 01", k, 90.0, 30.0, parameter=20.0),
+                 _row("s2:25", "strategy 2", "design 01", k, 80.0, 40.0, parameter=25.0,
+                      tumbled=k == 2),
+                 _row("s2:8", "strategy 2", "design 02", k, math.nan, 20.0, parameter=8.0),
+                 _row("s2:12", "strategy 2", "design 02", k, math.nan, 30.0, parameter=12.0),
+                 _row("s2:16", "strategy 2", "design 02", k, math.nan, 80.0, parameter=16.0,
+                      tumbled=k == 0),
+                 _row("s2:12", "strategy 2", "design 03", k, math.nan, 90.0, parameter=12.0,
+                      tumbled=True)]
+    assert flight_limit(rows, "design 01")["chi_deg"] == 20.0
+    assert flight_limit(rows, "design 01", 8.0, 15.0)["chi_deg"] == 12.0
+    widest = flight_limit(rows, "design 02")
+    assert widest["chi_deg"] == 12.0 and widest["why"].startswith("widest")
+    assert flight_limit(rows, "design 03", fallback=18.0)["chi_deg"] == 18.0
+    with pytest.raises(ValueError, match=r"chi in \[30, 40\]"):
+        flight_limit(rows, "design 01", 30.0, 40.0)
+
+
 def test_a_killed_campaign_resumes(tmp_path):
     """Resumed, a campaign runs only the tasks not all recorded: here the table of a
     complete run with one task's rows removed from runs.jsonl gives the same table again,
@@ -475,3 +504,22 @@ def test_campaigns_fly_an_agent_in_its_action_frame():
         expected = 0.05 * (np.sign(h["emf"]) if signed else 1.0)
         np.testing.assert_allclose(h["current"], expected, rtol=1e-6)
         assert not signed or set(np.sign(h["emf"])) == {-1.0, 1.0}
+
+
+def test_edt_gym_limits_reads_the_committed_held_out_sweep(capsys):
+    """`edt-gym limits` over strategy 2's committed held-out sweep (32 starts of chi 5-25)
+    names, within the range 8-30, the limits of the design table's best stable chi, the
+    widest never-tumbling chi where nothing arrives (06: 25, 08: 8) and the fallback 20
+    where every chi tumbles (04, 05)."""
+    from edt_gym.cli import REPO, main
+
+    folder = REPO / "results/campaigns/designs32/sources/designs32_baselines"
+    assert main(["limits", str(folder), "--agent", "A"]) == 0
+    got = dict(line.split(": ", 1)[0:1] + [line.rsplit(":", 2)[1]]
+               for line in capsys.readouterr().out.splitlines())
+    assert got == {"design 01": "25", "design 02": "16", "design 03": "16",
+                   "design 04": "20", "design 05": "20", "design 06": "25",
+                   "design 07": "25", "design 08": "8", "design 09": "12",
+                   "design 10": "8", "design 11": "12", "design 12": "12"}
+    assert main(["limits", str(folder), "--range", "30", "40"]) == 2
+    assert "no strategy 2 run with chi in [30, 40]" in capsys.readouterr().err
