@@ -28,4 +28,4 @@ spec.update(policies=sorted({r["policy"] for r in rows}), name="val_g9_amended",
             sources=SOURCES)
 (out / "campaign.json").write_text(json.dumps(spec, indent=1))
 write_parquet(out / "runs.parquet", rows)
-print(len(rows), "rows")
+print(len(rows), "rows")  # noqa: T201 - a one-off script's report
