@@ -168,22 +168,14 @@ def test_the_switch_reaches_make_vec_and_the_sb3_adapter():
     assert np.any(expected[:, 13] == 0.0)  # the switch acted within the 50 steps
 
 
-def test_an_agent_trained_behind_the_switch_flies_behind_it(tmp_path):
+def test_an_agent_trained_behind_the_switch_flies_behind_it(generalist_run):
     """A run whose env had switch_chi_deg = 15 builds as that agent behind SwitchShield at
     15, in the '(shield)' family; shield:25:RUN flies the same agent behind 25 instead
     (not behind both)."""
-    import json
-    import shutil
-
     from agents.policy import TrainedAgent
     from campaigns.policies import build, describe
-    from edt_gym.cli import REPO
 
-    run = tmp_path / "ppo-trained-behind-seed0"
-    shutil.copytree(REPO / "results" / "agents" / "generalist", run)
-    config = json.loads((run / "config.json").read_text())
-    config["hyperparams"].setdefault("env_kwargs", {})["switch_chi_deg"] = 15.0
-    (run / "config.json").write_text(json.dumps(config))
+    run = generalist_run("ppo-trained-behind-seed0", switch_chi_deg=15.0)
     desc = describe(str(run))
     assert desc.family.endswith("(shield)") and desc.label.endswith("shield chi 15")
     policy = build(str(run))
@@ -306,22 +298,14 @@ def test_bad_switch_limits_are_refused(kwargs, message):
         gym.make("EDTDeorbit-v1", **kwargs)
 
 
-def test_an_agent_trained_over_switch_limits_needs_a_shield_chi_inside_them(tmp_path):
+def test_an_agent_trained_over_switch_limits_needs_a_shield_chi_inside_them(generalist_run):
     """A run trained over switch_chi_deg (8, 30), observed, loads with 22 inputs and
     builds only behind a shield chi in that range, which it is told; its bare spec and a
     chi outside the range are refused with the range named."""
-    import json
-    import shutil
-
     from campaigns.policies import build, describe
-    from edt_gym.cli import REPO
 
-    run = tmp_path / "ppo-over-limits-seed0"
-    shutil.copytree(REPO / "results" / "agents" / "generalist", run)
-    config = json.loads((run / "config.json").read_text())
-    config["hyperparams"].setdefault("env_kwargs", {}).update(
-        switch_chi_deg=[8.0, 30.0], observe_switch_chi=True)
-    (run / "config.json").write_text(json.dumps(config))
+    run = generalist_run("ppo-over-limits-seed0", switch_chi_deg=[8.0, 30.0],
+                         observe_switch_chi=True)
     with pytest.raises(ValueError, match="8-30 deg"):
         describe(str(run))
     with pytest.raises(ValueError, match="8-30 deg"):

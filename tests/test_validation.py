@@ -143,22 +143,14 @@ def test_evaluate_flies_the_validation_set_by_number(capsys):
     assert "valid: 01, 02, 03, 04, 05, 06" in capsys.readouterr().err
 
 
-def test_an_agent_behind_a_limit_chosen_per_design_is_one_configuration(tmp_path):
+def test_an_agent_behind_a_limit_chosen_per_design_is_one_configuration(generalist_run):
     """A run trained over switch limits (8, 30), flown behind 25 on validation 01 and
     12 on validation 02, is one policy shield:*:RUN of the configuration '... shield per
     design', scored over both designs (geometric mean of 10 and 40 = 20); a fixed-limit
     agent's shields stay one configuration per chi; two limits on one design are
     refused."""
-    import shutil
-
-    from edt_gym.cli import REPO
-
-    run = tmp_path / "ppo-generalist9-seed0"
-    shutil.copytree(REPO / "results" / "agents" / "generalist", run)
-    config = json.loads((run / "config.json").read_text())
-    config["hyperparams"].setdefault("env_kwargs", {}).update(
-        switch_chi_deg=[8.0, 30.0], observe_switch_chi=True)
-    (run / "config.json").write_text(json.dumps(config))
+    run = generalist_run("ppo-generalist9-seed0", switch_chi_deg=[8.0, 30.0],
+                         observe_switch_chi=True)
     rows = []
     for k in range(3):
         rows += [_row(f"shield:25:{run}", "validation 01", k, 10.0),
