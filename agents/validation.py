@@ -120,9 +120,11 @@ def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
     failed = sorted({r["policy"] for r in rows if r["status"] != "ok"})
     if failed:
         raise ValueError(f"validation runs of {failed} failed; rerun them before choosing")
+    # One read of each run's config.json per spec, not per row.
+    pattern = {p: _per_design_pattern(p) for p in {r["policy"] for r in rows}}
     by_policy: dict = {}
     for r in rows:
-        by_policy.setdefault(_per_design_pattern(r["policy"]), []).append(r)
+        by_policy.setdefault(pattern[r["policy"]], []).append(r)
     pairs = {p: sorted((r["case"], r["start"]) for r in g) for p, g in by_policy.items()}
     doubled = [p for p, v in pairs.items() if p.startswith("shield:*:") and
                len(set(v)) < len(v)]
