@@ -258,8 +258,10 @@ def test_a_subset_of_the_heldout_designs_by_number():
 
 
 @pytest.mark.slow
-def test_the_embedded_ray_listens_on_loopback_only():
-    """Every listening socket of the embedded instance's processes is on 127.0.0.1."""
+def test_the_embedded_ray_listens_on_loopback_only_and_its_tasks_use_one_thread():
+    """Every listening socket of the embedded instance's processes is on 127.0.0.1; a task
+    (num_cpus=1, as run_task is sent) sees one numba thread, so two tasks on two cores
+    do not oversubscribe them with numba's parallel kernels."""
     import psutil
     import ray
 
@@ -272,6 +274,13 @@ def test_the_embedded_ray_listens_on_loopback_only():
                    if c.status == "LISTEN" and c.pid in pids]
         assert sockets
         assert all(c.laddr.ip in ("127.0.0.1", "::ffff:127.0.0.1") for c in sockets), sockets
+
+        @ray.remote(num_cpus=1)
+        def worker_threads():
+            import numba
+            return numba.get_num_threads(), os.environ.get("OMP_NUM_THREADS")
+
+        assert ray.get([worker_threads.remote() for _ in range(2)]) == [(1, "1")] * 2
     finally:
         ray.shutdown()
 
