@@ -352,3 +352,65 @@ def test_the_emf_action_frame_makes_a_positive_action_a_drag():
     emf = sb3.reset()[:, 7]  # the observation's E_m / 0.5 V/m
     _, _, _, infos = sb3.step(np.full((2, 1), 0.7, dtype=np.float32))
     assert [i["current"] for i in infos] == pytest.approx(list(0.07 * np.sign(emf)), rel=1e-6)
+
+
+def test_dipole_deorbit_scaling_puts_every_inclination_on_one_scale():
+    """deorbit_scaling='dipole': (1) the scale is 1 / the RMS, over Earth's rotation, of the
+    orbit-normal component of a unit dipole tilted 10 deg, against a direct average over
+    the axis' longitude (1e-12); (2) the reward's deorbit term is the unscaled one times
+    that scale for the episode's inclination, every other term unchanged (same seed and
+    actions; 1e-12); (3) with IGRF-14, the RMS of a vertical tether's E_m over a day at
+    5-97 deg spans a factor of about 5, and times the scale about 1.5 (measured 0.17-0.26
+    V/m), so the bound is 1.8 against an unscaled spread above 4; (4) a bad choice is
+    refused by name, and the option reaches the SB3 adapter."""
+    from edt_gym.envs.reward import DIPOLE_TILT_DEG, dipole_deorbit_scale
+
+    tilt = math.radians(DIPOLE_TILT_DEG)
+    lon = np.linspace(0.0, 2.0 * math.pi, 4096, endpoint=False)
+    axis = np.stack([math.sin(tilt) * np.cos(lon), math.sin(tilt) * np.sin(lon),
+                     np.full_like(lon, math.cos(tilt))])
+    for inc_deg in (0.0, 30.0, 63.4, 90.0, 97.5):
+        i = math.radians(inc_deg)
+        normal = np.array([0.0, -math.sin(i), math.cos(i)])
+        rms = math.sqrt(np.mean((normal @ axis) ** 2))
+        assert dipole_deorbit_scale(i) == pytest.approx(1.0 / rms, rel=1e-12)
+
+    actions = [np.array([0.9 * math.cos(0.07 * k)], dtype=np.float32) for k in range(60)]
+    infos = {}
+    for scaling in ("none", "dipole"):
+        env = gym.make("EDTDeorbit-v1", inclination_deg=75.0, libration_deg=10.0,
+                       deorbit_scaling=scaling, reward="hinge", hinge_limit_deg=5.0)
+        env.reset(seed=4)
+        infos[scaling] = [env.step(a)[1:] for a in actions]
+    scale = dipole_deorbit_scale(math.radians(75.0))
+    for (r0, *_, i0), (r1, *_, i1) in zip(infos["none"], infos["dipole"]):
+        assert i1["deorbit_work"] == pytest.approx(scale * i0["deorbit_work"], rel=1e-12)
+        assert i1["libration_hinge"] == i0["libration_hinge"]
+        assert r1 - r0 == pytest.approx((scale - 1.0) * i0["deorbit_work"], rel=1e-9)
+    assert sum(i["deorbit_work"] for *_, i in infos["none"]) > 0.0
+
+    raw, scaled = [], []
+    for inc_deg in (5.0, 45.0, 85.0, 97.0):
+        env = gym.make("EDTDeorbit-v1", inclination_deg=inc_deg, field_model="igrf14",
+                       arg_latitude_deg=(0.0, 360.0), greenwich_angle_deg=(0.0, 360.0))
+        emf = []
+        for seed in range(2):
+            env.reset(seed=seed)
+            emf += [env.step(np.array([0.0], dtype=np.float32))[4]["emf"] for _ in range(1440)]
+        rms = math.sqrt(np.mean(np.square(emf)))
+        raw.append(rms)
+        scaled.append(rms * dipole_deorbit_scale(math.radians(inc_deg)))
+    assert max(raw) / min(raw) > 4.0 and max(scaled) / min(scaled) < 1.8, (raw, scaled)
+
+    with pytest.raises(ValueError, match="deorbit_scaling"):
+        EDTDeorbitEnvV1(deorbit_scaling="cos")
+    pytest.importorskip("stable_baselines3")
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    sb3 = EDTDeorbitSB3VecEnv(1, version=1, inclination_deg=75.0, libration_deg=10.0,
+                              deorbit_scaling="dipole", reward="hinge", hinge_limit_deg=5.0)
+    sb3.seed(4)
+    sb3.reset()
+    _, _, _, sb3_infos = sb3.step(actions[0][None])
+    assert sb3_infos[0]["deorbit_work"] == pytest.approx(infos["dipole"][0][-1]["deorbit_work"],
+                                                         rel=1e-12)

@@ -195,3 +195,21 @@ edt-gym:
         high_authority_min: 2.0
         switch_chi_deg: [8.0, 30.0]
         observe_switch_chi: true
+    # The tenth: the ninth's, with the deorbit reward on one scale over inclinations
+    # (deorbit_scaling: dipole). E_m of a vertical tether follows the orbit-normal field,
+    # about cos i: near the poles the deorbit term was a tenth of an equatorial one's
+    # against the same libration terms, and the ninth flew 35 % slower than strategy 2 on
+    # design 07 (97 deg) at a lower peak, and 23 % slower than the specialists at 65 deg
+    # against 13 % at 44.
+    generalist10:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist4-kwargs
+        hinge_limit_deg: 40.0
+        libration_energy_threshold_deg: 45.0
+        high_authority_fraction: 0.3
+        high_authority_min: 2.0
+        switch_chi_deg: [8.0, 30.0]
+        observe_switch_chi: true
+        deorbit_scaling: dipole

@@ -21,6 +21,7 @@ from edt_gym.envs.core import (
     loguniform,
     uniform,
 )
+from edt_gym.envs.reward import DEORBIT_SCALINGS, dipole_deorbit_scale
 from edt_gym.observation import (
     HIGH_V1,
     HIGH_V1_CHI,
@@ -96,6 +97,10 @@ class EnvConfigV1(EnvConfig):
     """Append the episode's switch limit to the observation (index 21, chi / 30 deg), so
     that one policy trained over a range of limits can be flown behind the one a user
     picks. Needs a switch."""
+    deorbit_scaling: str = "none"
+    """The factor on the reward's deorbit term per episode: 'none' (1, as v0) or 'dipole'
+    (``edt_gym.envs.reward.dipole_deorbit_scale`` of the episode's inclination: every
+    inclination's deorbit reward on the scale of an equatorial one's)."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -124,6 +129,7 @@ class EnvConfigV1(EnvConfig):
     def __post_init__(self):
         super().__post_init__()
         check_choice("action_frame", self.action_frame, ACTION_FRAMES)
+        check_choice("deorbit_scaling", self.deorbit_scaling, DEORBIT_SCALINGS)
         lo, hi = self.switch_chi_deg
         if hi > 0.0 and not 0.0 < lo <= hi < 90.0:
             raise ValueError(f"switch_chi_deg = {self.switch_chi_deg!r}: the switch's limit "
@@ -197,6 +203,11 @@ class EnvConfigV1(EnvConfig):
     @property
     def energy_floor(self) -> float:
         return 1.5 * math.sin(math.radians(self.libration_energy_threshold_deg)) ** 2
+
+    def deorbit_scale(self, draw: EpisodeDraw) -> float:
+        if self.deorbit_scaling == "dipole":
+            return dipole_deorbit_scale(math.radians(draw.orbit.inclination_deg))
+        return 1.0
 
     def draw(self, rng: np.random.Generator) -> EpisodeDraw:
         """One episode: the system, orbit, libration, environment and goal, all drawn.

@@ -177,6 +177,10 @@ class EnvConfig:
         """The libration energy below which the energy term charges nothing (none in v0)."""
         return 0.0
 
+    def deorbit_scale(self, draw: EpisodeDraw) -> float:
+        """The factor on the reward's deorbit term for this episode (1 in v0)."""
+        return 1.0
+
     @property
     def action_frame(self) -> str:
         """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
@@ -325,6 +329,8 @@ class EpisodeBatch:
         self.limits = np.zeros(n, dtype=np.int64)
         self.switch_chis = np.zeros(n)
         """(N,) each episode's energy-switch limit [rad] (0: none)."""
+        self.deorbit_scales = np.ones(n)
+        """(N,) each episode's factor on the reward's deorbit term (``deorbit_scale``)."""
         self._hinge = config.reward == "hinge"
         self._goal_col = GOAL_COLUMNS[config.goal]
         self.out = StepArrays(np.zeros((n, config.n_obs), dtype=np.float32), np.zeros(n),
@@ -340,7 +346,8 @@ class EpisodeBatch:
         o = self.out
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
                      c.tumble_penalty, c.energy_weight, c.energy_floor, self._goal_col,
-                     self.a0, self.steps, self.limits, o.obs, o.rewards, o.terminated,
+                     self.a0, self.deorbit_scales, self.steps, self.limits, o.obs,
+                     o.rewards, o.terminated,
                      o.truncated, o.info)
         if self._static is not None:
             observe_features(self._after, self._static, o.obs)
@@ -362,6 +369,7 @@ class EpisodeBatch:
             self.a0[i] = self._after[i, L.O_A_OSC]
             self.max_currents[i] = d.system.max_current
             self.switch_chis[i] = d.switch_chi
+            self.deorbit_scales[i] = self.config.deorbit_scale(d)
             # An episode that would outlast the field model's span (a late epoch offset
             # over a whole deorbit) is truncated at the span's end rather than fail there.
             end = field_end_seconds(d.environment)

@@ -6,7 +6,8 @@ integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid 
 
 - ``libration``: minus the integral of theta^2 + phi^2 (the paper's f_F, libration part);
 - ``deorbit_work``: minus the integral of w_E (I / I_max)(-E_m / E_0) (positive while the
-  current deorbits);
+  current deorbits), times the episode's deorbit scale (1 but in v1 with
+  ``deorbit_scaling="dipole"``: ``dipole_deorbit_scale``);
 - ``libration_hinge``: minus ``hinge_weight`` times the integral of
   max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2;
 - ``tumble_penalty``: minus the penalty on the step that tumbles, else 0;
@@ -27,6 +28,13 @@ with the potential -weight h but without the discount on the next state's potent
 over an episode it sums to minus the weight times h's net change, and in the discounted
 return it adds to their (policy-invariant) shaping a state cost of weight (1 - gamma) h
 per step, a preference for low libration energy.
+
+E_m / E_0 of a vertical tether is the dipole field's component along the orbit normal,
+about cos i of E_0: a near-polar orbit earns a tenth of an equatorial one's deorbit reward
+for the same current, while its libration terms cost the same. A policy trained over all
+inclinations then weighs libration ten times more against speed near the poles. The
+dipole scale divides the term by that component's RMS, so that every inclination trades
+the same.
 
 The floor h_0 (v1's ``libration_energy_threshold_deg``: h_0 = 1.5 sin^2 of that pitch
 amplitude) leaves a small libration free: a libration that never comes near a tumble costs
@@ -75,6 +83,23 @@ INFO_KEYS = ("libration", "deorbit_work", "libration_hinge", "tumble_penalty",
 N_INFO = len(INFO_KEYS)
 
 
+DIPOLE_TILT_DEG = 10.0
+"""[deg] the geomagnetic dipole's tilt from the spin axis (IGRF: 9.4-11.5 deg, 1900-2030)."""
+
+DEORBIT_SCALINGS = ("none", "dipole")
+
+
+def dipole_deorbit_scale(inclination_rad: float, tilt_deg: float = DIPOLE_TILT_DEG) -> float:
+    """1 / the RMS over Earth's rotation of the orbit-normal component of a unit dipole
+    tilted by tilt_deg: the angle between the orbit normal and the dipole axis sweeps
+    i +- tilt as the axis turns, and the mean of its cos^2 is
+    cos^2 i cos^2 tilt + sin^2 i sin^2 tilt / 2. 1 / cos(tilt) at i = 0, sqrt(2) /
+    sin(tilt) (8.1) at 90 deg."""
+    c, s = math.cos(inclination_rad), math.sin(inclination_rad)
+    t = math.radians(tilt_deg)
+    return 1.0 / math.sqrt((c * math.cos(t)) ** 2 + 0.5 * (s * math.sin(t)) ** 2)
+
+
 @nb.njit(cache=True)
 def libration_energy(theta, phi, theta_dot, phi_dot, omega):
     """h = H / omega^2 + 2 >= 0: the Jacobi integral of the libration on a circular orbit
@@ -95,14 +120,15 @@ def _energy_excess(x, floor):
 
 @nb.njit(cache=True)
 def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, energy_weight,
-                 energy_floor, goal_col, a0, steps, limits, obs, rewards, terminated,
-                 truncated, info):
+                 energy_floor, goal_col, a0, deorbit_scales, steps, limits, obs, rewards,
+                 terminated, truncated, info):
     """Observations, rewards, end flags and info of a step (or of a reset, with no system
     active) for every system.
 
     before, after: (N, N_OUT) readouts around the step; active (N,) bool: the systems that
     stepped (the others get zero terms and no flags); hinge: the reward kind; goal_col:
     the readout flag that terminates; a0 (N,): each episode's initial osculating a;
+    deorbit_scales (N,): each episode's factor on the deorbit term (1 in v0);
     steps, limits (N,) int: steps taken (incremented here) and the truncation limit.
     """
     observe_readout(after, obs)
@@ -112,7 +138,7 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, ene
         if active[i]:
             steps[i] += 1
             lib = before[i, O_J_LIBRATION] - x[O_J_LIBRATION]
-            dep = before[i, O_J_DEORBIT] - x[O_J_DEORBIT]
+            dep = deorbit_scales[i] * (before[i, O_J_DEORBIT] - x[O_J_DEORBIT])
             hin = hinge_weight * (before[i, O_J_HINGE] - x[O_J_HINGE])
             tumbled = x[O_TUMBLED] != 0.0
             pen = -tumble_penalty if tumbled else 0.0
