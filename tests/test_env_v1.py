@@ -414,3 +414,32 @@ def test_dipole_deorbit_scaling_puts_every_inclination_on_one_scale():
     _, _, _, sb3_infos = sb3.step(actions[0][None])
     assert sb3_infos[0]["deorbit_work"] == pytest.approx(infos["dipole"][0][-1]["deorbit_work"],
                                                          rel=1e-12)
+
+
+def test_the_tumble_penalty_can_take_the_deorbit_scale():
+    """tumble_penalty_scaled=True: on the step a strong current tumbles a high-authority
+    near-polar tether (80 deg, 0.5 kg sub-satellite, 0.5 A), the penalty is
+    tumble_penalty times dipole_deorbit_scale(80 deg) (1e-12), the same step and state as
+    without it (-tumble_penalty); it needs a deorbit scale, and must be a bool."""
+    from edt_gym.envs.reward import dipole_deorbit_scale
+
+    kwargs = dict(inclination_deg=80.0, sub_mass=0.5, max_current=0.5, libration_deg=30.0,
+                  libration_rate=0.3, deorbit_scaling="dipole", tumble_penalty=100.0)
+    ends = {}
+    for scaled in (False, True):
+        env = gym.make("EDTDeorbit-v1", tumble_penalty_scaled=scaled, **kwargs)
+        env.reset(seed=1)
+        for _ in range(200):
+            _, _, terminated, _, info = env.step(np.array([1.0], dtype=np.float32))
+            if terminated:
+                break
+        assert terminated and np.isfinite(info["theta"])
+        ends[scaled] = (info["time_days"], info["tumble_penalty"], info["theta"])
+    assert ends[False][0] == ends[True][0] and ends[False][2] == ends[True][2]
+    assert ends[False][1] == -100.0
+    assert ends[True][1] == pytest.approx(-100.0 * dipole_deorbit_scale(math.radians(80.0)),
+                                          rel=1e-12)
+    with pytest.raises(ValueError, match="tumble_penalty_scaled"):
+        EDTDeorbitEnvV1(tumble_penalty_scaled=True)
+    with pytest.raises(ValueError, match="tumble_penalty_scaled"):
+        EDTDeorbitEnvV1(deorbit_scaling="dipole", tumble_penalty_scaled="yes")

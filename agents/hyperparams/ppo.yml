@@ -213,3 +213,21 @@ edt-gym:
         switch_chi_deg: [8.0, 30.0]
         observe_switch_chi: true
         deorbit_scaling: dipole
+    # The eleventh: the tenth's, with the tumble penalty on the same scale
+    # (tumble_penalty_scaled: 100 at the equator, up to 810 at the poles). The tenth,
+    # greedier near the poles as meant, tumbled within hours on the near-polar
+    # high-authority validation design 05, where the ninth never did: its penalty had
+    # stayed 100 while the deorbit term near the poles grew six-fold.
+    generalist11:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist4-kwargs
+        hinge_limit_deg: 40.0
+        libration_energy_threshold_deg: 45.0
+        high_authority_fraction: 0.3
+        high_authority_min: 2.0
+        switch_chi_deg: [8.0, 30.0]
+        observe_switch_chi: true
+        deorbit_scaling: dipole
+        tumble_penalty_scaled: true

@@ -101,6 +101,9 @@ class EnvConfigV1(EnvConfig):
     """The factor on the reward's deorbit term per episode: 'none' (1, as v0) or 'dipole'
     (``edt_gym.envs.reward.dipole_deorbit_scale`` of the episode's inclination: every
     inclination's deorbit reward on the scale of an equatorial one's)."""
+    tumble_penalty_scaled: bool = False
+    """The tumble penalty times the episode's deorbit scale, so that a tumble costs the same
+    in units of the scaled deorbit reward at every inclination. Needs a deorbit_scaling."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -130,6 +133,12 @@ class EnvConfigV1(EnvConfig):
         super().__post_init__()
         check_choice("action_frame", self.action_frame, ACTION_FRAMES)
         check_choice("deorbit_scaling", self.deorbit_scaling, DEORBIT_SCALINGS)
+        if not isinstance(self.tumble_penalty_scaled, bool | np.bool_):
+            raise ValueError(f"tumble_penalty_scaled = {self.tumble_penalty_scaled!r} must be "
+                             "true or false")
+        if self.tumble_penalty_scaled and self.deorbit_scaling == "none":
+            raise ValueError("tumble_penalty_scaled = True needs a deorbit scale: "
+                             f"deorbit_scaling in {DEORBIT_SCALINGS[1:]}")
         lo, hi = self.switch_chi_deg
         if hi > 0.0 and not 0.0 < lo <= hi < 90.0:
             raise ValueError(f"switch_chi_deg = {self.switch_chi_deg!r}: the switch's limit "
@@ -208,6 +217,11 @@ class EnvConfigV1(EnvConfig):
         if self.deorbit_scaling == "dipole":
             return dipole_deorbit_scale(math.radians(draw.orbit.inclination_deg))
         return 1.0
+
+    def episode_tumble_penalty(self, draw: EpisodeDraw) -> float:
+        if self.tumble_penalty_scaled:
+            return self.tumble_penalty * self.deorbit_scale(draw)
+        return self.tumble_penalty
 
     def draw(self, rng: np.random.Generator) -> EpisodeDraw:
         """One episode: the system, orbit, libration, environment and goal, all drawn.

@@ -181,6 +181,10 @@ class EnvConfig:
         """The factor on the reward's deorbit term for this episode (1 in v0)."""
         return 1.0
 
+    def episode_tumble_penalty(self, draw: EpisodeDraw) -> float:
+        """The tumble penalty of this episode (v0: ``tumble_penalty``)."""
+        return self.tumble_penalty
+
     @property
     def action_frame(self) -> str:
         """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
@@ -331,6 +335,8 @@ class EpisodeBatch:
         """(N,) each episode's energy-switch limit [rad] (0: none)."""
         self.deorbit_scales = np.ones(n)
         """(N,) each episode's factor on the reward's deorbit term (``deorbit_scale``)."""
+        self.tumble_penalties = np.zeros(n)
+        """(N,) each episode's tumble penalty (``episode_tumble_penalty``)."""
         self._hinge = config.reward == "hinge"
         self._goal_col = GOAL_COLUMNS[config.goal]
         self.out = StepArrays(np.zeros((n, config.n_obs), dtype=np.float32), np.zeros(n),
@@ -345,7 +351,7 @@ class EpisodeBatch:
         c = self.config
         o = self.out
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
-                     c.tumble_penalty, c.energy_weight, c.energy_floor, self._goal_col,
+                     self.tumble_penalties, c.energy_weight, c.energy_floor, self._goal_col,
                      self.a0, self.deorbit_scales, self.steps, self.limits, o.obs,
                      o.rewards, o.terminated,
                      o.truncated, o.info)
@@ -370,6 +376,7 @@ class EpisodeBatch:
             self.max_currents[i] = d.system.max_current
             self.switch_chis[i] = d.switch_chi
             self.deorbit_scales[i] = self.config.deorbit_scale(d)
+            self.tumble_penalties[i] = self.config.episode_tumble_penalty(d)
             # An episode that would outlast the field model's span (a late epoch offset
             # over a whole deorbit) is truncated at the span's end rather than fail there.
             end = field_end_seconds(d.environment)

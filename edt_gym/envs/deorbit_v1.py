@@ -70,7 +70,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     With `deorbit_scaling="dipole"` the deorbit term is multiplied by the episode's
     `edt_gym.envs.reward.dipole_deorbit_scale` (1 / the RMS orbit-normal component of a
     10 deg tilted dipole: 1.02 at the equator, 8.1 at 90 deg), so that a policy trained
-    over all inclinations trades deorbit speed against libration on one scale.
+    over all inclinations trades deorbit speed against libration on one scale; with
+    `tumble_penalty_scaled` the tumble penalty is multiplied by the same factor.
 
     ## Starting State
 
@@ -108,6 +109,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | switch_chi_deg | float or (low, high) | 0 | the paper's energy switch [deg, 0-90] on the current (0: none); a range is drawn per episode (also a reset option) |
     | observe_switch_chi | bool | False | append the episode's switch limit to the observation (index 21) |
     | deorbit_scaling | str | "none" | "none" or "dipole": the deorbit reward's factor per episode |
+    | tumble_penalty_scaled | bool | False | the tumble penalty times the same factor |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -126,7 +128,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       behind the paper's energy switch (index 13 shows the current that flowed), then as
       a range drawn per episode, and `observe_switch_chi`, that limit as index 21 (a
       22-entry observation; without it the 21 entries are as before); `deorbit_scaling`,
-      the deorbit reward on one scale over inclinations.
+      the deorbit reward on one scale over inclinations, and `tumble_penalty_scaled`.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -151,6 +153,6 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  libration_energy_threshold_deg: float = 0.0, action_frame: str = "current",
                  high_authority_fraction: float = 0.0, high_authority_min: float = 1.0,
                  switch_chi_deg: Range = 0.0, observe_switch_chi: bool = False,
-                 deorbit_scaling: str = "none"):
+                 deorbit_scaling: str = "none", tumble_penalty_scaled: bool = False):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1})

@@ -10,7 +10,8 @@ integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid 
   ``deorbit_scaling="dipole"``: ``dipole_deorbit_scale``);
 - ``libration_hinge``: minus ``hinge_weight`` times the integral of
   max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2;
-- ``tumble_penalty``: minus the penalty on the step that tumbles, else 0;
+- ``tumble_penalty``: minus the penalty on the step that tumbles, else 0 (in v1 with
+  ``tumble_penalty_scaled``, times the episode's deorbit scale);
 - ``libration_energy``: minus ``libration_energy_weight`` times the step's increase of
   max(0, h - h_0), h the libration energy (``libration_energy``) and h_0 the energy floor
   below which pumping is free (0 by default: the increase of h itself; the term is 0 when
@@ -119,7 +120,7 @@ def _energy_excess(x, floor):
 
 
 @nb.njit(cache=True)
-def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, energy_weight,
+def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalties, energy_weight,
                  energy_floor, goal_col, a0, deorbit_scales, steps, limits, obs, rewards,
                  terminated, truncated, info):
     """Observations, rewards, end flags and info of a step (or of a reset, with no system
@@ -128,6 +129,7 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, ene
     before, after: (N, N_OUT) readouts around the step; active (N,) bool: the systems that
     stepped (the others get zero terms and no flags); hinge: the reward kind; goal_col:
     the readout flag that terminates; a0 (N,): each episode's initial osculating a;
+    tumble_penalties (N,): each episode's penalty on the step that tumbles;
     deorbit_scales (N,): each episode's factor on the deorbit term (1 in v0);
     steps, limits (N,) int: steps taken (incremented here) and the truncation limit.
     """
@@ -141,7 +143,7 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalty, ene
             dep = deorbit_scales[i] * (before[i, O_J_DEORBIT] - x[O_J_DEORBIT])
             hin = hinge_weight * (before[i, O_J_HINGE] - x[O_J_HINGE])
             tumbled = x[O_TUMBLED] != 0.0
-            pen = -tumble_penalty if tumbled else 0.0
+            pen = -tumble_penalties[i] if tumbled else 0.0
             eng = -energy_weight * (_energy_excess(x, energy_floor)
                                     - _energy_excess(before[i], energy_floor)) \
                 if energy_weight != 0.0 else 0.0
