@@ -443,3 +443,33 @@ def test_the_tumble_penalty_can_take_the_deorbit_scale():
         EDTDeorbitEnvV1(tumble_penalty_scaled=True)
     with pytest.raises(ValueError, match="tumble_penalty_scaled"):
         EDTDeorbitEnvV1(deorbit_scaling="dipole", tumble_penalty_scaled="yes")
+
+
+def test_low_authority_dipole_scaling_fades_with_the_lorentz_torque():
+    """deorbit_scaling='dipole_low_authority' at 75 deg: the deorbit term over the unscaled
+    one (same seed and actions, 1e-12) is the full dipole scale for the paper's system
+    (C_u I_max 0.88), halfway to it at C_u I_max 1.5 (I_max chosen for it), and 1 for a
+    0.5 kg sub-satellite at 0.5 A (C_u I_max above 2)."""
+    from edt_gym.envs.reward import dipole_deorbit_scale
+    from edt_gym.observation import control_authority
+    from edt_gym.params import TetherSystem
+
+    full = dipole_deorbit_scale(math.radians(75.0))
+    paper = TetherSystem()
+    mid_current = 0.1 * 1.5 / control_authority(paper)
+    cases = ((dict(), full), (dict(max_current=mid_current), 1.0 + 0.5 * (full - 1.0)),
+             (dict(sub_mass=0.5, max_current=0.5), 1.0))
+    for system, expected in cases:
+        authority = control_authority(TetherSystem(**system))
+        terms = {}
+        for scaling in ("none", "dipole_low_authority"):
+            env = gym.make("EDTDeorbit-v1", inclination_deg=75.0, deorbit_scaling=scaling,
+                           **system)
+            env.reset(seed=5)
+            terms[scaling] = [env.step(np.array([0.8], dtype=np.float32))[4]["deorbit_work"]
+                              for _ in range(5)]
+        assert terms["none"][-1] > 0.0
+        for raw, scaled in zip(terms["none"], terms["dipole_low_authority"]):
+            assert scaled == pytest.approx(expected * raw, rel=1e-12), (authority, expected)
+    assert control_authority(paper) < 1.0 and control_authority(
+        TetherSystem(sub_mass=0.5, max_current=0.5)) > 2.0

@@ -231,3 +231,22 @@ edt-gym:
         observe_switch_chi: true
         deorbit_scaling: dipole
         tumble_penalty_scaled: true
+    # The twelfth: the eleventh's, with the dipole scale faded back to 1 as C_u I_max goes
+    # from 1 to 2 (deorbit_scaling: dipole_low_authority). The tenth and eleventh tumbled
+    # within hours to weeks in every start of validation 05 (96 deg, C_u I_max 3.5), where
+    # the Lorentz torque overpowers the gravity gradient and the ninth, unscaled, survived;
+    # the tenth was 3 % faster than strategy 2 on held-out 07 (C_u I_max 0.12), where the
+    # ninth had been 35 % slower.
+    generalist12:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist4-kwargs
+        hinge_limit_deg: 40.0
+        libration_energy_threshold_deg: 45.0
+        high_authority_fraction: 0.3
+        high_authority_min: 2.0
+        switch_chi_deg: [8.0, 30.0]
+        observe_switch_chi: true
+        deorbit_scaling: dipole_low_authority
+        tumble_penalty_scaled: true

@@ -21,7 +21,11 @@ from edt_gym.envs.core import (
     loguniform,
     uniform,
 )
-from edt_gym.envs.reward import DEORBIT_SCALINGS, dipole_deorbit_scale
+from edt_gym.envs.reward import (
+    DEORBIT_SCALINGS,
+    authority_faded_scale,
+    dipole_deorbit_scale,
+)
 from edt_gym.observation import (
     HIGH_V1,
     HIGH_V1_CHI,
@@ -98,9 +102,11 @@ class EnvConfigV1(EnvConfig):
     that one policy trained over a range of limits can be flown behind the one a user
     picks. Needs a switch."""
     deorbit_scaling: str = "none"
-    """The factor on the reward's deorbit term per episode: 'none' (1, as v0) or 'dipole'
+    """The factor on the reward's deorbit term per episode: 'none' (1, as v0), 'dipole'
     (``edt_gym.envs.reward.dipole_deorbit_scale`` of the episode's inclination: every
-    inclination's deorbit reward on the scale of an equatorial one's)."""
+    inclination's deorbit reward on the scale of an equatorial one's) or
+    'dipole_low_authority' (that scale faded to 1 as C_u I_max goes from 1 to 2:
+    ``authority_faded_scale``)."""
     tumble_penalty_scaled: bool = False
     """The tumble penalty times the episode's deorbit scale, so that a tumble costs the same
     in units of the scaled deorbit reward at every inclination. Needs a deorbit_scaling."""
@@ -214,9 +220,12 @@ class EnvConfigV1(EnvConfig):
         return 1.5 * math.sin(math.radians(self.libration_energy_threshold_deg)) ** 2
 
     def deorbit_scale(self, draw: EpisodeDraw) -> float:
-        if self.deorbit_scaling == "dipole":
-            return dipole_deorbit_scale(math.radians(draw.orbit.inclination_deg))
-        return 1.0
+        if self.deorbit_scaling == "none":
+            return 1.0
+        scale = dipole_deorbit_scale(math.radians(draw.orbit.inclination_deg))
+        if self.deorbit_scaling == "dipole_low_authority":
+            return authority_faded_scale(scale, control_authority(draw.system))
+        return scale
 
     def episode_tumble_penalty(self, draw: EpisodeDraw) -> float:
         if self.tumble_penalty_scaled:

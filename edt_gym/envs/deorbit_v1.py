@@ -70,7 +70,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     With `deorbit_scaling="dipole"` the deorbit term is multiplied by the episode's
     `edt_gym.envs.reward.dipole_deorbit_scale` (1 / the RMS orbit-normal component of a
     10 deg tilted dipole: 1.02 at the equator, 8.1 at 90 deg), so that a policy trained
-    over all inclinations trades deorbit speed against libration on one scale; with
+    over all inclinations trades deorbit speed against libration on one scale
+    (`"dipole_low_authority"`: faded back to 1 as C_u I_max goes from 1 to 2); with
     `tumble_penalty_scaled` the tumble penalty is multiplied by the same factor.
 
     ## Starting State
@@ -108,7 +109,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m) |
     | switch_chi_deg | float or (low, high) | 0 | the paper's energy switch [deg, 0-90] on the current (0: none); a range is drawn per episode (also a reset option) |
     | observe_switch_chi | bool | False | append the episode's switch limit to the observation (index 21) |
-    | deorbit_scaling | str | "none" | "none" or "dipole": the deorbit reward's factor per episode |
+    | deorbit_scaling | str | "none" | "none", "dipole" or "dipole_low_authority": the deorbit reward's factor per episode |
     | tumble_penalty_scaled | bool | False | the tumble penalty times the same factor |
 
     Every range is checked against physics at construction: positive masses, the goal

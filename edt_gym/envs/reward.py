@@ -35,7 +35,9 @@ about cos i of E_0: a near-polar orbit earns a tenth of an equatorial one's deor
 for the same current, while its libration terms cost the same. A policy trained over all
 inclinations then weighs libration ten times more against speed near the poles. The
 dipole scale divides the term by that component's RMS, so that every inclination trades
-the same.
+the same. Near the poles the current's torque comes from the in-plane field, which that
+scale does not measure: where the Lorentz torque overpowers the gravity gradient
+(C_u I_max > 1), "dipole_low_authority" fades the scale back to 1.
 
 The floor h_0 (v1's ``libration_energy_threshold_deg``: h_0 = 1.5 sin^2 of that pitch
 amplitude) leaves a small libration free: a libration that never comes near a tumble costs
@@ -87,7 +89,21 @@ N_INFO = len(INFO_KEYS)
 DIPOLE_TILT_DEG = 10.0
 """[deg] the geomagnetic dipole's tilt from the spin axis (IGRF: 9.4-11.5 deg, 1900-2030)."""
 
-DEORBIT_SCALINGS = ("none", "dipole")
+DEORBIT_SCALINGS = ("none", "dipole", "dipole_low_authority")
+
+AUTHORITY_FADE = (1.0, 2.0)
+"""C_u I_max over which "dipole_low_authority" fades the dipole scale to 1: all of it at
+or below 1 (the gravity gradient at least as stiff as the Lorentz torque at full current),
+none of it at 2 and above."""
+
+
+def authority_faded_scale(scale: float, authority: float) -> float:
+    """1 + (scale - 1) w, w falling linearly from 1 to 0 as C_u I_max goes over
+    AUTHORITY_FADE: where the Lorentz torque overpowers the gravity gradient the libration
+    is pumped within hours, and the deorbit term keeps its unscaled weight there."""
+    lo, hi = AUTHORITY_FADE
+    weight = min(1.0, max(0.0, (hi - authority) / (hi - lo)))
+    return 1.0 + (scale - 1.0) * weight
 
 
 def dipole_deorbit_scale(inclination_rad: float, tilt_deg: float = DIPOLE_TILT_DEG) -> float:
