@@ -94,6 +94,27 @@ def test_hyperparameter_files_are_zoo_format():
         {"inclination_deg": [40, 70], "f107": 100}
 
 
+def test_every_generalist_variant_makes_a_valid_v1_configuration():
+    """Each generalist variant's env_kwargs, as the sweep reads them, pass EDTDeorbit-v1's
+    checks (a misspelt or out-of-range argument would otherwise surface only at training),
+    and the reward options of generalist10-12 arrive as written."""
+    import yaml
+
+    from edt_gym.envs.config_v1 import EnvConfigV1
+
+    raw = yaml.safe_load((ROOT / "agents" / "hyperparams" / "ppo.yml").read_text())
+    names = [v for v in raw["edt-gym"]["variants"] if v.startswith("generalist")]
+    assert len(names) >= 11
+    configs = {}
+    for name in names:
+        hp, _ = load_hyperparams("ppo", variant=name, env_id="EDTDeorbit-v1")
+        configs[name] = EnvConfigV1(**hp["env_kwargs"])
+    assert configs["generalist10"].deorbit_scaling == "dipole"
+    assert configs["generalist11"].tumble_penalty_scaled
+    assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
+    assert configs["generalist9"].deorbit_scaling == "none"
+
+
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
 @pytest.mark.slow
 def test_short_training_saves_loads_and_predicts(trained, algo):
