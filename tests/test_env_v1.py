@@ -473,3 +473,22 @@ def test_low_authority_dipole_scaling_fades_with_the_lorentz_torque():
             assert scaled == pytest.approx(expected * raw, rel=1e-12), (authority, expected)
     assert control_authority(paper) < 1.0 and control_authority(
         TetherSystem(sub_mass=0.5, max_current=0.5)) > 2.0
+
+
+def test_a_pickled_v1_env_keeps_its_episodes_deorbit_scale():
+    """A clone (pickle round trip: EzPickle rebuilds the env, whose constructor draws with
+    a generator of its own, then the snapshot restores the episode) continues with the
+    episode's own deorbit scale and tumble penalty: rewards equal float for float over 20
+    steps of an episode drawn over 0-98 deg."""
+    import pickle
+
+    env = gym.make("EDTDeorbit-v1", inclination_deg=(0.0, 98.0), libration_deg=10.0,
+                   deorbit_scaling="dipole", tumble_penalty_scaled=True).unwrapped
+    env.reset(seed=7)
+    clone = pickle.loads(pickle.dumps(env))
+    np.testing.assert_array_equal(clone._batch.deorbit_scales, env._batch.deorbit_scales)
+    np.testing.assert_array_equal(clone._batch.tumble_penalties, env._batch.tumble_penalties)
+    assert env._batch.deorbit_scales[0] != 1.0
+    for k in range(20):
+        a = np.array([0.8 * math.cos(0.3 * k)], dtype=np.float32)
+        assert env.step(a)[1] == clone.step(a)[1]

@@ -439,6 +439,8 @@ class EpisodeBatch:
                 "after": self._after.copy(), "steps": self.steps.copy(), "a0": self.a0.copy(),
                 "limits": self.limits.copy(), "max_currents": self.max_currents.copy(),
                 "switch_chis": self.switch_chis.copy(),
+                "deorbit_scales": self.deorbit_scales.copy(),
+                "tumble_penalties": self.tumble_penalties.copy(),
                 "static": None if self._static is None else self._static.copy()}
 
     def restore(self, state: dict):
@@ -450,5 +452,7 @@ class EpisodeBatch:
         self.limits[:] = state["limits"]
         self.max_currents[:] = state["max_currents"]
         self.switch_chis[:] = state["switch_chis"]
+        self.deorbit_scales[:] = state["deorbit_scales"]
+        self.tumble_penalties[:] = state["tumble_penalties"]
         self._static = None if state["static"] is None else state["static"].copy()
         self._outputs(self._none_active)
