@@ -40,6 +40,7 @@ from edt_gym.params import (
     ATMOSPHERE_FLOOR,
     InitialOrbit,
     TetherSystem,
+    check_bool,
     check_choice,
 )
 
@@ -139,9 +140,8 @@ class EnvConfigV1(EnvConfig):
         super().__post_init__()
         check_choice("action_frame", self.action_frame, ACTION_FRAMES)
         check_choice("deorbit_scaling", self.deorbit_scaling, DEORBIT_SCALINGS)
-        if not isinstance(self.tumble_penalty_scaled, bool | np.bool_):
-            raise ValueError(f"tumble_penalty_scaled = {self.tumble_penalty_scaled!r} must be "
-                             "true or false")
+        object.__setattr__(self, "tumble_penalty_scaled",
+                           check_bool("tumble_penalty_scaled", self.tumble_penalty_scaled))
         if self.tumble_penalty_scaled and self.deorbit_scaling == "none":
             raise ValueError("tumble_penalty_scaled = True needs a deorbit scale: "
                              f"deorbit_scaling in {DEORBIT_SCALINGS[1:]}")
@@ -149,9 +149,8 @@ class EnvConfigV1(EnvConfig):
         if hi > 0.0 and not 0.0 < lo <= hi < 90.0:
             raise ValueError(f"switch_chi_deg = {self.switch_chi_deg!r}: the switch's limit "
                              "must lie in (0, 90) deg (0 alone: no switch)")
-        if not isinstance(self.observe_switch_chi, bool | np.bool_):
-            raise ValueError(f"observe_switch_chi = {self.observe_switch_chi!r} must be "
-                             "true or false")
+        object.__setattr__(self, "observe_switch_chi",
+                           check_bool("observe_switch_chi", self.observe_switch_chi))
         if self.observe_switch_chi and hi == 0.0:
             raise ValueError("observe_switch_chi = True needs a switch: switch_chi_deg in "
                              "(0, 90) deg, a number or a range")
