@@ -187,7 +187,7 @@ edt-gym:
     generalist9:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
+      env_kwargs: &generalist9-kwargs
         <<: *generalist4-kwargs
         hinge_limit_deg: 40.0
         libration_energy_threshold_deg: 45.0
@@ -204,14 +204,8 @@ edt-gym:
     generalist10:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
-        <<: *generalist4-kwargs
-        hinge_limit_deg: 40.0
-        libration_energy_threshold_deg: 45.0
-        high_authority_fraction: 0.3
-        high_authority_min: 2.0
-        switch_chi_deg: [8.0, 30.0]
-        observe_switch_chi: true
+      env_kwargs: &generalist10-kwargs
+        <<: *generalist9-kwargs
         deorbit_scaling: dipole
     # The eleventh: the tenth's, with the tumble penalty on the same scale
     # (tumble_penalty_scaled: 100 at the equator, up to 810 at the poles). The tenth,
@@ -221,15 +215,8 @@ edt-gym:
     generalist11:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
-        <<: *generalist4-kwargs
-        hinge_limit_deg: 40.0
-        libration_energy_threshold_deg: 45.0
-        high_authority_fraction: 0.3
-        high_authority_min: 2.0
-        switch_chi_deg: [8.0, 30.0]
-        observe_switch_chi: true
-        deorbit_scaling: dipole
+      env_kwargs: &generalist11-kwargs
+        <<: *generalist10-kwargs
         tumble_penalty_scaled: true
     # The twelfth: the eleventh's, with the dipole scale faded back to 1 as C_u I_max goes
     # from 1 to 2 (deorbit_scaling: dipole_low_authority). The tenth and eleventh tumbled
@@ -241,12 +228,5 @@ edt-gym:
       n_timesteps: !!float 5e6
       episode_steps: 14400
       env_kwargs:
-        <<: *generalist4-kwargs
-        hinge_limit_deg: 40.0
-        libration_energy_threshold_deg: 45.0
-        high_authority_fraction: 0.3
-        high_authority_min: 2.0
-        switch_chi_deg: [8.0, 30.0]
-        observe_switch_chi: true
+        <<: *generalist11-kwargs
         deorbit_scaling: dipole_low_authority
-        tumble_penalty_scaled: true
