@@ -7,7 +7,8 @@ integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid 
 - ``libration``: minus the integral of theta^2 + phi^2 (the paper's f_F, libration part);
 - ``deorbit_work``: minus the integral of w_E (I / I_max)(-E_m / E_0) (positive while the
   current deorbits), times the episode's deorbit scale (1 but in v1 with
-  ``deorbit_scaling="dipole"``: ``dipole_deorbit_scale``);
+  ``deorbit_scaling="dipole"``: ``dipole_deorbit_scale``, or "dipole_low_authority":
+  that scale through ``authority_faded_scale``);
 - ``libration_hinge``: minus ``hinge_weight`` times the integral of
   max(0, |theta| - limit)^2 + max(0, |phi| - limit)^2;
 - ``tumble_penalty``: minus the penalty on the step that tumbles, else 0 (in v1 with
