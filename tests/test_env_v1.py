@@ -354,6 +354,14 @@ def test_the_emf_action_frame_makes_a_positive_action_a_drag():
     assert [i["current"] for i in infos] == pytest.approx(list(0.07 * np.sign(emf)), rel=1e-6)
 
 
+def _flown(scaling, actions, seed, **kwargs):
+    """(reward, terminated, truncated, info) of each action from reset(seed), with that
+    deorbit_scaling: the same episode scaled and unscaled."""
+    env = gym.make("EDTDeorbit-v1", deorbit_scaling=scaling, **kwargs)
+    env.reset(seed=seed)
+    return [env.step(a)[1:] for a in actions]
+
+
 def test_dipole_deorbit_scaling_puts_every_inclination_on_one_scale():
     """deorbit_scaling='dipole': (1) the scale is 1 / the RMS, over Earth's rotation, of the
     orbit-normal component of a unit dipole tilted 10 deg, against a direct average over
@@ -376,12 +384,9 @@ def test_dipole_deorbit_scaling_puts_every_inclination_on_one_scale():
         assert dipole_deorbit_scale(i) == pytest.approx(1.0 / rms, rel=1e-12)
 
     actions = [np.array([0.9 * math.cos(0.07 * k)], dtype=np.float32) for k in range(60)]
-    infos = {}
-    for scaling in ("none", "dipole"):
-        env = gym.make("EDTDeorbit-v1", inclination_deg=75.0, libration_deg=10.0,
-                       deorbit_scaling=scaling, reward="hinge", hinge_limit_deg=5.0)
-        env.reset(seed=4)
-        infos[scaling] = [env.step(a)[1:] for a in actions]
+    infos = {scaling: _flown(scaling, actions, 4, inclination_deg=75.0, libration_deg=10.0,
+                             reward="hinge", hinge_limit_deg=5.0)
+             for scaling in ("none", "dipole")}
     scale = dipole_deorbit_scale(math.radians(75.0))
     for (r0, *_, i0), (r1, *_, i1) in zip(infos["none"], infos["dipole"]):
         assert i1["deorbit_work"] == pytest.approx(scale * i0["deorbit_work"], rel=1e-12)
@@ -461,13 +466,10 @@ def test_low_authority_dipole_scaling_fades_with_the_lorentz_torque():
              (dict(sub_mass=0.5, max_current=0.5), 1.0))
     for system, expected in cases:
         authority = control_authority(TetherSystem(**system))
-        terms = {}
-        for scaling in ("none", "dipole_low_authority"):
-            env = gym.make("EDTDeorbit-v1", inclination_deg=75.0, deorbit_scaling=scaling,
-                           **system)
-            env.reset(seed=5)
-            terms[scaling] = [env.step(np.array([0.8], dtype=np.float32))[4]["deorbit_work"]
-                              for _ in range(5)]
+        actions = [np.array([0.8], dtype=np.float32)] * 5
+        terms = {scaling: [info["deorbit_work"] for *_, info in
+                           _flown(scaling, actions, 5, inclination_deg=75.0, **system)]
+                 for scaling in ("none", "dipole_low_authority")}
         assert terms["none"][-1] > 0.0
         for raw, scaled in zip(terms["none"], terms["dipole_low_authority"]):
             assert scaled == pytest.approx(expected * raw, rel=1e-12), (authority, expected)
