@@ -118,6 +118,19 @@ def aim_65(rows, agent: str, reference: str, case: str, speedup: float = 0.25,
                         and tumbles == 0)}
 
 
+def _fastest_stable(members: dict) -> tuple:
+    """(median days, spec, summary) of the fastest member ({spec: its rows}) with no tumble
+    and a median start that arrived, or None; and the members that never tumbled."""
+    stable, untumbled = [], []
+    for spec, mine in members.items():
+        s = policy_summary(mine)
+        if s["runs"] and s["tumbles"] == 0:
+            untumbled.append(spec)
+            if s["days_osculating_median"] is not None:
+                stable.append((s["days_osculating_median"], spec, s))
+    return (min(stable) if stable else None), sorted(untumbled), sorted(p for _, p, _ in stable)
+
+
 def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     """The family's fastest member (median deorbit days) with no tumble over the case's
     starts; its current's off fraction says whether the switch binds (> 5 %). With none,
@@ -126,21 +139,15 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     for r in rows:
         if r["case"] == case and r["family"] == family:
             members.setdefault(r["policy"], []).append(r)
-    stable, untumbled = [], []
-    for spec, mine in members.items():
-        s = policy_summary(mine)
-        if s["runs"] and s["tumbles"] == 0:
-            untumbled.append(spec)
-            if s["days_osculating_median"] is not None:
-                stable.append((s["days_osculating_median"], spec, mine[0]["parameter"], s))
-    if not stable:
+    fastest, untumbled, stable = _fastest_stable(members)
+    if fastest is None:
         # untumbled: members that never tumbled but whose median start never arrived.
-        return {"case": case, "best": None, "stable": [], "untumbled": sorted(untumbled)}
-    days, spec, chi, s = min(stable)
+        return {"case": case, "best": None, "stable": [], "untumbled": untumbled}
+    days, spec, s = fastest
     off = 1.0 - s["on_fraction_median"]
-    return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,
-            "off_fraction": off, "switch_binds": off > 0.05,
-            "stable": sorted(p for _, p, _, _ in stable)}
+    return {"case": case, "best": spec, "chi_deg": members[spec][0]["parameter"],
+            "median_days": days, "off_fraction": off, "switch_binds": off > 0.05,
+            "stable": stable}
 
 
 FALLBACK_LIMIT_DEG = 20.0
@@ -185,24 +192,53 @@ def seed_groups(rows) -> dict:
     return groups
 
 
+BEST_OF = "best:"
+"""A generalist pattern's prefix: of the specs it matches in a case, the fastest stable one."""
+
+
+def generalist_pattern(pattern: str) -> str:
+    """The policy pattern of a report's generalist entry (without ``best:``)."""
+    return pattern.removeprefix(BEST_OF)
+
+
 def spec_in_case(rows, pattern: str, case: str) -> str:
     """The policy spec that a generalist's pattern names in a case: the spec itself, or,
     for a pattern with a wildcard (``shield:*:RUN``, the agent flown behind a limit chosen
     per design), the one spec of the case's rows that matches it (the pattern when none
-    does). Two matching specs in one case raise ``ValueError``."""
+    does). Two matching specs in one case raise ``ValueError``, unless the pattern starts
+    with ``best:`` (``best:shield:*:RUN``, the agent behind each limit it was flown at):
+    then the fastest with no tumble over the case's starts, by strategy 2's best-chi rule
+    (``best_stable_chi``), or, where every one tumbled or none arrived, the one with the
+    fewest tumbles and then the smallest median."""
+    best_of = pattern.startswith(BEST_OF)
+    pattern = generalist_pattern(pattern)
     if not any(c in pattern for c in "*?["):
         return pattern
-    found = sorted({r["policy"] for r in rows if r["case"] == case
-                    and fnmatch.fnmatchcase(r["policy"], pattern)})
-    if len(found) > 1:
-        raise ValueError(f"generalist {pattern!r} matches {found} in {case}; valid: a "
-                         "pattern that names one policy per case")
-    return found[0] if found else pattern
+    members: dict = {}
+    for r in rows:
+        if r["case"] == case and fnmatch.fnmatchcase(r["policy"], pattern):
+            members.setdefault(r["policy"], []).append(r)
+    if len(members) > 1 and not best_of:
+        raise ValueError(f"generalist {pattern!r} matches {sorted(members)} in {case}; "
+                         "valid: a pattern that names one policy per case, or "
+                         f"'{BEST_OF}{pattern}' for the fastest stable one")
+    if not members:
+        return pattern
+    fastest, _, _ = _fastest_stable(members)
+    if fastest is not None:
+        return fastest[1]
+
+    def least_bad(spec):
+        s = policy_summary(members[spec])
+        days = s["days_osculating_median"]
+        return (s["tumbles"], math.inf if days is None else days, spec)
+    return min(members, key=least_bad)
 
 
 def design_report(rows, generalists, cases) -> list[dict]:
     """Per design: strategy 2's best stable chi, whether the switch binds there, and each
-    generalist (policy spec, or a pattern naming one spec per design: ``spec_in_case``)
+    generalist (policy spec, or a pattern naming one spec per design, or ``best:`` and a
+    pattern for the fastest stable of those it names: ``spec_in_case``)
     against it and against the rigid tether, paired: tumbles, median days, the mean
     paired ratio with its interval, the 95th percentile of peak libration."""
     out = []

@@ -8,7 +8,14 @@ from __future__ import annotations
 import fnmatch
 import math
 
-from campaigns.analysis import across_seeds, aim_65, design_report, dominance, seed_groups
+from campaigns.analysis import (
+    across_seeds,
+    aim_65,
+    design_report,
+    dominance,
+    generalist_pattern,
+    seed_groups,
+)
 
 
 def parse_references(items) -> dict:
@@ -38,7 +45,7 @@ def answer(rows, summary, seed_references=None, generalists=None, aim_reference=
         raise ValueError(f"the aim needs case {aim_case!r} and policy {aim_reference!r} "
                          "in the report")
     missing = [g for g in generalists or ()
-               if not any(fnmatch.fnmatchcase(p, g) for p in policies)]
+               if not any(fnmatch.fnmatchcase(p, generalist_pattern(g)) for p in policies)]
     if missing:
         raise ValueError(f"generalists {missing} are not among the report's policies")
 

@@ -161,7 +161,9 @@ def _add_report(sub):
     p.add_argument("--generalists", nargs="*", default=[], metavar="SPEC",
                    help="per held-out design: these policies against strategy 2 at its "
                    "best stable chi and the rigid tether; a pattern such as "
-                   "'shield:*:RUN' names the one spec flown on each design")
+                   "'shield:*:RUN' names the one spec flown on each design, and "
+                   "'best:shield:*:RUN' the fastest stable of the limits it was flown "
+                   "at there (strategy 2's best-chi rule)")
     p.set_defaults(run=_run_report)
 
 

@@ -393,6 +393,39 @@ def test_a_generalist_pattern_names_the_limit_flown_on_each_design():
         design_report(rows, ["shield:*:g"], ["design 01"])
 
 
+def test_best_of_a_generalist_pattern_takes_its_fastest_stable_limit():
+    """'best:shield:*:g' on a design flown behind three limits: behind 30 it is fastest
+    (70 d) but tumbles once, so behind 20 (80 d, stable) is taken over 12 (90 d), and is
+    paired with strategy 2 (ratio 0.8); on a design where every limit tumbled, the one with
+    the fewest tumbles (behind 12: 1 against 4); the pattern without 'best:' still refuses
+    three matches."""
+    from campaigns.analysis import design_report, spec_in_case
+    from campaigns.questions import answer
+    from campaigns.stats import summarize
+
+    rows = []
+    for k in range(4):
+        rows += [_row("s2", "strategy 2", "design 01", k, 100.0, 50.0, parameter=18.0),
+                 _row("shield:12:g", "PPO hinge (shield)", "design 01", k, 90.0, 30.0),
+                 _row("shield:20:g", "PPO hinge (shield)", "design 01", k, 80.0, 40.0),
+                 _row("shield:30:g", "PPO hinge (shield)", "design 01", k, 70.0, 60.0,
+                      tumbled=k == 2),
+                 _row("shield:12:g", "PPO hinge (shield)", "design 02", k, 90.0, 70.0,
+                      tumbled=k == 0),
+                 _row("shield:20:g", "PPO hinge (shield)", "design 02", k, 80.0, 90.0,
+                      tumbled=True)]
+    assert spec_in_case(rows, "best:shield:*:g", "design 01") == "shield:20:g"
+    assert spec_in_case(rows, "best:shield:*:g", "design 02") == "shield:12:g"
+    designs = design_report(rows, ["best:shield:*:g"], ["design 01"])
+    assert designs[0]["generalists"][0]["policy"] == "shield:20:g"
+    assert designs[0]["generalists"][0]["ratio_vs_best_chi"] == pytest.approx(0.8)
+    with pytest.raises(ValueError, match="best:shield"):
+        spec_in_case(rows, "shield:*:g", "design 01")
+    # The report accepts the prefixed pattern (it names policies among its rows).
+    picked = answer(rows, summarize(rows), generalists=["best:shield:*:g"])["designs"]
+    assert [d["generalists"][0]["policy"] for d in picked] == ["shield:20:g", "shield:12:g"]
+
+
 def test_the_flight_limit_follows_strategy_2s_sweep():
     """Per design: strategy 2's fastest stable chi (design 01: 20 is faster than 12, 25
     tumbles once); where nothing arrives, the widest never-tumbling chi (design 02: 12,
