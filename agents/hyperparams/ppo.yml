@@ -227,6 +227,19 @@ edt-gym:
     generalist12:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
+      env_kwargs: &generalist12-kwargs
         <<: *generalist11-kwargs
         deorbit_scaling: dipole_low_authority
+    # The thirteenth: the twelfth's without the libration-energy shaping (weight 0). The
+    # shaping came in with the third, trained without the switch, to charge the slow
+    # pumping that tumbled it near the poles; since the eighth the switch is in training
+    # and withholds every pumping current outside chi. The twelfth throttles its current:
+    # behind chi 30 on the paper's system its mean drag action is 0.81 and its p95 peak
+    # 33 deg, where the hinge-30 specialists fly full current at p95 45-50 deg, 10-21 %
+    # sooner.
+    generalist13:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist12-kwargs
+        libration_energy_weight: 0.0
