@@ -233,10 +233,11 @@ edt-gym:
     # The thirteenth: the twelfth's without the libration-energy shaping (weight 0). The
     # shaping came in with the third, trained without the switch, to charge the slow
     # pumping that tumbled it near the poles; since the eighth the switch is in training
-    # and withholds every pumping current outside chi. The twelfth throttles its current:
-    # behind chi 30 on the paper's system its mean drag action is 0.81 and its p95 peak
-    # 33 deg, where the hinge-30 specialists fly full current at p95 45-50 deg, 10-21 %
-    # sooner.
+    # and withholds every pumping current outside chi. The twelfth, behind chi 30 on the
+    # paper's system, holds a p95 peak of 33 deg at a mean drag action of 0.81, where the
+    # hinge-30 specialists fly p95 45-50 deg, 10-21 % sooner. (Measured after it trained:
+    # a specialist's mean drag action there is 0.75, so the difference is when the
+    # current flows, not how much; and the thirteenth's is 0.81 too.)
     generalist13:
       n_timesteps: !!float 5e6
       episode_steps: 14400
