@@ -1,0 +1,92 @@
+"""The two tables of this folder that `edt-gym report` does not make, from the committed
+run tables: generalist12 behind each limit on the paper's system against the hinge-30
+specialists and strategy 2 (`paper.md`), and strategy 3 on the designs where the switch
+binds (`strategy3.md`). Run from the repository root:
+`python results/campaigns/limits_g12/compare.py`. Ratios: the mean over the starts both
+reached the goal of days / the reference's days, with a 95 % paired bootstrap interval
+(`campaigns.stats.paired_bootstrap`, as the reports)."""
+
+from pathlib import Path
+
+import numpy as np
+
+from campaigns.analysis import paired_ratios
+from campaigns.engine import read_runs
+from campaigns.stats import mean_ratio, paired_bootstrap, policy_summary
+
+HERE = Path(__file__).parent
+PAPER64 = Path("results/campaigns/paper64/sources")
+DESIGNS = Path("results/campaigns/designs32/sources/designs32_baselines")
+
+
+def rows_of(*folders, starts=32):
+    rows = [r for f in folders for r in read_runs(Path(f) / "runs.parquet")
+            if r["start"] < starts]
+    for r in rows:
+        # The specialists were flown from another checkout: their specs are its paths.
+        if "/sweeps/" in r["policy"]:
+            r["policy"] = r["policy"].split("/")[-1]
+    return rows
+
+
+def ratio_cell(rows, policy, reference, case):
+    ratios = paired_ratios(rows, policy, reference, case)
+    if not len(ratios):
+        return "-"
+    value, lo, hi = paired_bootstrap(ratios, np.ones_like(ratios), mean_ratio)
+    return f"{value:.3f} [{lo:.3f}, {hi:.3f}]"
+
+
+def table(rows, case, policies, references):
+    lines = [f"### {case}", "", "| policy | tumbles | median d | p95 peak [deg] | " +
+             " | ".join(f"ratio to {name}" for name in references) + " |",
+             "|" + "---|" * (4 + len(references))]
+    for policy in policies:
+        mine = [r for r in rows if r["case"] == case and r["policy"] == policy]
+        s = policy_summary(mine)
+        days = s["days_osculating_median"]
+        cells = [ratio_cell(rows, policy, ref, case) if ref != policy else "-"
+                 for ref in references.values()]
+        lines.append(f"| {policy} | {s['tumbles']} / {s['runs']} | "
+                     f"{'-' if days is None else f'{days:.1f}'} | "
+                     f"{s['peak_libration_p95']:.1f} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def paper():
+    g12 = "results/agents/generalist12"
+    rows = rows_of(PAPER64 / "baselines64", PAPER64 / "agents64_ppo",
+                   "results/campaigns/paper32_g12/sources/paper32_g12_44",
+                   "results/campaigns/paper32_g12/sources/paper32_g12_65",
+                   *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
+                                                    "limits_g12_p44", "limits_g12_p65")))
+    out = ["# The paper's system: generalist12 behind each limit (K = 32, paired)", ""]
+    for case, limits, best in (("44 deg", (21, 25, 30), 21), ("65 deg", (18, 21, 25, 30), 18)):
+        refs = {f"hinge 30 seed {s}": f"ppo-hinge30-seed{s}" for s in range(3)}
+        refs[f"strategy 2 at {best}"] = f"strategy2:{best}"
+        policies = [f"shield:{c}:{g12}" for c in limits] + list(refs.values())
+        out += table(rows, case, policies, refs)
+    (HERE / "paper.md").write_text("\n".join(out))
+
+
+def strategy3():
+    rows = rows_of(DESIGNS, HERE / "sources" / "s3_designs_0107_10",
+                   "results/campaigns/designs32_g12/sources/designs32_g12_chi25",
+                   "results/campaigns/designs32_g12/sources/designs32_g12_chi8",
+                   HERE / "sources" / "limits_g12_0107", HERE / "sources" / "limits_g12_10")
+    g12 = "results/agents/generalist12"
+    out = ["# Where the switch binds: strategy 3 (w_E 0.6) and generalist12 (K = 32, paired)",
+           ""]
+    for case, best, limits in (("design 01", 25, (25, 30)), ("design 07", 25, (25, 30)),
+                               ("design 10", 8, (8, 30))):
+        refs = {f"strategy 2 at {best}": f"strategy2:{best}", "rigid": "rigid"}
+        policies = ["strategy3:0.6", *(f"shield:{c}:{g12}" for c in limits), *refs.values()]
+        present = {r["policy"] for r in rows if r["case"] == case}
+        out += table(rows, case, [p for p in policies if p in present], refs)
+    (HERE / "strategy3.md").write_text("\n".join(out))
+
+
+if __name__ == "__main__":
+    paper()
+    strategy3()
+    print(f"wrote {HERE}/paper.md and strategy3.md")
