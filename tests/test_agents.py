@@ -97,7 +97,7 @@ def test_hyperparameter_files_are_zoo_format():
 def test_every_generalist_variant_makes_a_valid_v1_configuration():
     """Each generalist variant's env_kwargs, as the sweep reads them, pass EDTDeorbit-v1's
     checks (a misspelt or out-of-range argument would otherwise surface only at training),
-    and the reward options of generalist10-12 arrive as written."""
+    and the reward options of generalist10-14 arrive as written."""
     import yaml
 
     from edt_gym.envs.config_v1 import EnvConfigV1
@@ -111,6 +111,9 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
         configs[name] = EnvConfigV1(**hp["env_kwargs"])
     assert configs["generalist10"].deorbit_scaling == "dipole"
     assert configs["generalist11"].tumble_penalty_scaled
+    assert configs["generalist13"].libration_energy_weight == 0.0
+    assert configs["generalist14"].libration_energy_high_authority
+    assert configs["generalist14"].libration_energy_weight == 3.0
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

@@ -477,20 +477,77 @@ def test_low_authority_dipole_scaling_fades_with_the_lorentz_torque():
         TetherSystem(sub_mass=0.5, max_current=0.5)) > 2.0
 
 
+def test_the_energy_shaping_can_be_kept_to_high_authority_systems():
+    """libration_energy_high_authority=True: each step's libration-energy term over the
+    plain shaping's (same seed and actions, 1e-12) is 0 for the paper's system (C_u I_max
+    0.88), one half at C_u I_max 1.5 (I_max chosen for it) and 1 for a 0.5 kg
+    sub-satellite at 0.5 A (above 2), with every other term unchanged; the option needs a
+    weight, must be a bool, and reaches the SB3 adapter."""
+    from edt_gym.observation import control_authority
+    from edt_gym.params import TetherSystem
+
+    paper = TetherSystem()
+    mid_current = 0.1 * 1.5 / control_authority(paper)
+    actions = [np.array([0.9 * math.sin(0.05 * k)], dtype=np.float32) for k in range(30)]
+    kwargs = dict(libration_deg=20.0, libration_rate=0.2, libration_energy_weight=5.0)
+    for system, share in ((dict(), 0.0), (dict(max_current=mid_current), 0.5),
+                          (dict(sub_mass=0.5, max_current=0.5), 1.0)):
+        infos = {}
+        for faded in (False, True):
+            env = gym.make("EDTDeorbit-v1", libration_energy_high_authority=faded,
+                           **kwargs, **system)
+            env.reset(seed=3)
+            infos[faded] = []
+            for a in actions:  # the high-authority tether may tumble within the 30 min
+                _, _, terminated, truncated, info = env.step(a)
+                infos[faded].append(info)
+                if terminated or truncated:
+                    break
+        assert len(infos[False]) == len(infos[True]) >= 5
+        assert max(abs(i["libration_energy"]) for i in infos[False]) > 1e-4
+        for plain, faded in zip(infos[False], infos[True]):
+            assert faded["libration_energy"] == pytest.approx(
+                share * plain["libration_energy"], rel=1e-12, abs=1e-15), system
+            assert faded["deorbit_work"] == plain["deorbit_work"]
+            assert faded["libration"] == plain["libration"]
+    with pytest.raises(ValueError, match="libration_energy_high_authority"):
+        EDTDeorbitEnvV1(libration_energy_high_authority=True)
+    with pytest.raises(ValueError, match="libration_energy_high_authority"):
+        EDTDeorbitEnvV1(libration_energy_weight=1.0, libration_energy_high_authority=1)
+    pytest.importorskip("stable_baselines3")
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    sb3 = EDTDeorbitSB3VecEnv(1, version=1, libration_energy_high_authority=True,
+                              max_current=mid_current, **kwargs)
+    sb3.seed(3)
+    sb3.reset()
+    _, _, _, sb3_infos = sb3.step(actions[0][None])
+    direct = gym.make("EDTDeorbit-v1", libration_energy_high_authority=True,
+                      max_current=mid_current, **kwargs)
+    direct.reset(seed=3)
+    expected = direct.step(actions[0])[4]["libration_energy"]
+    assert expected != 0.0
+    assert sb3_infos[0]["libration_energy"] == pytest.approx(expected, rel=1e-12)
+
+
 def test_a_pickled_v1_env_keeps_its_episodes_deorbit_scale():
     """A clone (pickle round trip: EzPickle rebuilds the env, whose constructor draws with
     a generator of its own, then the snapshot restores the episode) continues with the
-    episode's own deorbit scale and tumble penalty: rewards equal float for float over 20
-    steps of an episode drawn over 0-98 deg."""
+    episode's own deorbit scale, tumble penalty and energy weight: rewards equal float for
+    float over 20 steps of an episode drawn over 0-98 deg."""
     import pickle
 
     env = gym.make("EDTDeorbit-v1", inclination_deg=(0.0, 98.0), libration_deg=10.0,
-                   deorbit_scaling="dipole", tumble_penalty_scaled=True).unwrapped
+                   deorbit_scaling="dipole", tumble_penalty_scaled=True,
+                   libration_energy_weight=3.0, libration_energy_high_authority=True,
+                   max_current=(0.1, 0.3)).unwrapped
     env.reset(seed=7)
     clone = pickle.loads(pickle.dumps(env))
     np.testing.assert_array_equal(clone._batch.deorbit_scales, env._batch.deorbit_scales)
     np.testing.assert_array_equal(clone._batch.tumble_penalties, env._batch.tumble_penalties)
+    np.testing.assert_array_equal(clone._batch.energy_weights, env._batch.energy_weights)
     assert env._batch.deorbit_scales[0] != 1.0
+    assert 0.0 < env._batch.energy_weights[0] < 3.0
     for k in range(20):
         a = np.array([0.8 * math.cos(0.3 * k)], dtype=np.float32)
         assert env.step(a)[1] == clone.step(a)[1]

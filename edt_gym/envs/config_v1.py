@@ -25,6 +25,7 @@ from edt_gym.envs.reward import (
     DEORBIT_SCALINGS,
     authority_faded_scale,
     dipole_deorbit_scale,
+    high_authority_share,
 )
 from edt_gym.observation import (
     HIGH_V1,
@@ -111,6 +112,11 @@ class EnvConfigV1(EnvConfig):
     tumble_penalty_scaled: bool = False
     """The tumble penalty times the episode's deorbit scale, so that a tumble costs the same
     in units of the scaled deorbit reward at every inclination. Needs a deorbit_scaling."""
+    libration_energy_high_authority: bool = False
+    """The libration-energy shaping only where the Lorentz torque can overpower the gravity
+    gradient: its weight times ``edt_gym.envs.reward.high_authority_share`` of the
+    episode's C_u I_max (none at or below 1, all of it from 2). Needs a
+    libration_energy_weight."""
     log_uniform: tuple = ()
     """Names of the ranges drawn log-uniformly (uniformly in their logarithm) instead of
     uniformly: any of LOG_UNIFORM_FIELDS. A range over a decade or more drawn uniformly
@@ -142,6 +148,12 @@ class EnvConfigV1(EnvConfig):
         check_choice("deorbit_scaling", self.deorbit_scaling, DEORBIT_SCALINGS)
         object.__setattr__(self, "tumble_penalty_scaled",
                            check_bool("tumble_penalty_scaled", self.tumble_penalty_scaled))
+        object.__setattr__(self, "libration_energy_high_authority",
+                           check_bool("libration_energy_high_authority",
+                                      self.libration_energy_high_authority))
+        if self.libration_energy_high_authority and self.libration_energy_weight == 0.0:
+            raise ValueError("libration_energy_high_authority = True needs a shaping to "
+                             "fade: libration_energy_weight > 0")
         if self.tumble_penalty_scaled and self.deorbit_scaling == "none":
             raise ValueError("tumble_penalty_scaled = True needs a deorbit scale: "
                              f"deorbit_scaling in {DEORBIT_SCALINGS[1:]}")
@@ -225,6 +237,12 @@ class EnvConfigV1(EnvConfig):
         if self.deorbit_scaling == "dipole_low_authority":
             return authority_faded_scale(scale, control_authority(draw.system))
         return scale
+
+    def episode_energy_weight(self, draw: EpisodeDraw) -> float:
+        if self.libration_energy_high_authority:
+            return self.libration_energy_weight * high_authority_share(
+                control_authority(draw.system))
+        return self.libration_energy_weight
 
     def episode_tumble_penalty(self, draw: EpisodeDraw) -> float:
         if self.tumble_penalty_scaled:

@@ -185,6 +185,10 @@ class EnvConfig:
         """The tumble penalty of this episode (v0: ``tumble_penalty``)."""
         return self.tumble_penalty
 
+    def episode_energy_weight(self, draw: EpisodeDraw) -> float:
+        """The weight of this episode's libration-energy term (``energy_weight``)."""
+        return self.energy_weight
+
     @property
     def action_frame(self) -> str:
         """How an action becomes a current (``edt_gym.actions``; v0: 'current')."""
@@ -337,6 +341,8 @@ class EpisodeBatch:
         """(N,) each episode's factor on the reward's deorbit term (``deorbit_scale``)."""
         self.tumble_penalties = np.zeros(n)
         """(N,) each episode's tumble penalty (``episode_tumble_penalty``)."""
+        self.energy_weights = np.zeros(n)
+        """(N,) each episode's libration-energy weight (``episode_energy_weight``)."""
         self._hinge = config.reward == "hinge"
         self._goal_col = GOAL_COLUMNS[config.goal]
         self.out = StepArrays(np.zeros((n, config.n_obs), dtype=np.float32), np.zeros(n),
@@ -351,7 +357,7 @@ class EpisodeBatch:
         c = self.config
         o = self.out
         step_outputs(self._before, self._after, active, self._hinge, c.hinge_weight,
-                     self.tumble_penalties, c.energy_weight, c.energy_floor, self._goal_col,
+                     self.tumble_penalties, self.energy_weights, c.energy_floor, self._goal_col,
                      self.a0, self.deorbit_scales, self.steps, self.limits, o.obs,
                      o.rewards, o.terminated,
                      o.truncated, o.info)
@@ -377,6 +383,7 @@ class EpisodeBatch:
             self.switch_chis[i] = d.switch_chi
             self.deorbit_scales[i] = self.config.deorbit_scale(d)
             self.tumble_penalties[i] = self.config.episode_tumble_penalty(d)
+            self.energy_weights[i] = self.config.episode_energy_weight(d)
             # An episode that would outlast the field model's span (a late epoch offset
             # over a whole deorbit) is truncated at the span's end rather than fail there.
             end = field_end_seconds(d.environment)
@@ -441,6 +448,7 @@ class EpisodeBatch:
                 "switch_chis": self.switch_chis.copy(),
                 "deorbit_scales": self.deorbit_scales.copy(),
                 "tumble_penalties": self.tumble_penalties.copy(),
+                "energy_weights": self.energy_weights.copy(),
                 "static": None if self._static is None else self._static.copy()}
 
     def restore(self, state: dict):
@@ -454,5 +462,6 @@ class EpisodeBatch:
         self.switch_chis[:] = state["switch_chis"]
         self.deorbit_scales[:] = state["deorbit_scales"]
         self.tumble_penalties[:] = state["tumble_penalties"]
+        self.energy_weights[:] = state["energy_weights"]
         self._static = None if state["static"] is None else state["static"].copy()
         self._outputs(self._none_active)

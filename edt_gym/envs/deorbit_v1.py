@@ -72,7 +72,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     10 deg tilted dipole: 1.02 at the equator, 8.1 at 90 deg), so that a policy trained
     over all inclinations trades deorbit speed against libration on one scale
     (`"dipole_low_authority"`: faded back to 1 as C_u I_max goes from 1 to 2); with
-    `tumble_penalty_scaled` the tumble penalty is multiplied by the same factor.
+    `tumble_penalty_scaled` the tumble penalty is multiplied by the same factor. With
+    `libration_energy_high_authority` the shaping's weight is the episode's: w times
+    `edt_gym.envs.reward.high_authority_share` of its C_u I_max (0 at or below 1, 1 from 2).
 
     ## Starting State
 
@@ -111,6 +113,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | observe_switch_chi | bool | False | append the episode's switch limit to the observation (index 21) |
     | deorbit_scaling | str | "none" | "none", "dipole" or "dipole_low_authority": the deorbit reward's factor per episode |
     | tumble_penalty_scaled | bool | False | the tumble penalty times the same factor |
+    | libration_energy_high_authority | bool | False | the shaping only where C_u I_max > 1 (all of it from 2) |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -129,7 +132,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       behind the paper's energy switch (index 13 shows the current that flowed), then as
       a range drawn per episode, and `observe_switch_chi`, that limit as index 21 (a
       22-entry observation; without it the 21 entries are as before); `deorbit_scaling`,
-      the deorbit reward on one scale over inclinations, and `tumble_penalty_scaled`.
+      the deorbit reward on one scale over inclinations, and `tumble_penalty_scaled`;
+      `libration_energy_high_authority`, the shaping faded out where the gravity gradient
+      is the stiffer.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -154,6 +159,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  libration_energy_threshold_deg: float = 0.0, action_frame: str = "current",
                  high_authority_fraction: float = 0.0, high_authority_min: float = 1.0,
                  switch_chi_deg: Range = 0.0, observe_switch_chi: bool = False,
-                 deorbit_scaling: str = "none", tumble_penalty_scaled: bool = False):
+                 deorbit_scaling: str = "none", tumble_penalty_scaled: bool = False,
+                 libration_energy_high_authority: bool = False):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1})

@@ -16,7 +16,8 @@ integrals (``edt_gym.performance``, integrated on the nu clock by the trapezoid 
 - ``libration_energy``: minus ``libration_energy_weight`` times the step's increase of
   max(0, h - h_0), h the libration energy (``libration_energy``) and h_0 the energy floor
   below which pumping is free (0 by default: the increase of h itself; the term is 0 when
-  the weight is 0, as in v0).
+  the weight is 0, as in v0). In v1 with ``libration_energy_high_authority`` the weight
+  is the episode's: times ``high_authority_share`` of its C_u I_max.
 
 reward = libration + deorbit_work + tumble_penalty (``"paper"``), or
 libration_hinge + deorbit_work + tumble_penalty (``"hinge"``), plus libration_energy.
@@ -98,13 +99,18 @@ or below 1 (the gravity gradient at least as stiff as the Lorentz torque at full
 none of it at 2 and above."""
 
 
+def high_authority_share(authority: float) -> float:
+    """0 at or below AUTHORITY_FADE's low end of C_u I_max, 1 at or above its high end,
+    linear between."""
+    lo, hi = AUTHORITY_FADE
+    return min(1.0, max(0.0, (authority - lo) / (hi - lo)))
+
+
 def authority_faded_scale(scale: float, authority: float) -> float:
     """1 + (scale - 1) w, w falling linearly from 1 to 0 as C_u I_max goes over
     AUTHORITY_FADE: where the Lorentz torque overpowers the gravity gradient the libration
     is pumped within hours, and the deorbit term keeps its unscaled weight there."""
-    lo, hi = AUTHORITY_FADE
-    weight = min(1.0, max(0.0, (hi - authority) / (hi - lo)))
-    return 1.0 + (scale - 1.0) * weight
+    return 1.0 + (scale - 1.0) * (1.0 - high_authority_share(authority))
 
 
 def dipole_deorbit_scale(inclination_rad: float, tilt_deg: float = DIPOLE_TILT_DEG) -> float:
@@ -137,7 +143,7 @@ def _energy_excess(x, floor):
 
 
 @nb.njit(cache=True)
-def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalties, energy_weight,
+def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalties, energy_weights,
                  energy_floor, goal_col, a0, deorbit_scales, steps, limits, obs, rewards,
                  terminated, truncated, info):
     """Observations, rewards, end flags and info of a step (or of a reset, with no system
@@ -148,6 +154,7 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalties, e
     the readout flag that terminates; a0 (N,): each episode's initial osculating a;
     tumble_penalties (N,): each episode's penalty on the step that tumbles;
     deorbit_scales (N,): each episode's factor on the deorbit term (1 in v0);
+    energy_weights (N,): each episode's weight on the libration-energy term (0 in v0);
     steps, limits (N,) int: steps taken (incremented here) and the truncation limit.
     """
     observe_readout(after, obs)
@@ -161,9 +168,9 @@ def step_outputs(before, after, active, hinge, hinge_weight, tumble_penalties, e
             hin = hinge_weight * (before[i, O_J_HINGE] - x[O_J_HINGE])
             tumbled = x[O_TUMBLED] != 0.0
             pen = -tumble_penalties[i] if tumbled else 0.0
-            eng = -energy_weight * (_energy_excess(x, energy_floor)
-                                    - _energy_excess(before[i], energy_floor)) \
-                if energy_weight != 0.0 else 0.0
+            eng = -energy_weights[i] * (_energy_excess(x, energy_floor)
+                                        - _energy_excess(before[i], energy_floor)) \
+                if energy_weights[i] != 0.0 else 0.0
             rewards[i] = (hin if hinge else lib) + dep + pen + eng
             terminated[i] = tumbled or x[goal_col] != 0.0
             truncated[i] = (not terminated[i]) and steps[i] >= limits[i]
