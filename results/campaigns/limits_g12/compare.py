@@ -1,6 +1,6 @@
 """The two tables of this folder that `edt-gym report` does not make, from the committed
-run tables: generalist12 behind each limit on the paper's system against the hinge-30
-specialists and strategy 2 (`paper.md`), and strategy 3 on the designs where the switch
+run tables: generalist12 behind each limit on the paper's system (and generalist13's
+seed 0 behind 30) against the hinge-30 specialists and strategy 2 (`paper.md`), and strategy 3 on the designs where the switch
 binds (`strategy3.md`). Run from the repository root:
 `python results/campaigns/limits_g12/compare.py`. Ratios: the mean over the starts both
 reached the goal of days / the reference's days, with a 95 % paired bootstrap interval
@@ -16,6 +16,8 @@ from campaigns.stats import mean_ratio, paired_bootstrap, policy_summary
 
 HERE = Path(__file__).parent
 PAPER64 = Path("results/campaigns/paper64/sources")
+G13 = "shield:30:runs/sweeps/generalist13/runs/ppo-generalist13-seed0"
+"""An exploration: generalist13's seed 0 (not shipped; validation_g13) behind chi 30."""
 DESIGNS = Path("results/campaigns/designs32/sources/designs32_baselines")
 
 
@@ -59,12 +61,13 @@ def paper():
                    "results/campaigns/paper32_g12/sources/paper32_g12_44",
                    "results/campaigns/paper32_g12/sources/paper32_g12_65",
                    *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
-                                                    "limits_g12_p44", "limits_g12_p65")))
+                                                    "limits_g12_p44", "limits_g12_p65")),
+                   "results/campaigns/validation_g13/paper32_g13s0_chi30")
     out = ["# The paper's system: generalist12 behind each limit (K = 32, paired)", ""]
     for case, limits, best in (("44 deg", (21, 25, 30), 21), ("65 deg", (18, 21, 25, 30), 18)):
         refs = {f"hinge 30 seed {s}": f"ppo-hinge30-seed{s}" for s in range(3)}
         refs[f"strategy 2 at {best}"] = f"strategy2:{best}"
-        policies = [f"shield:{c}:{g12}" for c in limits] + list(refs.values())
+        policies = [f"shield:{c}:{g12}" for c in limits] + [G13] + list(refs.values())
         out += table(rows, case, policies, refs)
     (HERE / "paper.md").write_text("\n".join(out))
 
