@@ -1,7 +1,7 @@
 """The two tables of this folder that `edt-gym report` does not make, from the committed
 run tables: generalist12 behind each limit on the paper's system (and generalist13's
-seed 0 behind 30) against the hinge-30 specialists and strategy 2 (`paper.md`), and strategy 3 on the designs where the switch
-binds (`strategy3.md`). Run from the repository root:
+seed 0 behind 30) against the hinge-30 specialists and strategy 2 (`paper.md`), and
+strategy 3 on the designs where the switch binds (`strategy3.md`). Run from the repository root:
 `python results/campaigns/limits_g12/compare.py`. Ratios: the mean over the starts both
 reached the goal of days / the reference's days, with a 95 % paired bootstrap interval
 (`campaigns.stats.paired_bootstrap`, as the reports)."""
@@ -26,7 +26,7 @@ def rows_of(*folders, starts=32):
             if r["start"] < starts]
     for r in rows:
         # The specialists were flown from another checkout: their specs are its paths.
-        if "/sweeps/" in r["policy"]:
+        if r["policy"].startswith("/"):
             r["policy"] = r["policy"].split("/")[-1]
     return rows
 
