@@ -246,7 +246,7 @@ edt-gym:
         libration_energy_weight: 0.0
     # The fourteenth: the twelfth's, with the shaping kept to the systems where the Lorentz
     # torque can overpower the gravity gradient (libration_energy_high_authority: none at
-    # C_u I_max <= 1, all of it from 2). Without the shaping, the thirteenth flew the
+    # C_u I_max <= 1, all of it from 2). Without the shaping, the thirteenth (seed 0) flew the
     # paper's system (C_u I_max 0.88) behind chi 30 in 120.0 d against the twelfth's 125.5
     # (1.05-1.07 of the hinge-30 specialists at 44 deg, against 1.10-1.12), and tumbled in
     # every start of validation 05 (C_u I_max 3.5).

@@ -1,6 +1,6 @@
 """The two tables of this folder that `edt-gym report` does not make, from the committed
-run tables: generalist12 behind each limit on the paper's system (and generalist13's
-seed 0 behind 30) against the hinge-30 specialists and strategy 2 (`paper.md`), and
+run tables: generalist12 behind each limit on the paper's system (and the explorations of
+generalist13 and 14 behind 30) against the hinge-30 specialists and strategy 2 (`paper.md`), and
 strategy 3 on the designs where the switch binds (`strategy3.md`). Run from the repository root:
 `python results/campaigns/limits_g12/compare.py`. Ratios: the mean over the starts both
 reached the goal of days / the reference's days, with a 95 % paired bootstrap interval
@@ -16,8 +16,10 @@ from campaigns.stats import mean_ratio, paired_bootstrap, policy_summary
 
 HERE = Path(__file__).parent
 PAPER64 = Path("results/campaigns/paper64/sources")
-G13 = "shield:30:runs/sweeps/generalist13/runs/ppo-generalist13-seed0"
-"""An exploration: generalist13's seed 0 (not shipped; validation_g13) behind chi 30."""
+EXPLORED = [f"shield:30:runs/sweeps/generalist{g}/runs/ppo-generalist{g}-seed{s}"
+            for g, s in ((13, 0), (13, 1), (14, 2))]
+"""Explorations behind chi 30, not shipped (validation_g13, _g14): generalist13's seeds 0
+and 1 (seed 1 at 44 deg only) and generalist14's seed 2."""
 DESIGNS = Path("results/campaigns/designs32/sources/designs32_baselines")
 
 
@@ -62,12 +64,16 @@ def paper():
                    "results/campaigns/paper32_g12/sources/paper32_g12_65",
                    *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
                                                     "limits_g12_p44", "limits_g12_p65")),
-                   "results/campaigns/validation_g13/paper32_g13s0_chi30")
+                   "results/campaigns/validation_g13/paper32_g13s0_chi30",
+                   "results/campaigns/validation_g13/paper32_g13s1_chi30_44",
+                   "results/campaigns/validation_g14/paper32_g14s2_chi30")
     out = ["# The paper's system: generalist12 behind each limit (K = 32, paired)", ""]
     for case, limits, best in (("44 deg", (21, 25, 30), 21), ("65 deg", (18, 21, 25, 30), 18)):
         refs = {f"hinge 30 seed {s}": f"ppo-hinge30-seed{s}" for s in range(3)}
         refs[f"strategy 2 at {best}"] = f"strategy2:{best}"
-        policies = [f"shield:{c}:{g12}" for c in limits] + [G13] + list(refs.values())
+        present = {r["policy"] for r in rows if r["case"] == case}
+        policies = [f"shield:{c}:{g12}" for c in limits] + [
+            p for p in EXPLORED if p in present] + list(refs.values())
         out += table(rows, case, policies, refs)
     (HERE / "paper.md").write_text("\n".join(out))
 
