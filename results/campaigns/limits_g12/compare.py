@@ -95,7 +95,57 @@ def strategy3():
     (HERE / "strategy3.md").write_text("\n".join(out))
 
 
+def limit_figure():
+    """Median days against the limit generalist12 flew behind, per design and inclination,
+    with strategy 2 at its best chi as a line, the hinge-30 specialists' medians as a band
+    on the paper's system, and tumble-free points filled."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    g12 = "results/agents/generalist12"
+    src = Path("results/campaigns/designs32_g12/sources")
+    rows = rows_of(DESIGNS, *(src / f.name for f in src.iterdir()),
+                   HERE / "sources" / "limits_g12_0107", HERE / "sources" / "limits_g12_10",
+                   PAPER64 / "baselines64", PAPER64 / "agents64_ppo",
+                   "results/campaigns/paper32_g12/sources/paper32_g12_44",
+                   "results/campaigns/paper32_g12/sources/paper32_g12_65",
+                   *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
+                                                    "limits_g12_p44", "limits_g12_p65")))
+    panels = (("design 01", 25), ("design 07", 25), ("design 10", 8), ("44 deg", 21),
+              ("65 deg", 18))
+    fig, axes = plt.subplots(1, len(panels), figsize=(15, 3.2))
+    for ax, (case, best) in zip(axes, panels):
+        points = []
+        for chi in (8, 12, 16, 18, 20, 21, 25, 30):
+            mine = [r for r in rows if r["case"] == case and r["policy"] == f"shield:{chi}:{g12}"]
+            if mine:
+                s = policy_summary(mine)
+                points.append((chi, s["days_osculating_median"], s["tumbles"] == 0))
+        chis, days, stable = zip(*points)
+        ax.plot(chis, days, "-", color="C0")
+        ax.scatter(chis, days, c=["C0" if ok else "white" for ok in stable], edgecolors="C0",
+                   zorder=3, label="generalist12 behind chi")
+        ref = policy_summary([r for r in rows if r["case"] == case
+                              and r["policy"] == f"strategy2:{best}"])["days_osculating_median"]
+        ax.axhline(ref, color="C1", ls="--", label=f"strategy 2 at its best chi ({best})")
+        specialists = [policy_summary([r for r in rows if r["case"] == case and r["policy"]
+                                       == f"ppo-hinge30-seed{k}"])["days_osculating_median"]
+                       for k in range(3)]
+        if all(d is not None for d in specialists):
+            ax.axhspan(min(specialists), max(specialists), color="0.8",
+                       label="hinge-30 specialists (3 seeds)")
+            ax.legend(fontsize=7)
+        ax.set_title(case)
+        ax.set_xlabel("shield limit chi [deg]")
+    axes[0].set_ylabel("median deorbit [days], K = 32")
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(HERE / "limit_sweep.png", dpi=110)
+
+
 if __name__ == "__main__":
     paper()
     strategy3()
-    print(f"wrote {HERE}/paper.md and strategy3.md")
+    limit_figure()
+    print(f"wrote {HERE}/paper.md, strategy3.md and limit_sweep.png")
