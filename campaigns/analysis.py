@@ -119,8 +119,9 @@ def aim_65(rows, agent: str, reference: str, case: str, speedup: float = 0.25,
 
 
 def _fastest_stable(members: dict) -> tuple:
-    """(median days, spec, summary) of the fastest member ({spec: its rows}) with no tumble
-    and a median start that arrived, or None; and the members that never tumbled."""
+    """Of members ({spec: its rows}): (median days, spec, summary) of the fastest with no
+    tumble and a median start that arrived, or None; the specs that never tumbled; and
+    those of them whose median start arrived (both sorted)."""
     stable, untumbled = [], []
     for spec, mine in members.items():
         s = policy_summary(mine)
