@@ -223,10 +223,6 @@ class EnvConfigV1(EnvConfig):
         return (LOW_V1_CHI, HIGH_V1_CHI) if self.observe_switch_chi else (LOW_V1, HIGH_V1)
 
     @property
-    def energy_weight(self) -> float:
-        return self.libration_energy_weight
-
-    @property
     def energy_floor(self) -> float:
         return 1.5 * math.sin(math.radians(self.libration_energy_threshold_deg)) ** 2
 

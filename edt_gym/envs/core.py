@@ -168,11 +168,6 @@ class EnvConfig:
         return LOW, HIGH
 
     @property
-    def energy_weight(self) -> float:
-        """The weight of the reward's libration-energy term (none in v0)."""
-        return 0.0
-
-    @property
     def energy_floor(self) -> float:
         """The libration energy below which the energy term charges nothing (none in v0)."""
         return 0.0
@@ -186,8 +181,8 @@ class EnvConfig:
         return self.tumble_penalty
 
     def episode_energy_weight(self, draw: EpisodeDraw) -> float:
-        """The weight of this episode's libration-energy term (``energy_weight``)."""
-        return self.energy_weight
+        """The weight of this episode's libration-energy term (none in v0)."""
+        return 0.0
 
     @property
     def action_frame(self) -> str:
