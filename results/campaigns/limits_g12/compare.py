@@ -21,6 +21,13 @@ EXPLORED = [f"shield:30:runs/sweeps/generalist{g}/runs/ppo-generalist{g}-seed{s}
 """Explorations behind chi 30, not shipped (validation_g13, _g14): generalist13's seeds 0
 and 1 (seed 1 at 44 deg only) and generalist14's seed 2."""
 DESIGNS = Path("results/campaigns/designs32/sources/designs32_baselines")
+G12 = "results/agents/generalist12"
+PAPER_G12 = (PAPER64 / "baselines64", PAPER64 / "agents64_ppo",
+             Path("results/campaigns/paper32_g12/sources/paper32_g12_44"),
+             Path("results/campaigns/paper32_g12/sources/paper32_g12_65"),
+             *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
+                                              "limits_g12_p44", "limits_g12_p65")))
+"""The paper's system: strategy 2, the specialists, and generalist12 behind every limit."""
 
 
 def rows_of(*folders, starts=32):
@@ -58,12 +65,7 @@ def table(rows, case, policies, references):
 
 
 def paper():
-    g12 = "results/agents/generalist12"
-    rows = rows_of(PAPER64 / "baselines64", PAPER64 / "agents64_ppo",
-                   "results/campaigns/paper32_g12/sources/paper32_g12_44",
-                   "results/campaigns/paper32_g12/sources/paper32_g12_65",
-                   *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
-                                                    "limits_g12_p44", "limits_g12_p65")),
+    rows = rows_of(*PAPER_G12,
                    "results/campaigns/validation_g13/paper32_g13s0_chi30",
                    "results/campaigns/validation_g13/paper32_g13s1_chi30_44",
                    "results/campaigns/validation_g14/paper32_g14s2_chi30")
@@ -72,7 +74,7 @@ def paper():
         refs = {f"hinge 30 seed {s}": f"ppo-hinge30-seed{s}" for s in range(3)}
         refs[f"strategy 2 at {best}"] = f"strategy2:{best}"
         present = {r["policy"] for r in rows if r["case"] == case}
-        policies = [f"shield:{c}:{g12}" for c in limits] + [
+        policies = [f"shield:{c}:{G12}" for c in limits] + [
             p for p in EXPLORED if p in present] + list(refs.values())
         out += table(rows, case, policies, refs)
     (HERE / "paper.md").write_text("\n".join(out))
@@ -83,13 +85,12 @@ def strategy3():
                    "results/campaigns/designs32_g12/sources/designs32_g12_chi25",
                    "results/campaigns/designs32_g12/sources/designs32_g12_chi8",
                    HERE / "sources" / "limits_g12_0107", HERE / "sources" / "limits_g12_10")
-    g12 = "results/agents/generalist12"
     out = ["# Where the switch binds: strategy 3 (w_E 0.6) and generalist12 (K = 32, paired)",
            ""]
     for case, best, limits in (("design 01", 25, (25, 30)), ("design 07", 25, (25, 30)),
                                ("design 10", 8, (8, 30))):
         refs = {f"strategy 2 at {best}": f"strategy2:{best}", "rigid": "rigid"}
-        policies = ["strategy3:0.6", *(f"shield:{c}:{g12}" for c in limits), *refs.values()]
+        policies = ["strategy3:0.6", *(f"shield:{c}:{G12}" for c in limits), *refs.values()]
         present = {r["policy"] for r in rows if r["case"] == case}
         out += table(rows, case, [p for p in policies if p in present], refs)
     (HERE / "strategy3.md").write_text("\n".join(out))
@@ -103,22 +104,16 @@ def limit_figure():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    g12 = "results/agents/generalist12"
     src = Path("results/campaigns/designs32_g12/sources")
-    rows = rows_of(DESIGNS, *(src / f.name for f in src.iterdir()),
-                   HERE / "sources" / "limits_g12_0107", HERE / "sources" / "limits_g12_10",
-                   PAPER64 / "baselines64", PAPER64 / "agents64_ppo",
-                   "results/campaigns/paper32_g12/sources/paper32_g12_44",
-                   "results/campaigns/paper32_g12/sources/paper32_g12_65",
-                   *(HERE / "sources" / f for f in ("paper32_g12_chi30_44", "paper32_g12_chi30_65",
-                                                    "limits_g12_p44", "limits_g12_p65")))
+    rows = rows_of(DESIGNS, *src.iterdir(), HERE / "sources" / "limits_g12_0107",
+                   HERE / "sources" / "limits_g12_10", *PAPER_G12)
     panels = (("design 01", 25), ("design 07", 25), ("design 10", 8), ("44 deg", 21),
               ("65 deg", 18))
     fig, axes = plt.subplots(1, len(panels), figsize=(15, 3.2))
     for ax, (case, best) in zip(axes, panels):
         points = []
         for chi in (8, 12, 16, 18, 20, 21, 25, 30):
-            mine = [r for r in rows if r["case"] == case and r["policy"] == f"shield:{chi}:{g12}"]
+            mine = [r for r in rows if r["case"] == case and r["policy"] == f"shield:{chi}:{G12}"]
             if mine:
                 s = policy_summary(mine)
                 points.append((chi, s["days_osculating_median"], s["tumbles"] == 0))
