@@ -65,7 +65,8 @@ class TrainedAgent:
     def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
                  obs_indices=None, name: str = "agent", fast: bool = True,
                  n_obs: int = N_OBS, action_frame: str = "current",
-                 training_switch_chi_deg=0.0, observes_switch_chi: bool = False):
+                 training_switch_chi_deg=0.0, observes_switch_chi: bool = False,
+                 training_energy_cap_deg: float = 0.0):
         self.model = model
         self.action_frame = action_frame
         """How the action becomes a current (``edt_gym.actions``): the training env's."""
@@ -76,6 +77,9 @@ class TrainedAgent:
         ``switch_chi_deg``: a number, 0 for none, or a (low, high) range). ``predict`` does
         not apply it: the campaigns fly such an agent behind
         ``agents.shield.SwitchShield``."""
+        self.training_energy_cap_deg = float(training_energy_cap_deg)
+        """[deg] the switch's energy cap in training (the env's ``switch_energy_cap_deg``;
+        0: none): the shield flies the agent behind it unless told another."""
         self.observes_switch_chi = bool(observes_switch_chi)
         """Whether its observation ends with the switch's limit (the env's
         ``observe_switch_chi``): the shield then tells it the limit it flies behind."""
@@ -131,7 +135,8 @@ class TrainedAgent:
                    env_observation_size(config.get("env_id", ENV_ID), env_kwargs),
                    env_kwargs.get("action_frame", "current"),
                    env_kwargs.get("switch_chi_deg", 0.0),
-                   env_kwargs.get("observe_switch_chi", False))
+                   env_kwargs.get("observe_switch_chi", False),
+                   env_kwargs.get("switch_energy_cap_deg", 0.0))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC

@@ -9,6 +9,12 @@ switch keeps those systems flying (at chi 5 on the validation design 02, peaks o
 38-41 deg over 20 days). The shield is that switch and nothing else: the same compiled
 decision function (``edt_gym.actions.energy_switch``), with the agent's current as the
 candidate; ``EDTDeorbit-v1``'s ``switch_chi_deg`` applies the same function in training.
+
+With an energy cap (``energy_cap_deg``, the energy of a pure pitch libration of that
+amplitude; ``switch_energy_cap_deg`` in training) the switch also withholds every current
+that would add energy to a libration already at the cap, inside chi too: the paper's
+switch judges by the angles alone, and a fast libration crossing the vertical can be
+pumped over the top there.
 """
 
 from __future__ import annotations
@@ -19,17 +25,24 @@ import numpy as np
 
 from edt_gym import observation as obs_layout
 from edt_gym.actions import energy_switch
+from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.params import check_range
 
 
 class SwitchShield:
     """``agent`` (any ``predict`` policy on EDTDeorbit observations) with its current
-    switched off outside chi unless it takes energy out of the libration."""
+    switched off outside chi unless it takes energy out of the libration (and, with an
+    energy cap, anywhere while the libration's energy is at the cap unless it takes energy
+    out)."""
 
-    def __init__(self, agent, chi_deg: float, name: str | None = None):
+    def __init__(self, agent, chi_deg: float, name: str | None = None,
+                 energy_cap_deg: float = 0.0):
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
+        self.energy_cap_deg = check_range("shield energy_cap_deg", energy_cap_deg, 0.0, 89.0)
+        """[deg] the switch's energy cap, as a pure pitch amplitude (0: none)."""
+        self._energy_cap = pitch_amplitude_energy(self.energy_cap_deg)
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""
@@ -58,7 +71,7 @@ class SwitchShield:
         candidates = a[:, 0].astype(np.float64)
         if self.action_frame == "emf":
             candidates = candidates * np.sign(batch[:, obs_layout.INDEX["emf"]])
-        allowed = energy_switch(candidates, batch, chis)
+        allowed = energy_switch(candidates, batch, chis, self._energy_cap)
         self.decisions += int(np.count_nonzero(candidates))
         self.switched_off += int(np.count_nonzero(~allowed))
         a[~allowed, 0] = 0.0
@@ -67,9 +80,12 @@ class SwitchShield:
     def summary(self) -> dict:
         """The share of the agent's currents the switch withheld (a campaign row's
         policy_summary)."""
-        return {"shield_chi_deg": self.chi_deg,
-                "withheld_fraction": self.switched_off / self.decisions if self.decisions
-                else 0.0}
+        summary = {"shield_chi_deg": self.chi_deg,
+                   "withheld_fraction": self.switched_off / self.decisions if self.decisions
+                   else 0.0}
+        if self.energy_cap_deg:
+            summary["shield_energy_cap_deg"] = self.energy_cap_deg
+        return summary
 
 
 __all__ = ["SwitchShield"]

@@ -13,7 +13,11 @@ in any worker, and the families they belong to (for fronts and sweeps).
   (``agents.shield.SwitchShield``). An agent trained behind the switch (the env's
   ``switch_chi_deg``) flies behind it at its training chi unless a shield spec names
   another; one trained over a range of limits needs a shield spec with a chi inside that
-  range (and, if it observes the limit, ``observe_switch_chi``, is told that chi).
+  range (and, if it observes the limit, ``observe_switch_chi``, is told that chi);
+- ``cap:DEG:SHIELDED``: a shielded agent (``shield:CHI:AGENT``, or an agent trained
+  behind a switch) with the switch's energy cap at the energy of a pure pitch libration
+  of DEG (``edt_gym.actions.energy_switch``; 0: none). An agent trained with a cap (the
+  env's ``switch_energy_cap_deg``) flies behind it unless a cap spec names another.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -61,6 +65,15 @@ def expand(specs) -> list[str]:
     return out
 
 
+def split_cap(spec: str) -> tuple[str, str] | None:
+    """(DEG text, SHIELDED spec) of a ``cap:DEG:SHIELDED`` spec; None for any other spec."""
+    s = str(spec)
+    if not s.startswith("cap:"):
+        return None
+    deg_text, _, inner = s.removeprefix("cap:").partition(":")
+    return deg_text, inner
+
+
 def split_shield(spec: str) -> tuple[str, str] | None:
     """(CHI text, AGENT spec) of a ``shield:CHI:AGENT`` spec; None for any other spec."""
     s = str(spec)
@@ -93,6 +106,17 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "strategy 3", w, f"strategy 3, w_E {w:g}")
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
+    if head == "cap":
+        deg_text, inner_spec = split_cap(s)
+        deg = check_range("energy cap", _number(deg_text, spec), 0.0, 89.0)
+        inner = describe(inner_spec) if inner_spec else None
+        if inner is None or not inner.family.endswith("(shield)") or split_cap(inner_spec):
+            raise ValueError(f"policy {spec!r}: the energy cap is the switch's; write "
+                             "cap:DEG:shield:CHI:AGENT (or cap:DEG:AGENT for an agent "
+                             "trained behind a switch)")
+        label = inner.label.split(", energy cap ")[0]
+        return PolicySpec(s, inner.family, inner.parameter,
+                          label + (f", energy cap {deg:g}" if deg else ""))
     if head == "shield":
         chi_text, agent = split_shield(s)
         if not agent:
@@ -119,7 +143,7 @@ def describe(spec: str) -> PolicySpec:
                          "fly behind: shield:CHI:" + s)
     if training_chi:
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
-                          f"{inner.label}, shield chi {training_chi:g}")
+                          f"{inner.label}, shield chi {training_chi:g}{_cap_label(s)}")
     return inner
 
 
@@ -148,6 +172,14 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple]:
     if isinstance(chi, list | tuple):
         return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1]))
     return PolicySpec(s, family, parameter, label), float(chi)
+
+
+def _cap_label(run: str) -> str:
+    """', energy cap DEG' for a run trained behind a capped switch, else ''."""
+    path = Path(run[:-5] if run.endswith("@best") else run)
+    config = json.loads(((path if path.is_dir() else path.parent) / "config.json").read_text())
+    deg = (config["hyperparams"].get("env_kwargs") or {}).get("switch_energy_cap_deg", 0.0)
+    return f", energy cap {deg:g}" if deg else ""
 
 
 def trained_switch_chi(run: str) -> float | tuple:
@@ -182,16 +214,25 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.reference import RigidTetherReference
 
         return RigidTetherReference(max_current)
+    if head == "cap":
+        from agents.shield import SwitchShield
+
+        deg_text, inner_spec = split_cap(s)
+        inner = build(inner_spec, max_current)
+        return SwitchShield(inner.agent, inner.chi_deg, desc.label, float(deg_text))
     if head == "shield":
         from agents.shield import SwitchShield
 
-        chi_text, agent = split_shield(s)
-        return SwitchShield(_load_agent(agent, desc.label), float(chi_text), desc.label)
+        chi_text, run = split_shield(s)
+        agent = _load_agent(run, desc.label)
+        return SwitchShield(agent, float(chi_text), desc.label,
+                            agent.training_energy_cap_deg)
     agent = _load_agent(s, desc.label)
     if agent.training_switch_chi_deg > 0.0:
         from agents.shield import SwitchShield
 
-        return SwitchShield(agent, agent.training_switch_chi_deg, desc.label)
+        return SwitchShield(agent, agent.training_switch_chi_deg, desc.label,
+                            agent.training_energy_cap_deg)
     return agent
 
 

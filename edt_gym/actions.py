@@ -20,6 +20,7 @@ import numba as nb
 import numpy as np
 
 from edt_gym.core.layout import KIND_CONSTANT_SWITCHED, TEST_PHYSICAL
+from edt_gym.core.libration import libration_energy
 from edt_gym.core.propagate import direct_current
 from edt_gym.observation import ANGLE_SCALE, EMF_SCALE, FIELD_SCALE
 
@@ -38,13 +39,22 @@ def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:
 
 
 @nb.njit(cache=True)
-def energy_switch(candidates, obs, chis):
+def energy_switch(candidates, obs, chis, energy_cap):
     """(N,) bool: which candidate currents (N,) (any unit; only the sign matters) the
     energy switch with limits chis (N,) [rad] (each episode's) lets through, given the
     observations (N, >= 10) the policy saw (``edt_gym.observation``'s scales): all while
     |theta| and |phi| are within chi, and outside it only those whose Lorentz torque
     takes energy out of the libration. A zero candidate is let through (it is already
-    off), and so is every candidate of a row whose limit is 0 (no switch)."""
+    off), and so is every candidate of a row whose limit is 0 (no switch).
+
+    energy_cap (h, ``edt_gym.core.libration.libration_energy``; 0: none) withholds, on the
+    rows with a switch, every candidate whose torque would add energy to the libration
+    while h is at or above the cap, inside chi too. The paper's switch judges by the
+    angles alone and lets a fast libration crossing the vertical be pumped; where the
+    Lorentz torque overpowers the gravity gradient (C_u I_max > 2) a policy can pump it
+    over the top within an orbit that way. With the cap, the current can raise h only
+    while it is below the cap, and above it the libration gains energy only from the
+    orbit (eccentricity, J2), not from the current."""
     allowed = np.ones(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
         c = candidates[j]
@@ -52,9 +62,17 @@ def energy_switch(candidates, obs, chis):
             continue
         o = obs[j]
         # obs entries are float32: promoted exactly, as observation.physical does.
+        theta = np.float64(o[0]) * ANGLE_SCALE
+        phi = np.float64(o[1]) * ANGLE_SCALE
+        theta_rate = np.float64(o[2])
+        phi_rate = np.float64(o[3])
+        b_theta = np.float64(o[8]) * FIELD_SCALE
+        b_phi = np.float64(o[9]) * FIELD_SCALE
         allowed[j] = direct_current(
-            KIND_CONSTANT_SWITCHED, c, chis[j], TEST_PHYSICAL, np.float64(o[0]) * ANGLE_SCALE,
-            np.float64(o[1]) * ANGLE_SCALE, np.float64(o[2]), np.float64(o[3]),
-            np.float64(o[7]) * EMF_SCALE, np.float64(o[8]) * FIELD_SCALE,
-            np.float64(o[9]) * FIELD_SCALE) != 0.0
+            KIND_CONSTANT_SWITCHED, c, chis[j], TEST_PHYSICAL, theta, phi, theta_rate,
+            phi_rate, np.float64(o[7]) * EMF_SCALE, b_theta, b_phi) != 0.0
+        if allowed[j] and energy_cap > 0.0 and \
+                c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and \
+                libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= energy_cap:
+            allowed[j] = False
     return allowed

@@ -13,6 +13,7 @@ import numpy as np
 
 from edt_gym.actions import ACTION_FRAMES
 from edt_gym.constants import R_EARTH
+from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.envs.core import (
     EnvConfig,
     EpisodeDraw,
@@ -99,6 +100,11 @@ class EnvConfigV1(EnvConfig):
     out of the libration; or a range in (0, 90), the limit drawn per episode. An agent
     trained so flies behind the same switch (the campaigns' ``shield:CHI:AGENT``). 0: no
     switch, the current as the action asks."""
+    switch_energy_cap_deg: float = 0.0
+    """[deg] the switch's energy cap (``edt_gym.actions.energy_switch``): a current whose
+    torque would add energy to the libration is withheld, inside chi too, while the
+    libration's energy h is at or above that of a pure pitch libration of this amplitude
+    (1.5 sin^2). The campaigns' ``cap:DEG:shield:CHI:AGENT``. 0: no cap. Needs a switch."""
     observe_switch_chi: bool = False
     """Append the episode's switch limit to the observation (index 21, chi / 30 deg), so
     that one policy trained over a range of limits can be flown behind the one a user
@@ -129,7 +135,8 @@ class EnvConfigV1(EnvConfig):
         libration_energy_weight=(0.0, 1e6, False),
         libration_energy_threshold_deg=(0.0, 89.0, False),
         high_authority_fraction=(0.0, 1.0, False),
-        high_authority_min=(0.0, 100.0, True))
+        high_authority_min=(0.0, 100.0, True),
+        switch_energy_cap_deg=(0.0, 89.0, False))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
@@ -161,6 +168,10 @@ class EnvConfigV1(EnvConfig):
         if hi > 0.0 and not 0.0 < lo <= hi < 90.0:
             raise ValueError(f"switch_chi_deg = {self.switch_chi_deg!r}: the switch's limit "
                              "must lie in (0, 90) deg (0 alone: no switch)")
+        if self.switch_energy_cap_deg > 0.0 and hi == 0.0:
+            raise ValueError(f"switch_energy_cap_deg = {self.switch_energy_cap_deg:g} needs a "
+                             "switch to cap: switch_chi_deg in (0, 90) deg, a number or a "
+                             "range")
         object.__setattr__(self, "observe_switch_chi",
                            check_bool("observe_switch_chi", self.observe_switch_chi))
         if self.observe_switch_chi and hi == 0.0:
@@ -224,7 +235,11 @@ class EnvConfigV1(EnvConfig):
 
     @property
     def energy_floor(self) -> float:
-        return 1.5 * math.sin(math.radians(self.libration_energy_threshold_deg)) ** 2
+        return pitch_amplitude_energy(self.libration_energy_threshold_deg)
+
+    @property
+    def switch_energy_cap(self) -> float:
+        return pitch_amplitude_energy(self.switch_energy_cap_deg)
 
     def deorbit_scale(self, draw: EpisodeDraw) -> float:
         if self.deorbit_scaling == "none":

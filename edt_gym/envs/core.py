@@ -172,6 +172,12 @@ class EnvConfig:
         """The libration energy below which the energy term charges nothing (none in v0)."""
         return 0.0
 
+    @property
+    def switch_energy_cap(self) -> float:
+        """The libration energy at which the switch withholds every pumping current (0:
+        no cap; v0 has no switch)."""
+        return 0.0
+
     def deorbit_scale(self, draw: EpisodeDraw) -> float:
         """The factor on the reward's deorbit term for this episode (1 in v0)."""
         return 1.0
@@ -407,7 +413,8 @@ class EpisodeBatch:
                                    self.config.action_frame)
         if self.switch_chis.any():
             # Decided on the observation the policy saw, as the campaigns' shield does.
-            currents = np.where(energy_switch(currents, self.out.obs, self.switch_chis),
+            currents = np.where(energy_switch(currents, self.out.obs, self.switch_chis,
+                                              self.config.switch_energy_cap),
                                 currents, 0.0)
         return self.step(currents, active)
 

@@ -71,6 +71,7 @@ from edt_gym.core.layout import (
     O_TIME,
     O_TUMBLED,
 )
+from edt_gym.core.libration import libration_energy
 from edt_gym.observation import observe_readout
 
 REWARDS = ("paper", "hinge")
@@ -122,17 +123,6 @@ def dipole_deorbit_scale(inclination_rad: float, tilt_deg: float = DIPOLE_TILT_D
     c, s = math.cos(inclination_rad), math.sin(inclination_rad)
     t = math.radians(tilt_deg)
     return 1.0 / math.sqrt((c * math.cos(t)) ** 2 + 0.5 * (s * math.sin(t)) ** 2)
-
-
-@nb.njit(cache=True)
-def libration_energy(theta, phi, theta_dot, phi_dot, omega):
-    """h = H / omega^2 + 2 >= 0: the Jacobi integral of the libration on a circular orbit
-    (H = (thd^2 cos^2 phi + phd^2)/2 - omega^2 cos^2 phi (1 + 3 cos^2 theta)/2, conserved
-    without perturbations), zero at rest in the local vertical, 1.5 sin^2 of a pure pitch
-    amplitude, 2 sin^2 of a pure roll amplitude; rates [rad/s], omega the orbital rate."""
-    c2 = math.cos(phi) ** 2
-    kinetic = 0.5 * (theta_dot * theta_dot * c2 + phi_dot * phi_dot) / (omega * omega)
-    return kinetic - 0.5 * c2 * (1.0 + 3.0 * math.cos(theta) ** 2) + 2.0
 
 
 @nb.njit(cache=True)

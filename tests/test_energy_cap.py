@@ -1,0 +1,177 @@
+"""The switch's energy cap (``edt_gym.actions.energy_switch``'s energy_cap, the env's
+``switch_energy_cap_deg``, the campaigns' ``cap:DEG:SHIELDED``).
+
+The physics is checked against the libration's Jacobi integral h
+(``edt_gym.core.libration``): with the cap, a current can raise h only while h is below
+the cap. An adversary that pumps the libration at every step (the sign of its current is
+that of b_theta theta_dot + b_phi phi_dot) tumbles a high-authority system within hours
+behind the paper's switch, and behind the capped switch stays far from the separatrix."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import edt_gym  # noqa: F401
+from agents.shield import SwitchShield
+from edt_gym.actions import energy_switch
+from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
+from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
+
+# Validation design 05's system on its orbit (C_u I_max 3.5, 96 deg): every generalist
+# but two of eighteen seeds tumbled there behind the paper's switch.
+HIGH_AUTHORITY = dict(main_mass=689.08, sub_mass=0.6377, tether_length=691.65,
+                      tether_linear_density=6.546e-4, tether_diameter=6.96e-4,
+                      max_current=0.2753, inclination_deg=96.32, initial_altitude=475.9e3,
+                      goal_drop=57.0e3, eccentricity=0.00172, arg_perigee_deg=201.3,
+                      epoch="2019-01-01T00:00:00", field_model="igrf14", f107=244.7, ap=31.7,
+                      libration_deg=10.0, libration_rate=0.2,
+                      arg_latitude_deg=(0.0, 360.0), switch_chi_deg=20.0)
+
+
+def _h(obs):
+    return libration_energy(float(obs[0]) * ANGLE_SCALE, float(obs[1]) * ANGLE_SCALE,
+                            float(obs[2]), float(obs[3]), 1.0)
+
+
+def test_pitch_amplitude_energy_is_the_jacobi_integral_at_the_turning_point():
+    """1.5 sin^2 A is h of a pitch at rest at amplitude A (the integral's own formula)."""
+    for deg in (5.0, 30.0, 45.0, 89.0):
+        assert pitch_amplitude_energy(deg) == pytest.approx(
+            libration_energy(np.radians(deg), 0.0, 0.0, 0.0, 1.0), rel=1e-12)
+    assert pitch_amplitude_energy(0.0) == 0.0
+
+
+def test_the_cap_withholds_only_pumping_currents_at_or_above_it():
+    """Inside chi (theta = phi = 0, so the paper's switch passes everything), a pitch rate
+    of 1 orbital rate gives h = 0.5: with a cap below it the current whose torque adds
+    energy (same sign as b_theta theta_dot) is withheld and the damping one passes; with a
+    cap above it, or none, both pass. A row without a switch is never capped."""
+    obs = np.zeros((2, N_OBS_V1), dtype=np.float32)
+    obs[:, 2] = 1.0  # theta_dot / omega
+    obs[:, 8] = 1.0  # b_theta > 0: a positive current pumps
+    assert _h(obs[0]) == pytest.approx(0.5)
+    candidates = np.array([1.0, -1.0])
+    chis = np.radians([20.0, 20.0])
+    low, high = pitch_amplitude_energy(30.0), pitch_amplitude_energy(60.0)
+    assert low < 0.5 < high
+    np.testing.assert_array_equal(energy_switch(candidates, obs, chis, low), [False, True])
+    np.testing.assert_array_equal(energy_switch(candidates, obs, chis, high), [True, True])
+    np.testing.assert_array_equal(energy_switch(candidates, obs, chis, 0.0), [True, True])
+    np.testing.assert_array_equal(energy_switch(candidates, obs, np.zeros(2), low),
+                                  [True, True])
+
+
+def _pump(days, **extra):
+    """The pumping adversary on the high-authority system, 3 starts: (tumbled, largest h,
+    steps) per start."""
+    env = gym.make("EDTDeorbit-v1", max_episode_steps=int(days * 1440), **HIGH_AUTHORITY,
+                   **extra)
+    out = []
+    for seed in range(3):
+        obs, _ = env.reset(seed=seed)
+        largest, steps = _h(obs), 0
+        while True:
+            pump = np.sign(obs[8] * obs[2] + obs[9] * obs[3]) or 1.0
+            obs, _, terminated, truncated, info = env.step(np.array([pump], np.float32))
+            largest, steps = max(largest, _h(obs)), steps + 1
+            if terminated or truncated:
+                break
+        out.append((info["tumble_penalty"] < 0, largest, steps))
+    return out
+
+
+def test_a_pumping_adversary_tumbles_behind_the_switch_and_not_behind_the_cap():
+    """Behind the paper's switch at chi 20 the adversary tumbles every start within 0.1 d
+    (h above the separatrix's 1.5). Behind the same switch capped at 30 deg (h 0.375) it
+    flies half a day in every start with h at most 0.7: the cap plus one step's pumping
+    at C_u I_max 3.5 (0.46-0.54 over 2 days when measured), under half the separatrix."""
+    for tumbled, largest, steps in _pump(0.1):
+        assert tumbled and largest > 1.5 and steps < 144
+    for tumbled, largest, steps in _pump(0.5, switch_energy_cap_deg=30.0):
+        assert not tumbled and steps == 720
+        assert pitch_amplitude_energy(30.0) < largest < 0.7
+
+
+def test_the_envs_cap_is_the_shields_step_for_step_and_reaches_make_vec_and_sb3():
+    """The env with switch chi 20 and cap 30, stepped by the adversary's constant +1,
+    flies float for float as the env without a switch stepped through SwitchShield(20,
+    cap 30); gym.make_vec and the SB3 adapter give the single env's observations."""
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    class Full:
+        action_frame, n_obs, name = "current", N_OBS_V1, "full"
+
+        def predict(self, observation, state=None, episode_start=None, deterministic=True):
+            n = np.atleast_2d(observation).shape[0]
+            a = np.ones((n, 1), np.float32)
+            return (a[0] if np.ndim(observation) == 1 else a), state
+
+    def fly(policy, steps=200, **kwargs):
+        env = gym.make("EDTDeorbit-v1", **kwargs)
+        obs, _ = env.reset(seed=2)
+        out = [obs]
+        for _ in range(steps):
+            obs, _, terminated, truncated, _ = env.step(policy.predict(obs)[0])
+            out.append(obs)
+            if terminated or truncated:
+                break
+        return np.array(out)
+
+    capped = dict(HIGH_AUTHORITY, switch_energy_cap_deg=30.0)
+    inside = fly(Full(), **capped)
+    bare = {k: v for k, v in HIGH_AUTHORITY.items() if k != "switch_chi_deg"}
+    shield = SwitchShield(Full(), 20.0, energy_cap_deg=30.0)
+    np.testing.assert_array_equal(inside, fly(shield, **bare))
+    assert shield.summary()["shield_energy_cap_deg"] == 30.0
+    uncapped = fly(Full(), **HIGH_AUTHORITY)
+    assert len(inside) == 201  # no tumble behind the cap
+    assert not np.array_equal(inside[:len(uncapped)], uncapped[:len(inside)])
+
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **capped)
+    vec.reset(seed=2)
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **capped)
+    sb3.seed(2)
+    sb3.reset()
+    for _ in range(200):
+        obs_vec, *_ = vec.step(np.ones((2, 1), np.float32))
+        obs_sb3, *_ = sb3.step(np.ones((2, 1), np.float32))
+    np.testing.assert_array_equal(obs_vec[0], inside[-1])
+    np.testing.assert_array_equal(obs_sb3[0], inside[-1])
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    (dict(switch_energy_cap_deg=30.0), "switch_energy_cap_deg = 30 needs a switch"),
+    (dict(switch_chi_deg=20.0, switch_energy_cap_deg=90.0), "switch_energy_cap_deg"),
+    (dict(switch_chi_deg=20.0, switch_energy_cap_deg=-1.0), "switch_energy_cap_deg"),
+])
+def test_bad_caps_are_refused(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        gym.make("EDTDeorbit-v1", **kwargs)
+    with pytest.raises(ValueError, match="shield energy_cap_deg"):
+        SwitchShield(object(), 20.0, energy_cap_deg=90.0)
+
+
+def test_cap_specs_parse_build_and_an_agent_trained_capped_flies_capped(generalist_run):
+    """cap:DEG:shield:CHI:RUN builds the run's agent behind the switch at chi with the
+    cap; a run trained with a cap flies behind it (bare, or behind a shield chi), and
+    cap:0 removes it. A cap on anything but a shielded agent is refused."""
+    from campaigns.policies import build, describe
+
+    run = generalist_run("ppo-capped-seed0", switch_chi_deg=15.0, switch_energy_cap_deg=40.0)
+    bare = build(str(run))
+    assert (bare.chi_deg, bare.energy_cap_deg) == (15.0, 40.0)
+    assert describe(str(run)).label.endswith("shield chi 15, energy cap 40")
+    assert build(f"shield:25:{run}").energy_cap_deg == 40.0
+    other = build(f"cap:30:shield:25:{run}")
+    assert (other.chi_deg, other.energy_cap_deg) == (25.0, 30.0)
+    assert describe(f"cap:30:shield:25:{run}").label.endswith("shield chi 25, energy cap 30")
+    assert build(f"cap:0:{run}").energy_cap_deg == 0.0
+    plain = generalist_run("ppo-plain-seed0")
+    for bad, match in ((f"cap:30:{plain}", "energy cap is the switch's"),
+                       ("cap:30:strategy2:20", "energy cap is the switch's"),
+                       (f"cap:95:shield:20:{plain}", "energy cap"),
+                       (f"cap:x:shield:20:{plain}", "not a number")):
+        with pytest.raises(ValueError, match=match):
+            describe(bad)
