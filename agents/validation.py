@@ -39,9 +39,15 @@ def _configuration(policy: str) -> tuple[str, int]:
     """('ppo-generalist7', 0) of a training run folder's spec .../ppo-generalist7-seed0;
     ('ppo-generalist7 shield 10', 0) of shield:10:.../ppo-generalist7-seed0;
     ('ppo-generalist9 shield per design', 0) of shield:CHI:.../ppo-generalist9-seed0 for an
-    agent trained over a range of limits, flown behind each design's own."""
-    from campaigns.policies import split_shield
+    agent trained over a range of limits, flown behind each design's own; behind an energy
+    cap (cap:30:...), the configuration's name ends 'energy cap 30'."""
+    from campaigns.policies import split_cap, split_shield
 
+    cap = split_cap(policy)
+    if cap:
+        deg, inner = cap
+        config, seed = _configuration(inner)
+        return f"{config} energy cap {float(deg):g}", seed
     shield = split_shield(policy)
     if shield:
         chi, agent = shield
@@ -82,10 +88,13 @@ def load_validation_runs(folders) -> tuple[list[dict], float]:
 
 
 def _per_design_pattern(policy: str) -> str:
-    """shield:*:RUN for a shield spec of a run trained over a range of limits; else the
-    spec."""
-    from campaigns.policies import split_shield
+    """shield:*:RUN for a shield spec of a run trained over a range of limits (behind a
+    cap: cap:DEG:shield:*:RUN); else the spec."""
+    from campaigns.policies import split_cap, split_shield
 
+    cap = split_cap(policy)
+    if cap:
+        return f"cap:{cap[0]}:{_per_design_pattern(cap[1])}"
     shield = split_shield(policy)
     if shield and _trained_over_limits(shield[1]):
         return f"shield:*:{shield[1]}"
@@ -126,7 +135,7 @@ def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
     for r in rows:
         by_policy.setdefault(pattern[r["policy"]], []).append(r)
     pairs = {p: sorted((r["case"], r["start"]) for r in g) for p, g in by_policy.items()}
-    doubled = [p for p, v in pairs.items() if p.startswith("shield:*:") and
+    doubled = [p for p, v in pairs.items() if "shield:*:" in p and
                len(set(v)) < len(v)]
     if doubled:
         raise ValueError(f"{doubled} flew some (design, start) pairs twice (behind two "

@@ -69,7 +69,8 @@ figures into runs/NAME/ (or --out) and prints the table. Exits 1 if any run fail
 Policies: strategy1:CHI, strategy2:CHI (comma lists sweep chi: strategy2:12,15,18),
 strategy3[:W_E], rigid (the rigid-tether reference), a training run folder (PATH@best
 for its best evaluation model; an agent trained behind the energy switch flies behind it),
-or shield:CHI:RUN (that agent behind the paper's energy switch at chi). With none: the
+shield:CHI:RUN (that agent behind the paper's energy switch at chi), or cap:DEG:SHIELDED
+(a shielded agent with the switch's energy cap at a DEG pitch libration's). With none: the
 shipped agents but hinge 20, strategies 1 (chi 18) and 2 (chi 18, 25) and the rigid
 reference, at 44 and 65 deg, K = 16 random starts.""")
     p.add_argument("policies", nargs="*", help="policy specs (see above)")

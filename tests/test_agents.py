@@ -97,7 +97,8 @@ def test_hyperparameter_files_are_zoo_format():
 def test_every_generalist_variant_makes_a_valid_v1_configuration():
     """Each generalist variant's env_kwargs, as the sweep reads them, pass EDTDeorbit-v1's
     checks (a misspelt or out-of-range argument would otherwise surface only at training),
-    and the reward options of generalist10-14 arrive as written."""
+    and the reward options of generalist10-14 and the energy cap of generalist15 arrive as
+    written."""
     import yaml
 
     from edt_gym.envs.config_v1 import EnvConfigV1
@@ -114,6 +115,8 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist13"].libration_energy_weight == 0.0
     assert configs["generalist14"].libration_energy_high_authority
     assert configs["generalist14"].libration_energy_weight == 3.0
+    assert configs["generalist15"].switch_energy_cap_deg == 30.0
+    assert configs["generalist15"].switch_chi_deg == configs["generalist12"].switch_chi_deg
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

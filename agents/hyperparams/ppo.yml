@@ -256,3 +256,16 @@ edt-gym:
       env_kwargs:
         <<: *generalist12-kwargs
         libration_energy_high_authority: true
+    # The fifteenth: the twelfth's, trained behind the switch with its energy cap at a 30 deg
+    # pitch libration's (switch_energy_cap_deg: a current that would pump a libration whose
+    # energy has reached it is withheld, inside chi too). The paper's switch judges by the
+    # angles alone: an adversary that pumps at every step tumbles validation 05's system
+    # (C_u I_max 3.5) within 0.05 d behind it at chi 20, as generalist9-14 did in 16 of 18
+    # seeds within 0.04-10 d; behind the cap at 30 it holds validation 05 and 03 (4.2) for
+    # two days at an energy under half the separatrix's (at 45, 03 tumbles).
+    generalist15:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist12-kwargs
+        switch_energy_cap_deg: 30.0
