@@ -101,6 +101,23 @@ class DirectStrategy:
         return (actions[0] if single else actions), state
 
 
+@dataclass(frozen=True)
+class FullCandidate:
+    """The direct strategies' candidate current at I_0 = I_max as a ``predict`` policy, for
+    a switch applied outside the compiled loop (``agents.shield.SwitchShield``, with the
+    energy cap): a = 1 in the 'current' frame is strategy 1's I_c, in the 'emf' frame
+    strategy 2's |I_0| sgn(E_m)."""
+
+    action_frame: str = "emf"
+    n_obs: int = obs_layout.N_OBS
+    name: str = "full candidate current"
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        batch, single = obs_layout.check_observations(observation, self.n_obs)
+        actions = np.ones((batch.shape[0], 1), dtype=np.float32)
+        return (actions[0] if single else actions), state
+
+
 def strategy_1(chi_deg: float = 18.0, current: float = 0.1, switch_test: str = "literal"):
     """The paper's strategy 1 (17): I_c = I_0 under the energy switch with limit chi."""
     return DirectStrategy("constant", current, chi_deg, switch_test)

@@ -15,9 +15,11 @@ in any worker, and the families they belong to (for fronts and sweeps).
   another; one trained over a range of limits needs a shield spec with a chi inside that
   range (and, if it observes the limit, ``observe_switch_chi``, is told that chi);
 - ``cap:DEG:SHIELDED``: a shielded agent (``shield:CHI:AGENT``, or an agent trained
-  behind a switch) with the switch's energy cap at the energy of a pure pitch libration
-  of DEG (``edt_gym.actions.energy_switch``; 0: none). An agent trained with a cap (the
-  env's ``switch_energy_cap_deg``) flies behind it unless a cap spec names another.
+  behind a switch) or a direct strategy (``strategy2:CHI``, ``strategy1:CHI:physical``)
+  with the switch's energy cap at the energy of a pure pitch libration of DEG
+  (``edt_gym.actions.energy_switch``; 0: none), in the family '... (energy cap DEG)'. An
+  agent trained with a cap (the env's ``switch_energy_cap_deg``) flies behind it unless a
+  cap spec names another.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -53,9 +55,14 @@ class PolicySpec:
 
 
 def expand(specs) -> list[str]:
-    """Specs with comma lists of parameters expanded (``strategy2:12,15`` -> two)."""
+    """Specs with comma lists of parameters expanded (``strategy2:12,15`` -> two, and
+    ``cap:30:strategy2:12,15`` -> two capped)."""
     out = []
     for spec in specs:
+        cap = split_cap(spec)
+        if cap and cap[1].partition(":")[0] in DIRECT:
+            out += [f"cap:{cap[0]}:{inner}" for inner in expand([cap[1]])]
+            continue
         head, sep, rest = str(spec).partition(":")
         if head in (*DIRECT, "strategy3") and "," in rest:
             value, _, tail = rest.partition(":")
@@ -107,16 +114,7 @@ def describe(spec: str) -> PolicySpec:
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
     if head == "cap":
-        deg_text, inner_spec = split_cap(s)
-        deg = check_range("energy cap", _number(deg_text, spec), 0.0, 89.0)
-        inner = describe(inner_spec) if inner_spec else None
-        if inner is None or not inner.family.endswith("(shield)") or split_cap(inner_spec):
-            raise ValueError(f"policy {spec!r}: the energy cap is the switch's; write "
-                             "cap:DEG:shield:CHI:AGENT (or cap:DEG:AGENT for an agent "
-                             "trained behind a switch)")
-        label = inner.label.split(", energy cap ")[0]
-        return PolicySpec(s, inner.family, inner.parameter,
-                          label + (f", energy cap {deg:g}" if deg else ""))
+        return _describe_cap(s, spec)
     if head == "shield":
         chi_text, agent = split_shield(s)
         if not agent:
@@ -145,6 +143,27 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
                           f"{inner.label}, shield chi {training_chi:g}{_cap_label(s)}")
     return inner
+
+
+def _describe_cap(s: str, spec: str) -> PolicySpec:
+    """A ``cap:DEG:SHIELDED`` spec: the shielded agent's or direct strategy's, capped."""
+    deg_text, inner_spec = split_cap(s)
+    deg = check_range("energy cap", _number(deg_text, spec), 0.0, 89.0)
+    inner = describe(inner_spec) if inner_spec and not split_cap(inner_spec) else None
+    direct = inner is not None and inner_spec.partition(":")[0] in DIRECT
+    if direct and not inner.family.endswith("(physical)") and \
+            inner_spec.startswith("strategy1"):
+        raise ValueError(f"policy {spec!r}: the capped switch takes the physical test; "
+                         f"write cap:{deg_text}:{inner_spec}:physical")
+    if inner is None or not (direct or inner.family.endswith("(shield)")):
+        raise ValueError(f"policy {spec!r}: the energy cap is the switch's; write "
+                         "cap:DEG:shield:CHI:AGENT, cap:DEG:AGENT for an agent trained "
+                         "behind a switch, or cap:DEG:strategy2:CHI")
+    label = inner.label.split(", energy cap ")[0]
+    if not deg:
+        return PolicySpec(s, inner.family, inner.parameter, label)
+    return PolicySpec(s, f"{inner.family} (energy cap {deg:g})", inner.parameter,
+                      f"{label}, energy cap {deg:g}")
 
 
 def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple]:
@@ -218,6 +237,13 @@ def build(spec: str, max_current: float = 0.1):
         from agents.shield import SwitchShield
 
         deg_text, inner_spec = split_cap(s)
+        inner_head = inner_spec.partition(":")[0]
+        if inner_head in DIRECT:
+            from baselines.direct import FullCandidate
+
+            frame = "current" if inner_head == "strategy1" else "emf"
+            chi = float(inner_spec.split(":")[1])
+            return SwitchShield(FullCandidate(frame), chi, desc.label, float(deg_text))
         inner = build(inner_spec, max_current)
         return SwitchShield(inner.agent, inner.chi_deg, desc.label, float(deg_text))
     if head == "shield":

@@ -156,7 +156,8 @@ def test_bad_caps_are_refused(kwargs, message):
 def test_cap_specs_parse_build_and_an_agent_trained_capped_flies_capped(generalist_run):
     """cap:DEG:shield:CHI:RUN builds the run's agent behind the switch at chi with the
     cap; a run trained with a cap flies behind it (bare, or behind a shield chi), and
-    cap:0 removes it. A cap on anything but a shielded agent is refused."""
+    cap:0 removes it. A cap on anything but a shielded agent or a direct strategy is
+    refused."""
     from campaigns.policies import build, describe
 
     run = generalist_run("ppo-capped-seed0", switch_chi_deg=15.0, switch_energy_cap_deg=40.0)
@@ -170,8 +171,48 @@ def test_cap_specs_parse_build_and_an_agent_trained_capped_flies_capped(generali
     assert build(f"cap:0:{run}").energy_cap_deg == 0.0
     plain = generalist_run("ppo-plain-seed0")
     for bad, match in ((f"cap:30:{plain}", "energy cap is the switch's"),
-                       ("cap:30:strategy2:20", "energy cap is the switch's"),
+                       ("cap:30:rigid", "energy cap is the switch's"),
                        (f"cap:95:shield:20:{plain}", "energy cap"),
                        (f"cap:x:shield:20:{plain}", "not a number")):
         with pytest.raises(ValueError, match=match):
             describe(bad)
+
+
+def test_a_capped_direct_strategy_is_the_strategy_behind_the_capped_shield():
+    """cap:DEG:strategy2:CHI is FullCandidate (a = 1 in the EMF frame) behind SwitchShield
+    with the cap: at cap 0 its actions are strategy 2's with the physical test on random
+    observations (an independent path: the compiled direct_current of the strategy's
+    predict), and a cap withholds a further share of them. strategy1 needs the physical
+    test; comma lists expand under the cap, in their own family."""
+    from baselines.direct import strategy_2
+    from campaigns.policies import build, describe, expand
+
+    rng = np.random.default_rng(3)
+    obs = rng.normal(size=(3000, 14)).astype(np.float32)
+    obs[:, 0:2] = rng.uniform(-1.0, 1.0, size=(3000, 2)).astype(np.float32)
+    uncapped, _ = build("cap:0:strategy2:20", 0.1).predict(obs)
+    reference, _ = strategy_2(20.0, current=0.1, switch_test="physical").predict(obs)
+    np.testing.assert_array_equal(np.abs(uncapped[:, 0]), np.abs(reference[:, 0]))
+    capped = build("cap:30:strategy2:20", 0.1)
+    assert isinstance(capped, SwitchShield) and capped.energy_cap_deg == 30.0
+    actions, _ = capped.predict(obs)
+    h = np.array([_h(o) for o in obs])
+    pumps = np.sign(obs[:, 7]) * (obs[:, 8] * obs[:, 2] + obs[:, 9] * obs[:, 3]) >= 0.0
+    capped_rows = (h >= pitch_amplitude_energy(30.0)) & pumps
+    assert np.all(actions[capped_rows, 0] == 0.0)
+    np.testing.assert_array_equal(actions[~capped_rows], uncapped[~capped_rows])
+    assert np.count_nonzero(capped_rows & (uncapped[:, 0] != 0.0)) > 30  # it withheld some
+    assert describe("cap:30:strategy2:20").family == "strategy 2 (energy cap 30)"
+    assert build("cap:30:strategy1:20:physical", 0.1).agent.action_frame == "current"
+    with pytest.raises(ValueError, match="physical test"):
+        describe("cap:30:strategy1:20")
+    assert expand(["cap:30:strategy2:8,12"]) == ["cap:30:strategy2:8", "cap:30:strategy2:12"]
+
+
+def test_the_validation_rule_names_a_cap_in_the_configuration():
+    """cap:30:shield:20:.../ppo-generalist12-seed1 is configuration 'ppo-generalist12
+    shield 20 energy cap 30', seed 1."""
+    from agents.validation import _configuration
+
+    assert _configuration("cap:30:shield:20:/x/ppo-generalist12-seed1") == \
+        ("ppo-generalist12 shield 20 energy cap 30", 1)
