@@ -52,7 +52,7 @@ def _configuration(policy: str) -> tuple[str, int]:
     if shield:
         chi, agent = shield
         config, seed = _configuration(agent)
-        if _trained_over_limits(agent):
+        if chi == "*" or _trained_over_limits(agent):
             return f"{config} shield per design", seed
         return f"{config} shield {float(chi):g}", seed
     path = Path(policy.split("@")[0])
@@ -101,6 +101,35 @@ def _per_design_pattern(policy: str) -> str:
     return policy
 
 
+def _split_shielded(policy: str) -> tuple[str, str, str] | None:
+    """(cap prefix or '', CHI text, RUN) of a ``[cap:DEG:]shield:CHI:RUN`` spec."""
+    from campaigns.policies import split_cap, split_shield
+
+    cap = split_cap(policy)
+    prefix, inner = (f"cap:{cap[0]}:", cap[1]) if cap else ("", policy)
+    shield = split_shield(inner)
+    return (prefix, *shield) if shield else None
+
+
+def _gone_runs_per_design(rows, pattern) -> dict:
+    """{spec: its per-design name} for agents whose run folder is not on this machine (the
+    committed sources of earlier rounds): their config cannot say whether they were
+    trained over a range of limits, and the runs do. An agent flown behind several limits
+    with each (design, start) flown once was flown behind a limit per design; one flown
+    behind several limits over the same starts (generalist7 behind 5, 10 and 20) was not."""
+    groups: dict = {}
+    for spec, name in pattern.items():
+        parts = _split_shielded(spec)
+        if name == spec and parts and not Path(parts[2].split("@")[0]).exists():
+            groups.setdefault((parts[0], parts[2]), []).append(spec)
+    out = {}
+    for (prefix, run), specs in groups.items():
+        flown = [(r["case"], r["start"]) for r in rows if r["policy"] in specs]
+        if len(specs) > 1 and len(flown) == len(set(flown)):
+            out.update({spec: f"{prefix}shield:*:{run}" for spec in specs})
+    return out
+
+
 def _trained_over_limits(agent: str) -> bool:
     """Whether a run's agent was trained over a range of switch limits (a run folder
     without its config.json, as in the rule's hand-made tests, was not)."""
@@ -131,6 +160,7 @@ def validation_scores(rows: list[dict], max_days: float) -> list[dict]:
         raise ValueError(f"validation runs of {failed} failed; rerun them before choosing")
     # One read of each run's config.json per spec, not per row.
     pattern = {p: _per_design_pattern(p) for p in {r["policy"] for r in rows}}
+    pattern.update(_gone_runs_per_design(rows, pattern))
     by_policy: dict = {}
     for r in rows:
         by_policy.setdefault(pattern[r["policy"]], []).append(r)

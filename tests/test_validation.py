@@ -165,3 +165,36 @@ def test_an_agent_behind_a_limit_chosen_per_design_is_one_configuration(generali
     rows += [_row(f"shield:20:{run}", "validation 01", k, 12.0) for k in range(3)]
     with pytest.raises(ValueError, match="twice"):
         validation_scores(rows, 200.0)
+
+
+def test_the_committed_sources_rank_as_round_8_did_without_the_run_folders(tmp_path,
+                                                                          monkeypatch):
+    """Rounds 1-8's committed campaign folders, with none of their training run folders on
+    this machine, give round 8's committed ranking line for line: an agent flown behind
+    one limit per design is recognised from its runs (each start flown once), and
+    generalist7 behind 5, 10 and 20 stays three configurations."""
+    import glob
+
+    from agents.validation import (
+        load_validation_runs,
+        scores_markdown,
+        select_on_validation,
+        validation_scores,
+    )
+    from edt_gym.cli import REPO
+
+    v = REPO / "results" / "campaigns"
+    folders = [v / "validation_g7" / "sources" / n
+               for n in ("val_g4", "val_g7_s01", "val_g7_s2", "val_g7_shield_s01")]
+    folders += [v / "validation_g8" / "sources" / n for n in ("val_g8_s01", "val_g8_s2")]
+    folders += [v / "validation_g9" / "sources" / "val_g9_amended"]
+    folders += sorted(glob.glob(str(v / "validation_g1[01234]" / "sources" / "*")))
+    # The specs' relative runs/sweeps/... folders are not here; results/agents/... is.
+    (tmp_path / "results").symlink_to(REPO / "results")
+    monkeypatch.chdir(tmp_path)
+    rows, max_days = load_validation_runs(folders)
+    scores = validation_scores(rows, max_days)
+    table = scores_markdown(scores, select_on_validation(scores))
+    committed = [line for line in (v / "validation_g14" / "ranking.md").read_text().splitlines()
+                 if line.startswith("|")]
+    assert table.strip().splitlines() == committed
