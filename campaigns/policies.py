@@ -133,7 +133,7 @@ def describe(spec: str) -> PolicySpec:
                              f"{training_chi[0]:g}-{training_chi[1]:g} deg; valid: a shield "
                              "chi in that range")
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
-                          f"{inner.label}, shield chi {chi:g}")
+                          f"{inner.label}, shield chi {chi:g}{_cap_label(agent)}")
     inner, training_chi = _describe_run(s, spec)
     if isinstance(training_chi, tuple):
         raise ValueError(f"policy {spec!r}: the agent was trained behind switch limits "

@@ -165,6 +165,7 @@ def test_cap_specs_parse_build_and_an_agent_trained_capped_flies_capped(generali
     assert (bare.chi_deg, bare.energy_cap_deg) == (15.0, 40.0)
     assert describe(str(run)).label.endswith("shield chi 15, energy cap 40")
     assert build(f"shield:25:{run}").energy_cap_deg == 40.0
+    assert describe(f"shield:25:{run}").label.endswith("shield chi 25, energy cap 40")
     other = build(f"cap:30:shield:25:{run}")
     assert (other.chi_deg, other.energy_cap_deg) == (25.0, 30.0)
     assert describe(f"cap:30:shield:25:{run}").label.endswith("shield chi 25, energy cap 30")

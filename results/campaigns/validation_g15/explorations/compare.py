@@ -1,7 +1,10 @@
 """Writes explorations.md: the held-out explorations of validation round 9 (K = 32, 365 d,
 behind round 4's limits), per design, against strategy 2 at its best chi and generalist12
 uncapped behind the same limit, paired by start, with bootstrap intervals on the median
-ratio. Run from the repository root: python results/campaigns/validation_g15/explorations/compare.py"""
+ratio. From the repository root:
+
+    python results/campaigns/validation_g15/explorations/compare.py
+"""
 
 from pathlib import Path
 
