@@ -72,22 +72,23 @@ def expand(specs) -> list[str]:
     return out
 
 
+def _split_wrapper(spec, head: str) -> tuple[str, str] | None:
+    """(NUMBER text, inner spec) of a ``HEAD:NUMBER:INNER`` spec; None for any other."""
+    s = str(spec)
+    if not s.startswith(head + ":"):
+        return None
+    number, _, inner = s.removeprefix(head + ":").partition(":")
+    return number, inner
+
+
 def split_cap(spec: str) -> tuple[str, str] | None:
     """(DEG text, SHIELDED spec) of a ``cap:DEG:SHIELDED`` spec; None for any other spec."""
-    s = str(spec)
-    if not s.startswith("cap:"):
-        return None
-    deg_text, _, inner = s.removeprefix("cap:").partition(":")
-    return deg_text, inner
+    return _split_wrapper(spec, "cap")
 
 
 def split_shield(spec: str) -> tuple[str, str] | None:
     """(CHI text, AGENT spec) of a ``shield:CHI:AGENT`` spec; None for any other spec."""
-    s = str(spec)
-    if not s.startswith("shield:"):
-        return None
-    chi_text, _, agent = s.removeprefix("shield:").partition(":")
-    return chi_text, agent
+    return _split_wrapper(spec, "shield")
 
 
 def describe(spec: str) -> PolicySpec:
@@ -126,22 +127,22 @@ def describe(spec: str) -> PolicySpec:
                 agent == "rigid":
             raise ValueError(f"policy {spec!r}: the shield wraps a trained agent (a run "
                              f"folder), not {agent!r}")
-        inner, training_chi = _describe_run(agent, spec)
+        inner, training_chi, cap_label = _describe_run(agent, spec)
         if isinstance(training_chi, tuple) and not \
                 training_chi[0] <= chi <= training_chi[1]:
             raise ValueError(f"policy {spec!r}: the agent was trained behind switch limits "
                              f"{training_chi[0]:g}-{training_chi[1]:g} deg; valid: a shield "
                              "chi in that range")
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
-                          f"{inner.label}, shield chi {chi:g}{_cap_label(agent)}")
-    inner, training_chi = _describe_run(s, spec)
+                          f"{inner.label}, shield chi {chi:g}{cap_label}")
+    inner, training_chi, cap_label = _describe_run(s, spec)
     if isinstance(training_chi, tuple):
         raise ValueError(f"policy {spec!r}: the agent was trained behind switch limits "
                          f"{training_chi[0]:g}-{training_chi[1]:g} deg; name the one to "
                          "fly behind: shield:CHI:" + s)
     if training_chi:
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
-                          f"{inner.label}, shield chi {training_chi:g}{_cap_label(s)}")
+                          f"{inner.label}, shield chi {training_chi:g}{cap_label}")
     return inner
 
 
@@ -166,9 +167,10 @@ def _describe_cap(s: str, spec: str) -> PolicySpec:
                       f"{label}, energy cap {deg:g}")
 
 
-def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple]:
-    """A trained agent's spec, and the switch chi it was trained behind (0: none; a
-    (low, high) range for a run that observes it)."""
+def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
+    """A trained agent's spec, the switch chi it was trained behind (0: none; a (low, high)
+    range for a run that observes it), and ', energy cap DEG' if its switch was capped
+    (else '')."""
     path = Path(s[:-5] if s.endswith("@best") else s)
     run_dir = path if path.is_dir() else path.parent
     config_path = run_dir / "config.json"
@@ -188,17 +190,12 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple]:
     label = f"{family}" + (f" {parameter:g}" if parameter is not None else "") + \
         f" ({run_dir.name}{'@best' if s.endswith('@best') else ''})"
     chi = kwargs.get("switch_chi_deg", 0.0)
+    cap = kwargs.get("switch_energy_cap_deg", 0.0)
+    cap_label = f", energy cap {cap:g}" if cap else ""
     if isinstance(chi, list | tuple):
-        return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1]))
-    return PolicySpec(s, family, parameter, label), float(chi)
-
-
-def _cap_label(run: str) -> str:
-    """', energy cap DEG' for a run trained behind a capped switch, else ''."""
-    path = Path(run[:-5] if run.endswith("@best") else run)
-    config = json.loads(((path if path.is_dir() else path.parent) / "config.json").read_text())
-    deg = (config["hyperparams"].get("env_kwargs") or {}).get("switch_energy_cap_deg", 0.0)
-    return f", energy cap {deg:g}" if deg else ""
+        return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1])), \
+            cap_label
+    return PolicySpec(s, family, parameter, label), float(chi), cap_label
 
 
 def trained_switch_chi(run: str) -> float | tuple:
@@ -242,8 +239,8 @@ def build(spec: str, max_current: float = 0.1):
             from baselines.direct import FullCandidate
 
             frame = "current" if inner_head == "strategy1" else "emf"
-            chi = float(inner_spec.split(":")[1])
-            return SwitchShield(FullCandidate(frame), chi, desc.label, float(deg_text))
+            return SwitchShield(FullCandidate(frame), desc.parameter, desc.label,
+                                float(deg_text))
         inner = build(inner_spec, max_current)
         return SwitchShield(inner.agent, inner.chi_deg, desc.label, float(deg_text))
     if head == "shield":
