@@ -1,7 +1,8 @@
 """Writes explorations.md: the held-out explorations of validation round 9 (K = 32, 365 d,
 behind round 4's limits), per design, against strategy 2 at its best chi and generalist12
-uncapped behind the same limit, paired by start, with bootstrap intervals on the median
-ratio. From the repository root:
+uncapped behind the same limit: the mean of the paired ratios of deorbit days with a 95 %
+paired bootstrap interval (`campaigns.stats.paired_bootstrap`, as the reports and
+limits_g12/compare.py). From the repository root:
 
     python results/campaigns/validation_g15/explorations/compare.py
 """
@@ -9,8 +10,10 @@ ratio. From the repository root:
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
-from scipy.stats import bootstrap
+
+from campaigns.analysis import paired_ratios
+from campaigns.engine import read_runs
+from campaigns.stats import mean_ratio, paired_bootstrap, policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -21,34 +24,33 @@ FLIGHTS = {"generalist12 behind the cap at flight": "heldout_g12cap_",
            "generalist15 seed 2": "heldout_g15s2_"}
 
 
-def ratio(runs, reference):
-    m = runs.merge(reference[["start", "days_goal_osculating"]], on="start",
-                   suffixes=("", "_ref"))
-    r = (m.days_goal_osculating / m.days_goal_osculating_ref).to_numpy(float)
-    if len(r) < len(runs) or not np.all(np.isfinite(r)):
+def ratio_cell(rows, policy, reference, case):
+    ratios = paired_ratios(rows, policy, reference, case)
+    if not len(ratios):
         return "-"
-    ci = bootstrap((r,), np.median, random_state=0).confidence_interval
-    return f"{np.median(r):.3f} [{ci.low:.3f}, {ci.high:.3f}]"
+    value, lo, hi = paired_bootstrap(ratios, np.ones_like(ratios), mean_ratio)
+    return f"{value:.3f} [{lo:.3f}, {hi:.3f}]"
 
 
 def main():
-    baselines = pd.read_parquet(BASELINES)
-    g12 = pd.concat(pd.read_parquet(f) for f in G12.glob("*/runs.parquet"))
+    baselines = read_runs(BASELINES)
+    g12 = [r for f in sorted(G12.glob("*/runs.parquet")) for r in read_runs(f)]
     lines = ["| flight | design | K | tumbles | median d | p95 peak [deg] | ratio to strategy 2 "
              "at best chi [95 % CI] | ratio to generalist12 uncapped [95 % CI] |",
              "|---|---|---|---|---|---|---|---|"]
     for name, prefix in FLIGHTS.items():
         for folder in sorted(HERE.glob(prefix + "*")):
-            runs = pd.read_parquet(folder / "runs.parquet")
-            case = runs.case.iloc[0]
+            runs = read_runs(folder / "runs.parquet")
+            case, policy = runs[0]["case"], runs[0]["policy"]
+            uncapped = [r for r in g12 if r["case"] == case][0]["policy"]
+            rows = runs + baselines + g12
+            s = policy_summary(runs)
             chi = BEST_CHI[case]
-            s2 = baselines[(baselines.case == case) & (baselines.policy == f"strategy2:{chi}")]
-            uncapped = g12[g12.case == case]
+            to_s2 = ratio_cell(rows, policy, f"strategy2:{chi}", case) if chi else "none stable"
             lines.append(
-                f"| {name} | {case[-2:]} | {len(runs)} | {int(runs.tumbled.sum())} | "
-                f"{np.median(runs.days_goal_osculating):.1f} | "
-                f"{np.percentile(runs.peak_libration_deg, 95):.1f} | "
-                f"{ratio(runs, s2) if chi else 'none stable'} | {ratio(runs, uncapped)} |")
+                f"| {name} | {case[-2:]} | {s['runs']} | {s['tumbles']} | "
+                f"{s['days_osculating_median']:.1f} | {s['peak_libration_p95']:.1f} | "
+                f"{to_s2} | {ratio_cell(rows, policy, uncapped, case)} |")
     (HERE / "explorations.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
