@@ -66,7 +66,8 @@ class TrainedAgent:
                  obs_indices=None, name: str = "agent", fast: bool = True,
                  n_obs: int = N_OBS, action_frame: str = "current",
                  training_switch_chi_deg=0.0, observes_switch_chi: bool = False,
-                 training_energy_cap_deg: float = 0.0):
+                 training_energy_cap_deg: float = 0.0,
+                 training_cap_high_authority: bool = False):
         self.model = model
         self.action_frame = action_frame
         """How the action becomes a current (``edt_gym.actions``): the training env's."""
@@ -80,6 +81,9 @@ class TrainedAgent:
         self.training_energy_cap_deg = float(training_energy_cap_deg)
         """[deg] the switch's energy cap in training (the env's ``switch_energy_cap_deg``;
         0: none): the shield flies the agent behind it unless told another."""
+        self.training_cap_high_authority = bool(training_cap_high_authority)
+        """Whether that cap was the high-authority one (the env's
+        ``switch_energy_cap_high_authority``)."""
         self.observes_switch_chi = bool(observes_switch_chi)
         """Whether its observation ends with the switch's limit (the env's
         ``observe_switch_chi``): the shield then tells it the limit it flies behind."""
@@ -136,7 +140,8 @@ class TrainedAgent:
                    env_kwargs.get("action_frame", "current"),
                    env_kwargs.get("switch_chi_deg", 0.0),
                    env_kwargs.get("observe_switch_chi", False),
-                   env_kwargs.get("switch_energy_cap_deg", 0.0))
+                   env_kwargs.get("switch_energy_cap_deg", 0.0),
+                   env_kwargs.get("switch_energy_cap_high_authority", False))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC

@@ -14,7 +14,9 @@ With an energy cap (``energy_cap_deg``, the energy of a pure pitch libration of 
 amplitude; ``switch_energy_cap_deg`` in training) the switch also withholds every current
 that would add energy to a libration already at the cap, inside chi too: the paper's
 switch judges by the angles alone, and a fast libration crossing the vertical can be
-pumped over the top there.
+pumped over the top there. With ``cap_high_authority`` (``switch_energy_cap_high_authority``
+in training) each system's cap is ``edt_gym.actions.authority_energy_cap`` of its C_u I_max,
+read from the v1 observation: none where the gravity gradient is the stiffer.
 """
 
 from __future__ import annotations
@@ -24,9 +26,11 @@ import math
 import numpy as np
 
 from edt_gym import observation as obs_layout
-from edt_gym.actions import energy_switch
+from edt_gym.actions import authority_energy_cap, energy_switch
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.params import check_range
+
+CONTROL_AUTHORITY = obs_layout.NAMES_V1.index("control_authority")
 
 
 class SwitchShield:
@@ -36,17 +40,27 @@ class SwitchShield:
     out)."""
 
     def __init__(self, agent, chi_deg: float, name: str | None = None,
-                 energy_cap_deg: float = 0.0):
+                 energy_cap_deg: float = 0.0, cap_high_authority: bool = False):
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
         self.energy_cap_deg = check_range("shield energy_cap_deg", energy_cap_deg, 0.0, 89.0)
         """[deg] the switch's energy cap, as a pure pitch amplitude (0: none)."""
         self._energy_cap = pitch_amplitude_energy(self.energy_cap_deg)
+        self.cap_high_authority = bool(cap_high_authority)
+        """The cap only where C_u I_max > 1 (all of it from 2), as read from the
+        observation."""
+        if self.cap_high_authority and not self.energy_cap_deg:
+            raise ValueError("shield cap_high_authority = True needs an energy cap: "
+                             "energy_cap_deg in (0, 89] deg")
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""
         self.n_obs = getattr(agent, "n_obs", obs_layout.N_OBS) - int(self.tells_chi)
+        if self.cap_high_authority and self.n_obs < obs_layout.N_OBS_V1:
+            raise ValueError(f"shield cap_high_authority = True reads C_u I_max from an "
+                             f"EDTDeorbit-v1 observation (>= {obs_layout.N_OBS_V1} entries); "
+                             f"the agent's has {self.n_obs}")
         self.action_frame = getattr(agent, "action_frame", "current")
         self.name = name or f"{getattr(agent, 'name', 'agent')}, shield chi {chi_deg:g}"
         self.switched_off = 0
@@ -71,11 +85,17 @@ class SwitchShield:
         candidates = a[:, 0].astype(np.float64)
         if self.action_frame == "emf":
             candidates = candidates * np.sign(batch[:, obs_layout.INDEX["emf"]])
-        allowed = energy_switch(candidates, batch, chis, self._energy_cap)
+        allowed = energy_switch(candidates, batch, chis, self._energy_caps(batch))
         self.decisions += int(np.count_nonzero(candidates))
         self.switched_off += int(np.count_nonzero(~allowed))
         a[~allowed, 0] = 0.0
         return (a[0] if single else a), state
+
+    def _energy_caps(self, batch) -> np.ndarray:
+        if not self.cap_high_authority:
+            return np.full(batch.shape[0], self._energy_cap)
+        return np.array([authority_energy_cap(self._energy_cap, a)
+                         for a in batch[:, CONTROL_AUTHORITY]])
 
     def summary(self) -> dict:
         """The share of the agent's currents the switch withheld (a campaign row's
@@ -85,6 +105,8 @@ class SwitchShield:
                    else 0.0}
         if self.energy_cap_deg:
             summary["shield_energy_cap_deg"] = self.energy_cap_deg
+        if self.cap_high_authority:
+            summary["shield_energy_cap_high_authority"] = True
         return summary
 
 

@@ -18,8 +18,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
   behind a switch) or a direct strategy (``strategy2:CHI``, ``strategy1:CHI:physical``)
   with the switch's energy cap at the energy of a pure pitch libration of DEG
   (``edt_gym.actions.energy_switch``; 0: none), in the family '... (energy cap DEG)'. An
-  agent trained with a cap (the env's ``switch_energy_cap_deg``) flies behind it unless a
-  cap spec names another.
+  agent trained with a cap (the env's ``switch_energy_cap_deg``, and the high-authority one
+  of ``switch_energy_cap_high_authority``, ', energy cap DEG (high authority)') flies
+  behind it unless a cap spec names another, which is the same on every system.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -192,6 +193,8 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
     chi = kwargs.get("switch_chi_deg", 0.0)
     cap = kwargs.get("switch_energy_cap_deg", 0.0)
     cap_label = f", energy cap {cap:g}" if cap else ""
+    if cap and kwargs.get("switch_energy_cap_high_authority", False):
+        cap_label += " (high authority)"
     if isinstance(chi, list | tuple):
         return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1])), \
             cap_label
@@ -249,13 +252,13 @@ def build(spec: str, max_current: float = 0.1):
         chi_text, run = split_shield(s)
         agent = _load_agent(run, desc.label)
         return SwitchShield(agent, float(chi_text), desc.label,
-                            agent.training_energy_cap_deg)
+                            agent.training_energy_cap_deg, agent.training_cap_high_authority)
     agent = _load_agent(s, desc.label)
     if agent.training_switch_chi_deg > 0.0:
         from agents.shield import SwitchShield
 
         return SwitchShield(agent, agent.training_switch_chi_deg, desc.label,
-                            agent.training_energy_cap_deg)
+                            agent.training_energy_cap_deg, agent.training_cap_high_authority)
     return agent
 
 

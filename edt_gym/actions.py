@@ -20,11 +20,30 @@ import numba as nb
 import numpy as np
 
 from edt_gym.core.layout import KIND_CONSTANT_SWITCHED, TEST_PHYSICAL
-from edt_gym.core.libration import libration_energy
+from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
 from edt_gym.core.propagate import direct_current
-from edt_gym.observation import ANGLE_SCALE, EMF_SCALE, FIELD_SCALE
+from edt_gym.observation import ANGLE_SCALE, EMF_SCALE, FIELD_SCALE, high_authority_share
 
 ACTION_FRAMES = ("current", "emf")
+
+SEPARATRIX_ENERGY = pitch_amplitude_energy(90.0)
+"""h of the pitch separatrix (1.5): above it a pure pitch libration goes over the top."""
+
+
+def authority_energy_cap(energy_cap: float, authority: float) -> float:
+    """A system's energy cap (h; 0: none) when the cap energy_cap is meant for the systems
+    whose Lorentz torque overpowers the gravity gradient: 0 at or below
+    ``edt_gym.observation.AUTHORITY_FADE``'s low end of C_u I_max, energy_cap from its high
+    end, and between them the cap falls linearly from the separatrix's energy (h = 1.5,
+    beyond which a libration tumbles anyway) to energy_cap. A weak torque pumps slowly, and
+    a cap at a 30 deg pitch's energy withholds the current that deorbits such a system
+    (generalist15 on held-out design 07, C_u I_max 0.12: 1.56 of strategy 2's time)."""
+    if energy_cap <= 0.0:
+        return 0.0
+    share = high_authority_share(authority)
+    if share == 0.0:
+        return 0.0
+    return energy_cap + (SEPARATRIX_ENERGY - energy_cap) * (1.0 - share)
 
 
 def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:
@@ -39,7 +58,7 @@ def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:
 
 
 @nb.njit(cache=True)
-def energy_switch(candidates, obs, chis, energy_cap):
+def energy_switch(candidates, obs, chis, energy_caps):
     """(N,) bool: which candidate currents (N,) (any unit; only the sign matters) the
     energy switch with limits chis (N,) [rad] (each episode's) lets through, given the
     observations (N, >= 10) the policy saw (``edt_gym.observation``'s scales): all while
@@ -47,14 +66,14 @@ def energy_switch(candidates, obs, chis, energy_cap):
     takes energy out of the libration. A zero candidate is let through (it is already
     off), and so is every candidate of a row whose limit is 0 (no switch).
 
-    energy_cap (h, ``edt_gym.core.libration.libration_energy``; 0: none) withholds, on the
-    rows with a switch, every candidate whose torque would add energy to the libration
-    while h is at or above the cap, inside chi too. The paper's switch judges by the
-    angles alone and lets a fast libration crossing the vertical be pumped; where the
-    Lorentz torque overpowers the gravity gradient (C_u I_max > 2) a policy can pump it
-    over the top within an orbit that way. With the cap, the current can raise h only
-    while it is below the cap, and above it the libration gains energy only from the
-    orbit (eccentricity, J2), not from the current."""
+    energy_caps (N,) (h, ``edt_gym.core.libration.libration_energy``; 0: none), each row's,
+    withhold, on the rows with a switch, every candidate whose torque would add energy to
+    the libration while h is at or above the cap, inside chi too. The paper's switch judges
+    by the angles alone and lets a fast libration crossing the vertical be pumped; where the
+    Lorentz torque overpowers the gravity gradient (C_u I_max > 2) a policy can pump it over
+    the top within an orbit that way. With the cap, the current can raise h only while it is
+    below the cap, and above it the libration gains energy only from the orbit
+    (eccentricity, J2), not from the current."""
     allowed = np.ones(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
         c = candidates[j]
@@ -71,8 +90,8 @@ def energy_switch(candidates, obs, chis, energy_cap):
         allowed[j] = direct_current(
             KIND_CONSTANT_SWITCHED, c, chis[j], TEST_PHYSICAL, theta, phi, theta_rate,
             phi_rate, np.float64(o[7]) * EMF_SCALE, b_theta, b_phi) != 0.0
-        if allowed[j] and energy_cap > 0.0 and \
+        if allowed[j] and energy_caps[j] > 0.0 and \
                 c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and \
-                libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= energy_cap:
+                libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= energy_caps[j]:
             allowed[j] = False
     return allowed

@@ -190,6 +190,21 @@ def control_authority(system) -> float:
     return c_u * system.max_current
 
 
+AUTHORITY_FADE = (1.0, 2.0)
+"""C_u I_max over which the high-authority options come in (the v1 reward's
+"dipole_low_authority" scale and ``libration_energy_high_authority`` shaping, the switch's
+``switch_energy_cap_high_authority``): none at or below 1, where the gravity gradient is at
+least as stiff as the Lorentz torque at full current; all from 2, where the torque can
+pump a libration over the top within an orbit."""
+
+
+def high_authority_share(authority: float) -> float:
+    """0 at or below AUTHORITY_FADE's low end of C_u I_max, 1 at or above its high end,
+    linear between."""
+    lo, hi = AUTHORITY_FADE
+    return min(1.0, max(0.0, (authority - lo) / (hi - lo)))
+
+
 def static_features(system, environment, goal_drop: float,
                     switch_chi: float = 0.0) -> np.ndarray:
     """The per-episode entries of a v1 observation (N_FEATURES,): the drop to the goal

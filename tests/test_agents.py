@@ -117,6 +117,9 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist14"].libration_energy_weight == 3.0
     assert configs["generalist15"].switch_energy_cap_deg == 30.0
     assert configs["generalist15"].switch_chi_deg == configs["generalist12"].switch_chi_deg
+    assert configs["generalist16"].switch_energy_cap_high_authority
+    assert configs["generalist16"].libration_energy_high_authority
+    assert configs["generalist16"].switch_energy_cap_deg == 30.0
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

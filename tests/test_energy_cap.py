@@ -1,5 +1,6 @@
-"""The switch's energy cap (``edt_gym.actions.energy_switch``'s energy_cap, the env's
-``switch_energy_cap_deg``, the campaigns' ``cap:DEG:SHIELDED``).
+"""The switch's energy cap (``edt_gym.actions.energy_switch``'s energy_caps, the env's
+``switch_energy_cap_deg`` and ``switch_energy_cap_high_authority``, the campaigns'
+``cap:DEG:SHIELDED``).
 
 The physics is checked against the libration's Jacobi integral h
 (``edt_gym.core.libration``): with the cap, a current can raise h only while h is below
@@ -15,7 +16,7 @@ import pytest
 
 import edt_gym  # noqa: F401
 from agents.shield import SwitchShield
-from edt_gym.actions import energy_switch
+from edt_gym.actions import SEPARATRIX_ENERGY, authority_energy_cap, energy_switch
 from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
 from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
 
@@ -56,11 +57,14 @@ def test_the_cap_withholds_only_pumping_currents_at_or_above_it():
     chis = np.radians([20.0, 20.0])
     low, high = pitch_amplitude_energy(30.0), pitch_amplitude_energy(60.0)
     assert low < 0.5 < high
-    np.testing.assert_array_equal(energy_switch(candidates, obs, chis, low), [False, True])
-    np.testing.assert_array_equal(energy_switch(candidates, obs, chis, high), [True, True])
-    np.testing.assert_array_equal(energy_switch(candidates, obs, chis, 0.0), [True, True])
-    np.testing.assert_array_equal(energy_switch(candidates, obs, np.zeros(2), low),
-                                  [True, True])
+
+    def passed(caps, limits=chis):
+        return energy_switch(candidates, obs, limits, np.full(2, caps))
+
+    np.testing.assert_array_equal(passed(low), [False, True])
+    np.testing.assert_array_equal(passed(high), [True, True])
+    np.testing.assert_array_equal(passed(0.0), [True, True])
+    np.testing.assert_array_equal(passed(low, np.zeros(2)), [True, True])
 
 
 def _pump(days, **extra):
@@ -217,3 +221,105 @@ def test_the_validation_rule_names_a_cap_in_the_configuration():
 
     assert _configuration("cap:30:shield:20:/x/ppo-generalist12-seed1") == \
         ("ppo-generalist12 shield 20 energy cap 30", 1)
+
+
+def test_the_high_authority_cap_fades_in_over_c_u_i_max_1_to_2():
+    """authority_energy_cap: none at or below C_u I_max 1 and for no cap, the whole cap from
+    2, and between them linear from the separatrix's energy (1.5 sin^2 90 deg) down to the
+    cap, so halfway at 1.5."""
+    cap = pitch_amplitude_energy(30.0)
+    assert SEPARATRIX_ENERGY == pytest.approx(1.5, rel=1e-15)
+    assert authority_energy_cap(cap, 0.88) == 0.0 and authority_energy_cap(cap, 1.0) == 0.0
+    assert authority_energy_cap(0.0, 3.0) == 0.0
+    assert authority_energy_cap(cap, 2.0) == cap and authority_energy_cap(cap, 3.5) == cap
+    assert authority_energy_cap(cap, 1.5) == pytest.approx((cap + 1.5) / 2.0, rel=1e-12)
+    assert authority_energy_cap(cap, 1.0 + 1e-9) == pytest.approx(1.5, rel=1e-8)
+
+
+def _fly_constant(steps=200, **kwargs):
+    """The observations of the constant +1 action over steps (the adversary's, as above)."""
+    env = gym.make("EDTDeorbit-v1", **kwargs)
+    obs, _ = env.reset(seed=2)
+    out = [obs]
+    for _ in range(steps):
+        obs, _, terminated, truncated, _ = env.step(np.ones(1, np.float32))
+        out.append(obs)
+        if terminated or truncated:
+            break
+    return np.array(out), env.unwrapped
+
+
+def test_the_high_authority_cap_is_the_whole_cap_above_2_none_below_1_and_the_shields():
+    """With switch_energy_cap_high_authority the env flies validation 05's system (C_u I_max
+    3.5) float for float as with the plain cap, the paper's system (0.88) as with no cap,
+    and a system between (I_max cut to C_u I_max about 1.5) as SwitchShield(cap_high_
+    authority) flies it from the observation's C_u I_max; there its cap lies between the
+    two, and the flight differs from both."""
+    fade = dict(switch_energy_cap_deg=30.0, switch_energy_cap_high_authority=True)
+    high_fade, env = _fly_constant(**HIGH_AUTHORITY, **fade)
+    high_cap, _ = _fly_constant(**HIGH_AUTHORITY, switch_energy_cap_deg=30.0)
+    np.testing.assert_array_equal(high_fade, high_cap)
+    assert env._batch.energy_caps[0] == pitch_amplitude_energy(30.0)
+
+    paper_fade, env = _fly_constant(switch_chi_deg=20.0, **fade)
+    paper_switch, _ = _fly_constant(switch_chi_deg=20.0)
+    np.testing.assert_array_equal(paper_fade, paper_switch)
+    assert env._batch.energy_caps[0] == 0.0
+
+    middle = dict(HIGH_AUTHORITY, max_current=HIGH_AUTHORITY["max_current"] * 1.5 / 3.5)
+    mid_fade, env = _fly_constant(**middle, **fade)
+    assert 1.4 < mid_fade[0, 14] < 1.6
+    assert pitch_amplitude_energy(30.0) < env._batch.energy_caps[0] < 1.5
+    bare = {k: v for k, v in middle.items() if k != "switch_chi_deg"}
+
+    class Full:
+        action_frame, n_obs, name = "current", N_OBS_V1, "full"
+
+        def predict(self, observation, state=None, episode_start=None, deterministic=True):
+            return np.ones(1, np.float32), state
+
+    shield = SwitchShield(Full(), 20.0, energy_cap_deg=30.0, cap_high_authority=True)
+    env = gym.make("EDTDeorbit-v1", **bare)
+    obs, _ = env.reset(seed=2)
+    shielded = [obs]
+    for _ in range(len(mid_fade) - 1):
+        obs, *_ = env.step(shield.predict(obs)[0])
+        shielded.append(obs)
+    np.testing.assert_array_equal(mid_fade, np.array(shielded))
+    assert shield.summary()["shield_energy_cap_high_authority"] is True
+    for other in (_fly_constant(**middle)[0],
+                  _fly_constant(**middle, switch_energy_cap_deg=30.0)[0]):
+        n = min(len(other), len(mid_fade))
+        assert not np.array_equal(other[:n], mid_fade[:n])
+
+
+def test_a_high_authority_cap_without_a_cap_or_a_v1_observation_is_refused():
+    with pytest.raises(ValueError, match="switch_energy_cap_high_authority = True needs a cap"):
+        gym.make("EDTDeorbit-v1", switch_chi_deg=20.0, switch_energy_cap_high_authority=True)
+    with pytest.raises(ValueError, match="switch_energy_cap_high_authority"):
+        gym.make("EDTDeorbit-v1", switch_chi_deg=20.0, switch_energy_cap_deg=30.0,
+                 switch_energy_cap_high_authority="yes")
+    with pytest.raises(ValueError, match="cap_high_authority = True needs an energy cap"):
+        SwitchShield(object(), 20.0, cap_high_authority=True)
+
+    class V0:
+        n_obs = 14
+
+    with pytest.raises(ValueError, match="reads C_u I_max from an EDTDeorbit-v1 observation"):
+        SwitchShield(V0(), 20.0, energy_cap_deg=30.0, cap_high_authority=True)
+
+
+def test_a_run_trained_behind_the_high_authority_cap_flies_behind_it(generalist_run):
+    """Its spec's label names the cap '(high authority)', and the shield built for it
+    (bare or behind another chi) fades the cap as training did; a cap spec overrides it
+    with the same cap on every system."""
+    from campaigns.policies import build, describe
+
+    run = generalist_run("ppo-fade-seed0", switch_chi_deg=20.0, switch_energy_cap_deg=30.0,
+                         switch_energy_cap_high_authority=True)
+    assert describe(str(run)).label.endswith("shield chi 20, energy cap 30 (high authority)")
+    for spec in (str(run), f"shield:25:{run}"):
+        shield = build(spec)
+        assert (shield.energy_cap_deg, shield.cap_high_authority) == (30.0, True)
+    other = build(f"cap:30:shield:25:{run}")
+    assert (other.energy_cap_deg, other.cap_high_authority) == (30.0, False)

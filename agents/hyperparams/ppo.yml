@@ -269,3 +269,19 @@ edt-gym:
       env_kwargs:
         <<: *generalist12-kwargs
         switch_energy_cap_deg: 30.0
+    # The sixteenth: each authority regime trained as the generalist that did best there.
+    # Where C_u I_max >= 2 it is the fifteenth (the shaping and the energy cap at 30 deg: every
+    # seed held validation 05, at 3.5, that 16 of 18 earlier seeds tumbled on); where it is
+    # <= 1 it is the thirteenth (no shaping, no cap: 1.05-1.07 of the hinge-30 specialists on
+    # the paper's system, at 0.88, against 1.10-1.12 with the shaping), since a weak torque
+    # pumps slowly and the cap withheld the current that deorbits held-out 07 (0.12; the
+    # fifteenth took 1.56 of strategy 2's time). Between 1 and 2 both fade in
+    # (libration_energy_high_authority, switch_energy_cap_high_authority).
+    generalist16:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist12-kwargs
+        libration_energy_high_authority: true
+        switch_energy_cap_deg: 30.0
+        switch_energy_cap_high_authority: true

@@ -11,7 +11,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from edt_gym.actions import ACTION_FRAMES
+from edt_gym.actions import ACTION_FRAMES, authority_energy_cap
 from edt_gym.constants import R_EARTH
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.envs.core import (
@@ -105,6 +105,11 @@ class EnvConfigV1(EnvConfig):
     torque would add energy to the libration is withheld, inside chi too, while the
     libration's energy h is at or above that of a pure pitch libration of this amplitude
     (1.5 sin^2). The campaigns' ``cap:DEG:shield:CHI:AGENT``. 0: no cap. Needs a switch."""
+    switch_energy_cap_high_authority: bool = False
+    """The cap only where the Lorentz torque can overpower the gravity gradient
+    (``edt_gym.actions.authority_energy_cap`` of the episode's C_u I_max: none at or below
+    1, the whole cap from 2, between them falling from the separatrix's energy). Needs a
+    switch_energy_cap_deg."""
     observe_switch_chi: bool = False
     """Append the episode's switch limit to the observation (index 21, chi / 30 deg), so
     that one policy trained over a range of limits can be flown behind the one a user
@@ -172,6 +177,12 @@ class EnvConfigV1(EnvConfig):
             raise ValueError(f"switch_energy_cap_deg = {self.switch_energy_cap_deg:g} needs a "
                              "switch to cap: switch_chi_deg in (0, 90) deg, a number or a "
                              "range")
+        object.__setattr__(self, "switch_energy_cap_high_authority",
+                           check_bool("switch_energy_cap_high_authority",
+                                      self.switch_energy_cap_high_authority))
+        if self.switch_energy_cap_high_authority and self.switch_energy_cap_deg == 0.0:
+            raise ValueError("switch_energy_cap_high_authority = True needs a cap to fade: "
+                             "switch_energy_cap_deg in (0, 89] deg")
         object.__setattr__(self, "observe_switch_chi",
                            check_bool("observe_switch_chi", self.observe_switch_chi))
         if self.observe_switch_chi and hi == 0.0:
@@ -240,6 +251,14 @@ class EnvConfigV1(EnvConfig):
     @property
     def switch_energy_cap(self) -> float:
         return pitch_amplitude_energy(self.switch_energy_cap_deg)
+
+    def episode_energy_cap(self, draw: EpisodeDraw) -> float:
+        if self.switch_energy_cap_high_authority:
+            # From C_u I_max as the observation carries it (float32), so that a shield
+            # reading the observation caps float for float as training did.
+            return authority_energy_cap(self.switch_energy_cap,
+                                        float(np.float32(control_authority(draw.system))))
+        return self.switch_energy_cap
 
     def deorbit_scale(self, draw: EpisodeDraw) -> float:
         if self.deorbit_scaling == "none":

@@ -178,6 +178,10 @@ class EnvConfig:
         no cap; v0 has no switch)."""
         return 0.0
 
+    def episode_energy_cap(self, draw: EpisodeDraw) -> float:
+        """This episode's switch energy cap (h; 0: none, as in v0)."""
+        return self.switch_energy_cap
+
     def deorbit_scale(self, draw: EpisodeDraw) -> float:
         """The factor on the reward's deorbit term for this episode (1 in v0)."""
         return 1.0
@@ -338,6 +342,8 @@ class EpisodeBatch:
         self.limits = np.zeros(n, dtype=np.int64)
         self.switch_chis = np.zeros(n)
         """(N,) each episode's energy-switch limit [rad] (0: none)."""
+        self.energy_caps = np.zeros(n)
+        """(N,) each episode's switch energy cap (h; 0: none; ``episode_energy_cap``)."""
         self.deorbit_scales = np.ones(n)
         """(N,) each episode's factor on the reward's deorbit term (``deorbit_scale``)."""
         self.tumble_penalties = np.zeros(n)
@@ -382,6 +388,7 @@ class EpisodeBatch:
             self.a0[i] = self._after[i, L.O_A_OSC]
             self.max_currents[i] = d.system.max_current
             self.switch_chis[i] = d.switch_chi
+            self.energy_caps[i] = self.config.episode_energy_cap(d)
             self.deorbit_scales[i] = self.config.deorbit_scale(d)
             self.tumble_penalties[i] = self.config.episode_tumble_penalty(d)
             self.energy_weights[i] = self.config.episode_energy_weight(d)
@@ -414,7 +421,7 @@ class EpisodeBatch:
         if self.switch_chis.any():
             # Decided on the observation the policy saw, as the campaigns' shield does.
             currents = np.where(energy_switch(currents, self.out.obs, self.switch_chis,
-                                              self.config.switch_energy_cap),
+                                              self.energy_caps),
                                 currents, 0.0)
         return self.step(currents, active)
 
@@ -447,7 +454,7 @@ class EpisodeBatch:
         return {"sim": self.sim.snapshot(), "before": self._before.copy(),
                 "after": self._after.copy(), "steps": self.steps.copy(), "a0": self.a0.copy(),
                 "limits": self.limits.copy(), "max_currents": self.max_currents.copy(),
-                "switch_chis": self.switch_chis.copy(),
+                "switch_chis": self.switch_chis.copy(), "energy_caps": self.energy_caps.copy(),
                 "deorbit_scales": self.deorbit_scales.copy(),
                 "tumble_penalties": self.tumble_penalties.copy(),
                 "energy_weights": self.energy_weights.copy(),
@@ -462,6 +469,7 @@ class EpisodeBatch:
         self.limits[:] = state["limits"]
         self.max_currents[:] = state["max_currents"]
         self.switch_chis[:] = state["switch_chis"]
+        self.energy_caps[:] = state["energy_caps"]
         self.deorbit_scales[:] = state["deorbit_scales"]
         self.tumble_penalties[:] = state["tumble_penalties"]
         self.energy_weights[:] = state["energy_weights"]

@@ -36,7 +36,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     saw, sets the current to 0 outside that libration limit unless it damps; given as a
     (low, high) range, the limit is drawn per episode. With `switch_energy_cap_deg` > 0 it
     also sets to 0, inside the limit too, every current that would pump a libration whose
-    energy has reached the cap.
+    energy has reached the cap; with `switch_energy_cap_high_authority`, only on systems
+    whose C_u I_max is above 1 (the whole cap from 2).
 
     ## Observation Space
 
@@ -117,6 +118,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | tumble_penalty_scaled | bool | False | the tumble penalty times the same factor |
     | libration_energy_high_authority | bool | False | the shaping only where C_u I_max > 1 (all of it from 2) |
     | switch_energy_cap_deg | float | 0 | the switch's energy cap [deg, 0-89, as a pure pitch amplitude]: a current that would add energy to the libration is withheld, inside chi too, while the libration's energy is at or above it (0: none; needs a switch) |
+    | switch_energy_cap_high_authority | bool | False | the cap only where C_u I_max > 1 (all of it from 2; between, from the separatrix's energy down to the cap) |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -137,7 +139,9 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       22-entry observation; without it the 21 entries are as before); `deorbit_scaling`,
       the deorbit reward on one scale over inclinations, and `tumble_penalty_scaled`;
       `libration_energy_high_authority`, the shaping faded out where the gravity gradient
-      is the stiffer; `switch_energy_cap_deg`, the switch's energy cap.
+      is the stiffer; `switch_energy_cap_deg`, the switch's energy cap, and
+      `switch_energy_cap_high_authority`, that cap faded out where the gravity gradient is
+      the stiffer.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -164,6 +168,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  switch_chi_deg: Range = 0.0, observe_switch_chi: bool = False,
                  deorbit_scaling: str = "none", tumble_penalty_scaled: bool = False,
                  libration_energy_high_authority: bool = False,
-                 switch_energy_cap_deg: float = 0.0):
+                 switch_energy_cap_deg: float = 0.0,
+                 switch_energy_cap_high_authority: bool = False):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1})

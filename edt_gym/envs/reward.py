@@ -72,7 +72,7 @@ from edt_gym.core.layout import (
     O_TUMBLED,
 )
 from edt_gym.core.libration import libration_energy
-from edt_gym.observation import observe_readout
+from edt_gym.observation import high_authority_share, observe_readout
 
 REWARDS = ("paper", "hinge")
 GOALS = ("osculating", "mean")
@@ -93,19 +93,6 @@ DIPOLE_TILT_DEG = 10.0
 """[deg] the geomagnetic dipole's tilt from the spin axis (IGRF: 9.4-11.5 deg, 1900-2030)."""
 
 DEORBIT_SCALINGS = ("none", "dipole", "dipole_low_authority")
-
-AUTHORITY_FADE = (1.0, 2.0)
-"""C_u I_max over which "dipole_low_authority" fades the dipole scale to 1: all of it at
-or below 1 (the gravity gradient at least as stiff as the Lorentz torque at full current),
-none of it at 2 and above."""
-
-
-def high_authority_share(authority: float) -> float:
-    """0 at or below AUTHORITY_FADE's low end of C_u I_max, 1 at or above its high end,
-    linear between."""
-    lo, hi = AUTHORITY_FADE
-    return min(1.0, max(0.0, (authority - lo) / (hi - lo)))
-
 
 def authority_faded_scale(scale: float, authority: float) -> float:
     """1 + (scale - 1) w, w falling linearly from 1 to 0 as C_u I_max goes over
