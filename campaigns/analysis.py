@@ -34,6 +34,16 @@ def paired_ratios(rows, policy, reference, case, key="days_goal_osculating") -> 
     return np.array(out)
 
 
+def mean_paired_ratio(rows, policy, reference, case) -> tuple[float, float, float] | None:
+    """(mean, low, high): the mean over the shared starts of the policy's deorbit days over
+    the reference's (``paired_ratios``), with its 95 % paired bootstrap interval; None
+    without a shared start that both finished."""
+    ratios = paired_ratios(rows, policy, reference, case)
+    if not len(ratios):
+        return None
+    return paired_bootstrap(ratios, np.ones_like(ratios), mean_ratio)
+
+
 def across_seeds(rows, groups: dict, references: dict, taus=None) -> dict:
     """Per configuration, across its seeds: each seed's mean paired ratio of deorbit days
     against the case's reference, their interquartile mean with a stratified bootstrap 95 %

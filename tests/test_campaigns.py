@@ -333,6 +333,22 @@ def test_analysis_against_hand_computed_cases():
     assert fast_but_tumbling["tumbles"] == 1 and not fast_but_tumbling["met"]
 
 
+def test_mean_paired_ratio_over_the_starts_both_finished():
+    """Ratios 0.8, 0.8, 1.0 on the starts both finished (start 3 tumbled for the policy and
+    never arrived, so it is left out): mean 13/15 inside its bootstrap interval, which lies
+    within the ratios' range; a reference never flown gives None."""
+    from campaigns.analysis import mean_paired_ratio
+
+    rows = []
+    for k, days in enumerate((80.0, 80.0, 100.0, math.nan)):
+        rows += [_row("s2", "strategy 2", "c", k, 100.0, 50.0, parameter=18.0),
+                 _row("a", "PPO hinge", "c", k, days, 40.0, tumbled=k == 3)]
+    mean, low, high = mean_paired_ratio(rows, "a", "s2", "c")
+    assert mean == pytest.approx(13.0 / 15.0)
+    assert 0.8 <= low <= mean <= high <= 1.0 and low < high
+    assert mean_paired_ratio(rows, "a", "rigid", "c") is None
+
+
 def test_design_table_rows_from_hand_made_runs():
     """The per-design table: strategy 2's best stable chi (s2 at 18, the chi-25 member
     tumbled once), the first generalist with its mean paired ratio (80-86 over 100 days:

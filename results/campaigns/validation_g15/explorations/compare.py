@@ -9,11 +9,9 @@ limits_g12/compare.py). From the repository root:
 
 from pathlib import Path
 
-import numpy as np
-
-from campaigns.analysis import paired_ratios
+from campaigns.analysis import mean_paired_ratio
 from campaigns.engine import read_runs
-from campaigns.stats import mean_ratio, paired_bootstrap, policy_summary
+from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -25,11 +23,8 @@ FLIGHTS = {"generalist12 behind the cap at flight": "heldout_g12cap_",
 
 
 def ratio_cell(rows, policy, reference, case):
-    ratios = paired_ratios(rows, policy, reference, case)
-    if not len(ratios):
-        return "-"
-    value, lo, hi = paired_bootstrap(ratios, np.ones_like(ratios), mean_ratio)
-    return f"{value:.3f} [{lo:.3f}, {hi:.3f}]"
+    ratio = mean_paired_ratio(rows, policy, reference, case)
+    return "-" if ratio is None else "{:.3f} [{:.3f}, {:.3f}]".format(*ratio)
 
 
 def main():
