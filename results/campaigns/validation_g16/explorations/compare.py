@@ -1,0 +1,108 @@
+"""Writes explorations.md: validation round 10's explorations of generalist16's seed 0 (and,
+on the paper's system, of generalist15's seed 2, the ninth round's candidate; K = 32, 365 d,
+seed 0; never entered into a selection), from the committed run tables:
+
+- the paper's system behind chi 30, against the hinge-30 specialists, strategy 2 at its best
+  chi (21 at 44 deg, 18 at 65), and generalist12 and generalist13 behind 30;
+- held-out designs behind round 4's limits, against strategy 2 at the design's best chi,
+  generalist12 (the same limit) and generalist15's seed 2.
+
+Ratios: the mean over the starts both reached the goal of days / the reference's days, with
+a 95 % paired bootstrap interval (`campaigns.analysis.mean_paired_ratio`). From the
+repository root:
+
+    python results/campaigns/validation_g16/explorations/compare.py
+"""
+
+from pathlib import Path
+
+from campaigns.analysis import mean_paired_ratio
+from campaigns.engine import read_runs
+from campaigns.stats import policy_summary
+
+HERE = Path(__file__).parent
+CAMPAIGNS = HERE.parents[1]
+PAPER_REFERENCES = (CAMPAIGNS / "paper64" / "sources" / "baselines64",
+                    CAMPAIGNS / "paper64" / "sources" / "agents64_ppo",
+                    CAMPAIGNS / "limits_g12" / "sources" / "paper32_g12_chi30_44",
+                    CAMPAIGNS / "limits_g12" / "sources" / "paper32_g12_chi30_65",
+                    CAMPAIGNS / "validation_g13" / "paper32_g13s0_chi30")
+HELDOUT_REFERENCES = (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
+                      *sorted((CAMPAIGNS / "designs32_g12" / "sources").glob("*")),
+                      *sorted((CAMPAIGNS / "validation_g15" / "explorations").glob(
+                          "heldout_g15s2_*")))
+BEST_CHI = {"44 deg": 21, "65 deg": 18, "design 01": 25, "design 04": None,
+            "design 07": 25, "design 10": 8}
+"""Strategy 2's best stable chi (limits_g12/paper.md; designs32_g12/design_table.md)."""
+G12 = "results/agents/generalist12"
+G13 = "runs/sweeps/generalist13/runs/ppo-generalist13-seed0"
+
+
+def rows_of(folders, starts=32):
+    rows = [r for f in folders for r in read_runs(Path(f) / "runs.parquet")
+            if r["start"] < starts]
+    for r in rows:
+        # The specialists were flown from another checkout: their specs are its paths.
+        if r["policy"].startswith("/"):
+            r["policy"] = r["policy"].split("/")[-1]
+    return rows
+
+
+def cell(rows, policy, reference, case):
+    if not any(r["policy"] == reference and r["case"] == case for r in rows):
+        return "not flown"
+    ratio = mean_paired_ratio(rows, policy, reference, case)
+    if ratio is None:
+        return "-"
+    if ratio[1] != ratio[1]:  # the bootstrap's NaN: every start's ratio the same
+        return f"{ratio[0]:.3f} (no spread)"
+    return "{:.3f} [{:.3f}, {:.3f}]".format(*ratio)
+
+
+def line(rows, runs, references, flight="generalist16 seed 0"):
+    case, policy = runs[0]["case"], runs[0]["policy"]
+    s = policy_summary(runs)
+    days = s["days_osculating_median"]
+    return (f"| {flight} | {case} | {s['tumbles']} / {s['runs']} | "
+            f"{'-' if days is None else f'{days:.1f}'} | {s['peak_libration_p95']:.1f} | " +
+            " | ".join(cell(rows, policy, ref, case) if ref else "none stable"
+                       for ref in references) + " |")
+
+
+def main():
+    out = ["# generalist16 seed 0: explorations (K = 32, 365 d, paired)", "",
+           "## The paper's system, behind chi 30", "",
+           "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
+           "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist12 behind "
+           "30 | ratio to generalist13 seed 0 behind 30 |", "|" + "---|" * 11]
+    flights = {"generalist16 seed 0": sorted(HERE.glob("paper32_g16s0_*")),
+               "generalist15 seed 2": sorted(HERE.glob("paper32_g15s2_*"))}
+    rows = rows_of(PAPER_REFERENCES + tuple(f for fs in flights.values() for f in fs))
+    for flight, folders in flights.items():
+        for folder in folders:
+            runs = read_runs(folder / "runs.parquet")
+            references = (*(f"ppo-hinge30-seed{s}" for s in range(3)),
+                          f"strategy2:{BEST_CHI[runs[0]['case']]}", f"shield:30:{G12}",
+                          f"shield:30:{G13}")
+            out.append(line(rows, runs, references, flight))
+    out += ["", "## Held-out designs, behind round 4's limits", "",
+            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
+            "best chi | ratio to generalist12 | ratio to generalist15 seed 2 |", "|" + "---|" * 8]
+    flights = sorted(HERE.glob("heldout_g16s0_*"))
+    rows = rows_of(HELDOUT_REFERENCES + tuple(flights))
+    for folder in flights:
+        runs = read_runs(folder / "runs.parquet")
+        case = runs[0]["case"]
+        g12 = next(r["policy"] for r in rows
+                   if r["case"] == case and r["policy"].endswith(G12) and
+                   r["policy"].split(":")[1] == runs[0]["policy"].split(":")[1])
+        g15 = next((r["policy"] for r in rows
+                    if r["case"] == case and "generalist15" in r["policy"]), "none")
+        chi = BEST_CHI.get(case)
+        out.append(line(rows, runs, (f"strategy2:{chi}" if chi else None, g12, g15)))
+    (HERE / "explorations.md").write_text("\n".join(out) + "\n")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
