@@ -40,7 +40,8 @@ class SwitchShield:
     out)."""
 
     def __init__(self, agent, chi_deg: float, name: str | None = None,
-                 energy_cap_deg: float = 0.0, cap_high_authority: bool = False):
+                 energy_cap_deg: float = 0.0, cap_high_authority: bool = False,
+                 low_authority_cap_deg: float = 0.0):
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
@@ -53,6 +54,13 @@ class SwitchShield:
         if self.cap_high_authority and not self.energy_cap_deg:
             raise ValueError("shield cap_high_authority = True needs an energy cap: "
                              "energy_cap_deg in (0, 89] deg")
+        self.low_authority_cap_deg = check_range("shield low_authority_cap_deg",
+                                                 low_authority_cap_deg, 0.0, 89.0)
+        """[deg] with cap_high_authority, the cap where C_u I_max <= 1 (0: none)."""
+        if self.low_authority_cap_deg and not self.cap_high_authority:
+            raise ValueError("shield low_authority_cap_deg > 0 is the high-authority cap's "
+                             "level where C_u I_max <= 1: it needs cap_high_authority = True")
+        self._low_authority_cap = pitch_amplitude_energy(self.low_authority_cap_deg)
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""
@@ -94,7 +102,7 @@ class SwitchShield:
     def _energy_caps(self, batch) -> np.ndarray:
         if not self.cap_high_authority:
             return np.full(batch.shape[0], self._energy_cap)
-        return np.array([authority_energy_cap(self._energy_cap, a)
+        return np.array([authority_energy_cap(self._energy_cap, a, self._low_authority_cap)
                          for a in batch[:, CONTROL_AUTHORITY]])
 
     def summary(self) -> dict:
@@ -107,6 +115,8 @@ class SwitchShield:
             summary["shield_energy_cap_deg"] = self.energy_cap_deg
         if self.cap_high_authority:
             summary["shield_energy_cap_high_authority"] = True
+        if self.low_authority_cap_deg:
+            summary["shield_low_authority_cap_deg"] = self.low_authority_cap_deg
         return summary
 
 

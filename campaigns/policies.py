@@ -194,7 +194,8 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
     cap = kwargs.get("switch_energy_cap_deg", 0.0)
     cap_label = f", energy cap {cap:g}" if cap else ""
     if cap and kwargs.get("switch_energy_cap_high_authority", False):
-        cap_label += " (high authority)"
+        low = kwargs.get("switch_energy_cap_low_authority_deg", 0.0)
+        cap_label += f" (high authority; {low:g} below)" if low else " (high authority)"
     if isinstance(chi, list | tuple):
         return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1])), \
             cap_label
@@ -252,13 +253,15 @@ def build(spec: str, max_current: float = 0.1):
         chi_text, run = split_shield(s)
         agent = _load_agent(run, desc.label)
         return SwitchShield(agent, float(chi_text), desc.label,
-                            agent.training_energy_cap_deg, agent.training_cap_high_authority)
+                            agent.training_energy_cap_deg, agent.training_cap_high_authority,
+                            agent.training_low_authority_cap_deg)
     agent = _load_agent(s, desc.label)
     if agent.training_switch_chi_deg > 0.0:
         from agents.shield import SwitchShield
 
         return SwitchShield(agent, agent.training_switch_chi_deg, desc.label,
-                            agent.training_energy_cap_deg, agent.training_cap_high_authority)
+                            agent.training_energy_cap_deg, agent.training_cap_high_authority,
+                            agent.training_low_authority_cap_deg)
     return agent
 
 

@@ -30,20 +30,24 @@ SEPARATRIX_ENERGY = pitch_amplitude_energy(90.0)
 """h of the pitch separatrix (1.5): above it a pure pitch libration goes over the top."""
 
 
-def authority_energy_cap(energy_cap: float, authority: float) -> float:
+def authority_energy_cap(energy_cap: float, authority: float,
+                         low_authority_cap: float = 0.0) -> float:
     """A system's energy cap (h; 0: none) when the cap energy_cap is meant for the systems
-    whose Lorentz torque overpowers the gravity gradient: 0 at or below
-    ``edt_gym.observation.AUTHORITY_FADE``'s low end of C_u I_max, energy_cap from its high
-    end, and between them the cap falls linearly from the separatrix's energy (h = 1.5,
-    beyond which a libration tumbles anyway) to energy_cap. A weak torque pumps slowly, and
-    a cap at a 30 deg pitch's energy withholds the current that deorbits such a system
-    (generalist15 on held-out design 07, C_u I_max 0.12: 1.56 of strategy 2's time)."""
+    whose Lorentz torque overpowers the gravity gradient: low_authority_cap (0: none) at or
+    below ``edt_gym.observation.AUTHORITY_FADE``'s low end of C_u I_max, energy_cap from its
+    high end, and between them linear from low_authority_cap (or, without one, from the
+    separatrix's energy h = 1.5, beyond which a libration tumbles anyway) to energy_cap. A
+    weak torque pumps slowly, and a cap at a 30 deg pitch's energy withholds the current
+    that deorbits such a system (generalist15 on held-out design 07, C_u I_max 0.12: 1.56
+    of strategy 2's time); with no cap there, a policy behind the paper's switch at chi 30
+    can pump the paper's system (0.88) over the top (generalist16)."""
     if energy_cap <= 0.0:
         return 0.0
     share = high_authority_share(authority)
     if share == 0.0:
-        return 0.0
-    return energy_cap + (SEPARATRIX_ENERGY - energy_cap) * (1.0 - share)
+        return low_authority_cap
+    start = low_authority_cap if low_authority_cap > 0.0 else SEPARATRIX_ENERGY
+    return energy_cap + (start - energy_cap) * (1.0 - share)
 
 
 def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:

@@ -234,6 +234,35 @@ def test_the_high_authority_cap_fades_in_over_c_u_i_max_1_to_2():
     assert authority_energy_cap(cap, 2.0) == cap and authority_energy_cap(cap, 3.5) == cap
     assert authority_energy_cap(cap, 1.5) == pytest.approx((cap + 1.5) / 2.0, rel=1e-12)
     assert authority_energy_cap(cap, 1.0 + 1e-9) == pytest.approx(1.5, rel=1e-8)
+    low = pitch_amplitude_energy(45.0)
+    assert authority_energy_cap(cap, 0.88, low) == low
+    assert authority_energy_cap(cap, 1.5, low) == pytest.approx((cap + low) / 2.0, rel=1e-12)
+    assert authority_energy_cap(cap, 2.5, low) == cap
+
+
+def test_a_low_authority_cap_level_is_the_uniform_cap_on_the_papers_system():
+    """With switch_energy_cap_low_authority_deg 45 beside the high-authority cap at 30, the
+    paper's system (C_u I_max 0.88) flies float for float as behind a uniform cap at 45, and
+    validation 05's (3.5) as behind a uniform 30; the shield built for such a run does the
+    same from the observation."""
+    two = dict(switch_energy_cap_deg=30.0, switch_energy_cap_high_authority=True,
+               switch_energy_cap_low_authority_deg=45.0)
+    paper, env = _fly_constant(switch_chi_deg=20.0, **two)
+    np.testing.assert_array_equal(
+        paper, _fly_constant(switch_chi_deg=20.0, switch_energy_cap_deg=45.0)[0])
+    assert env._batch.energy_caps[0] == pitch_amplitude_energy(45.0)
+    high, _ = _fly_constant(**HIGH_AUTHORITY, **two)
+    np.testing.assert_array_equal(
+        high, _fly_constant(**HIGH_AUTHORITY, switch_energy_cap_deg=30.0)[0])
+    class V1:
+        n_obs = N_OBS_V1
+
+    shield = SwitchShield(V1(), 20.0, energy_cap_deg=30.0, cap_high_authority=True,
+                          low_authority_cap_deg=45.0)
+    obs = np.zeros((2, N_OBS_V1))
+    obs[:, 14] = (0.88, 3.5)
+    np.testing.assert_array_equal(shield._energy_caps(obs), [pitch_amplitude_energy(45.0),
+                                                             pitch_amplitude_energy(30.0)])
 
 
 def _fly_constant(steps=200, **kwargs):
@@ -301,6 +330,14 @@ def test_a_high_authority_cap_without_a_cap_or_a_v1_observation_is_refused():
                  switch_energy_cap_high_authority="yes")
     with pytest.raises(ValueError, match="cap_high_authority = True needs an energy cap"):
         SwitchShield(object(), 20.0, cap_high_authority=True)
+    with pytest.raises(ValueError, match="switch_energy_cap_low_authority_deg = 45 is the"):
+        gym.make("EDTDeorbit-v1", switch_chi_deg=20.0, switch_energy_cap_deg=30.0,
+                 switch_energy_cap_low_authority_deg=45.0)
+    with pytest.raises(ValueError, match="switch_energy_cap_low_authority_deg"):
+        gym.make("EDTDeorbit-v1", switch_chi_deg=20.0, switch_energy_cap_deg=30.0,
+                 switch_energy_cap_high_authority=True, switch_energy_cap_low_authority_deg=95.0)
+    with pytest.raises(ValueError, match="shield low_authority_cap_deg > 0"):
+        SwitchShield(object(), 20.0, energy_cap_deg=30.0, low_authority_cap_deg=45.0)
 
     class V0:
         n_obs = 14
@@ -323,3 +360,8 @@ def test_a_run_trained_behind_the_high_authority_cap_flies_behind_it(generalist_
         assert (shield.energy_cap_deg, shield.cap_high_authority) == (30.0, True)
     other = build(f"cap:30:shield:25:{run}")
     assert (other.energy_cap_deg, other.cap_high_authority) == (30.0, False)
+    two = generalist_run("ppo-two-seed0", switch_chi_deg=20.0, switch_energy_cap_deg=30.0,
+                         switch_energy_cap_high_authority=True,
+                         switch_energy_cap_low_authority_deg=45.0)
+    assert describe(str(two)).label.endswith("energy cap 30 (high authority; 45 below)")
+    assert build(f"shield:25:{two}").low_authority_cap_deg == 45.0

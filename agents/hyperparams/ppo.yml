@@ -285,3 +285,19 @@ edt-gym:
         libration_energy_high_authority: true
         switch_energy_cap_deg: 30.0
         switch_energy_cap_high_authority: true
+    # The seventeenth: the sixteenth's, with a wider cap where C_u I_max <= 1, at a 45 deg
+    # pitch's energy (switch_energy_cap_low_authority_deg; falling to 30 over 1-2). Without a
+    # cap there, the sixteenth's seed 0 tumbled the paper's system (0.88) behind chi 30 in 10
+    # of 32 starts at 44 deg and in all 32 at 65 (seed 1: 8 of 8 within 30 d at 65); behind a
+    # cap at 45 at flight it held 8 of 8 for 30 d at a p95 peak of 46 deg, the specialists'
+    # 45-50. The cap at 30 everywhere (the fifteenth) held it, 18-25 % slower than the
+    # specialists at a p95 peak of 31 deg.
+    generalist17:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist12-kwargs
+        libration_energy_high_authority: true
+        switch_energy_cap_deg: 30.0
+        switch_energy_cap_high_authority: true
+        switch_energy_cap_low_authority_deg: 45.0

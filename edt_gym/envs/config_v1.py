@@ -110,6 +110,9 @@ class EnvConfigV1(EnvConfig):
     (``edt_gym.actions.authority_energy_cap`` of the episode's C_u I_max: none at or below
     1, the whole cap from 2, between them falling from the separatrix's energy). Needs a
     switch_energy_cap_deg."""
+    switch_energy_cap_low_authority_deg: float = 0.0
+    """[deg] with switch_energy_cap_high_authority, the cap where C_u I_max <= 1 (0: none),
+    from which the cap falls to switch_energy_cap_deg over 1-2."""
     observe_switch_chi: bool = False
     """Append the episode's switch limit to the observation (index 21, chi / 30 deg), so
     that one policy trained over a range of limits can be flown behind the one a user
@@ -141,7 +144,8 @@ class EnvConfigV1(EnvConfig):
         libration_energy_threshold_deg=(0.0, 89.0, False),
         high_authority_fraction=(0.0, 1.0, False),
         high_authority_min=(0.0, 100.0, True),
-        switch_energy_cap_deg=(0.0, 89.0, False))
+        switch_energy_cap_deg=(0.0, 89.0, False),
+        switch_energy_cap_low_authority_deg=(0.0, 89.0, False))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
@@ -183,6 +187,12 @@ class EnvConfigV1(EnvConfig):
         if self.switch_energy_cap_high_authority and self.switch_energy_cap_deg == 0.0:
             raise ValueError("switch_energy_cap_high_authority = True needs a cap to fade: "
                              "switch_energy_cap_deg in (0, 89] deg")
+        if self.switch_energy_cap_low_authority_deg > 0.0 and \
+                not self.switch_energy_cap_high_authority:
+            raise ValueError(
+                f"switch_energy_cap_low_authority_deg = "
+                f"{self.switch_energy_cap_low_authority_deg:g} is the high-authority cap's "
+                "level where C_u I_max <= 1: it needs switch_energy_cap_high_authority = True")
         object.__setattr__(self, "observe_switch_chi",
                            check_bool("observe_switch_chi", self.observe_switch_chi))
         if self.observe_switch_chi and hi == 0.0:
@@ -256,8 +266,9 @@ class EnvConfigV1(EnvConfig):
         if self.switch_energy_cap_high_authority:
             # From C_u I_max as the observation carries it (float32), so that a shield
             # reading the observation caps float for float as training did.
-            return authority_energy_cap(self.switch_energy_cap,
-                                        float(np.float32(control_authority(draw.system))))
+            return authority_energy_cap(
+                self.switch_energy_cap, float(np.float32(control_authority(draw.system))),
+                pitch_amplitude_energy(self.switch_energy_cap_low_authority_deg))
         return self.switch_energy_cap
 
     def deorbit_scale(self, draw: EpisodeDraw) -> float:
