@@ -19,7 +19,8 @@ in any worker, and the families they belong to (for fronts and sweeps).
   with the switch's energy cap at the energy of a pure pitch libration of DEG
   (``edt_gym.actions.energy_switch``; 0: none), in the family '... (energy cap DEG)'. An
   agent trained with a cap (the env's ``switch_energy_cap_deg``, and the high-authority one
-  of ``switch_energy_cap_high_authority``, ', energy cap DEG (high authority)') flies
+  of ``switch_energy_cap_high_authority``, ', energy cap DEG (high authority)', with
+  ``switch_energy_cap_low_authority_deg`` '(high authority; LOW below)') flies
   behind it unless a cap spec names another, which is the same on every system.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
