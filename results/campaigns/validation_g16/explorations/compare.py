@@ -59,7 +59,7 @@ def cell(rows, policy, reference, case):
     return "{:.3f} [{:.3f}, {:.3f}]".format(*ratio)
 
 
-def line(rows, runs, references, flight="generalist16 seed 0"):
+def line(rows, runs, references, flight):
     case, policy = runs[0]["case"], runs[0]["policy"]
     s = policy_summary(runs)
     days = s["days_osculating_median"]
@@ -69,14 +69,15 @@ def line(rows, runs, references, flight="generalist16 seed 0"):
                        for ref in references) + " |")
 
 
-def main():
-    out = ["# generalist16 seed 0: explorations (K = 32, 365 d, paired)", "",
+def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: dict):
+    """Writes here/explorations.md: each flight label's folders (glob patterns under here)
+    on the paper's system and on held-out designs, against the references above."""
+    out = [f"# {title} (K = 32, 365 d, paired)", "",
            "## The paper's system, behind chi 30", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
            "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist12 behind "
            "30 | ratio to generalist13 seed 0 behind 30 |", "|" + "---|" * 11]
-    flights = {"generalist16 seed 0": sorted(HERE.glob("paper32_g16s0_*")),
-               "generalist15 seed 2": sorted(HERE.glob("paper32_g15s2_*"))}
+    flights = {label: sorted(here.glob(pattern)) for label, pattern in paper_flights.items()}
     rows = rows_of(PAPER_REFERENCES + tuple(f for fs in flights.values() for f in fs))
     for flight, folders in flights.items():
         for folder in folders:
@@ -88,20 +89,29 @@ def main():
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
             "best chi | ratio to generalist12 | ratio to generalist15 seed 2 |", "|" + "---|" * 8]
-    flights = sorted(HERE.glob("heldout_g16s0_*"))
-    rows = rows_of(HELDOUT_REFERENCES + tuple(flights))
-    for folder in flights:
-        runs = read_runs(folder / "runs.parquet")
-        case = runs[0]["case"]
-        g12 = next(r["policy"] for r in rows
-                   if r["case"] == case and r["policy"].endswith(G12) and
-                   r["policy"].split(":")[1] == runs[0]["policy"].split(":")[1])
-        g15 = next((r["policy"] for r in rows
-                    if r["case"] == case and "generalist15" in r["policy"]), "none")
-        chi = BEST_CHI.get(case)
-        out.append(line(rows, runs, (f"strategy2:{chi}" if chi else None, g12, g15)))
-    (HERE / "explorations.md").write_text("\n".join(out) + "\n")
+    flights = {label: sorted(here.glob(pattern)) for label, pattern in heldout_flights.items()}
+    rows = rows_of(HELDOUT_REFERENCES + tuple(f for fs in flights.values() for f in fs))
+    for flight, folders in flights.items():
+        for folder in folders:
+            runs = read_runs(folder / "runs.parquet")
+            case = runs[0]["case"]
+            g12 = next(r["policy"] for r in rows
+                       if r["case"] == case and r["policy"].endswith(G12) and
+                       r["policy"].split(":")[1] == runs[0]["policy"].split(":")[1])
+            g15 = next((r["policy"] for r in rows
+                        if r["case"] == case and "generalist15" in r["policy"]), "none")
+            chi = BEST_CHI.get(case)
+            out.append(line(rows, runs, (f"strategy2:{chi}" if chi else None, g12, g15),
+                            flight))
+    (here / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
+
+
+def main():
+    explorations(HERE, "generalist16 seed 0: explorations",
+                 {"generalist16 seed 0": "paper32_g16s0_*",
+                  "generalist15 seed 2": "paper32_g15s2_*"},
+                 {"generalist16 seed 0": "heldout_g16s0_*"})
 
 
 if __name__ == "__main__":
