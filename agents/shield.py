@@ -16,7 +16,8 @@ that would add energy to a libration already at the cap, inside chi too: the pap
 switch judges by the angles alone, and a fast libration crossing the vertical can be
 pumped over the top there. With ``cap_high_authority`` (``switch_energy_cap_high_authority``
 in training) each system's cap is ``edt_gym.actions.authority_energy_cap`` of its C_u I_max,
-read from the v1 observation: none where the gravity gradient is the stiffer.
+read from the v1 observation: none (or ``low_authority_cap_deg``) where the gravity
+gradient is the stiffer.
 """
 
 from __future__ import annotations
@@ -49,8 +50,9 @@ class SwitchShield:
         """[deg] the switch's energy cap, as a pure pitch amplitude (0: none)."""
         self._energy_cap = pitch_amplitude_energy(self.energy_cap_deg)
         self.cap_high_authority = bool(cap_high_authority)
-        """The cap only where C_u I_max > 1 (all of it from 2), as read from the
-        observation."""
+        """The cap by system, from C_u I_max as read from the observation: the whole cap
+        from 2, none (or low_authority_cap_deg) at or below 1
+        (``edt_gym.actions.authority_energy_cap``)."""
         if self.cap_high_authority and not self.energy_cap_deg:
             raise ValueError("shield cap_high_authority = True needs an energy cap: "
                              "energy_cap_deg in (0, 89] deg")
