@@ -16,7 +16,7 @@ repository root:
 
 from pathlib import Path
 
-from campaigns.analysis import mean_paired_ratio
+from campaigns.analysis import best_stable_chi, mean_paired_ratio
 from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
@@ -31,9 +31,9 @@ HELDOUT_REFERENCES = (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines
                       *sorted((CAMPAIGNS / "designs32_g12" / "sources").glob("*")),
                       *sorted((CAMPAIGNS / "validation_g15" / "explorations").glob(
                           "heldout_g15s2_*")))
-BEST_CHI = {"44 deg": 21, "65 deg": 18, "design 01": 25, "design 04": None,
-            "design 07": 25, "design 10": 8}
-"""Strategy 2's best stable chi (limits_g12/paper.md; designs32_g12/design_table.md)."""
+BEST_CHI = {"44 deg": 21, "65 deg": 18}
+"""Strategy 2's best stable chi on the paper's system (limits_g12/paper.md); on a held-out
+design it is found from the committed sweep (``campaigns.analysis.best_stable_chi``)."""
 G12 = "results/agents/generalist12"
 G13 = "runs/sweeps/generalist13/runs/ppo-generalist13-seed0"
 
@@ -100,9 +100,8 @@ def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: d
                        r["policy"].split(":")[1] == runs[0]["policy"].split(":")[1])
             g15 = next((r["policy"] for r in rows
                         if r["case"] == case and "generalist15" in r["policy"]), "none")
-            chi = BEST_CHI.get(case)
-            out.append(line(rows, runs, (f"strategy2:{chi}" if chi else None, g12, g15),
-                            flight))
+            best = best_stable_chi(rows, case)["best"]
+            out.append(line(rows, runs, (best, g12, g15), flight))
     (here / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
