@@ -14,6 +14,7 @@ repository root:
     python results/campaigns/validation_g16/explorations/compare.py
 """
 
+import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi, mean_paired_ratio
@@ -22,6 +23,13 @@ from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
+_spec = importlib.util.spec_from_file_location("limits_g12_compare",
+                                               CAMPAIGNS / "limits_g12" / "compare.py")
+_limits_g12 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_limits_g12)
+rows_of = _limits_g12.rows_of
+"""The committed runs of folders, their first 32 starts, with the specialists' specs
+(flown from another checkout) reduced to their run folder's name."""
 PAPER_REFERENCES = (CAMPAIGNS / "paper64" / "sources" / "baselines64",
                     CAMPAIGNS / "paper64" / "sources" / "agents64_ppo",
                     CAMPAIGNS / "limits_g12" / "sources" / "paper32_g12_chi30_44",
@@ -36,16 +44,6 @@ BEST_CHI = {"44 deg": 21, "65 deg": 18}
 design it is found from the committed sweep (``campaigns.analysis.best_stable_chi``)."""
 G12 = "results/agents/generalist12"
 G13 = "runs/sweeps/generalist13/runs/ppo-generalist13-seed0"
-
-
-def rows_of(folders, starts=32):
-    rows = [r for f in folders for r in read_runs(Path(f) / "runs.parquet")
-            if r["start"] < starts]
-    for r in rows:
-        # The specialists were flown from another checkout: their specs are its paths.
-        if r["policy"].startswith("/"):
-            r["policy"] = r["policy"].split("/")[-1]
-    return rows
 
 
 def cell(rows, policy, reference, case):
@@ -69,6 +67,32 @@ def line(rows, runs, references, flight):
                        for ref in references) + " |")
 
 
+def section(here: Path, flights: dict, reference_folders, references_of) -> list[str]:
+    """The table rows of each flight label's folders (glob patterns under here), each flight
+    read once and paired with the reference folders' runs; references_of(rows, runs) names
+    the specs each flight is compared with (None: 'none stable')."""
+    flown = {label: [read_runs(f / "runs.parquet") for f in sorted(here.glob(pattern))]
+             for label, pattern in flights.items()}
+    rows = rows_of(*reference_folders) + [r for runs_list in flown.values()
+                                          for runs in runs_list for r in runs]
+    return [line(rows, runs, references_of(rows, runs), label)
+            for label, runs_list in flown.items() for runs in runs_list]
+
+
+def paper_references(rows, runs):
+    return (*(f"ppo-hinge30-seed{s}" for s in range(3)),
+            f"strategy2:{BEST_CHI[runs[0]['case']]}", f"shield:30:{G12}", f"shield:30:{G13}")
+
+
+def heldout_references(rows, runs):
+    case, limit = runs[0]["case"], runs[0]["policy"].split(":")[1]
+    g12 = next(r["policy"] for r in rows if r["case"] == case and
+               r["policy"].endswith(G12) and r["policy"].split(":")[1] == limit)
+    g15 = next((r["policy"] for r in rows
+                if r["case"] == case and "generalist15" in r["policy"]), "none")
+    return best_stable_chi(rows, case)["best"], g12, g15
+
+
 def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: dict):
     """Writes here/explorations.md: each flight label's folders (glob patterns under here)
     on the paper's system and on held-out designs, against the references above."""
@@ -77,31 +101,11 @@ def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: d
            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
            "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist12 behind "
            "30 | ratio to generalist13 seed 0 behind 30 |", "|" + "---|" * 11]
-    flights = {label: sorted(here.glob(pattern)) for label, pattern in paper_flights.items()}
-    rows = rows_of(PAPER_REFERENCES + tuple(f for fs in flights.values() for f in fs))
-    for flight, folders in flights.items():
-        for folder in folders:
-            runs = read_runs(folder / "runs.parquet")
-            references = (*(f"ppo-hinge30-seed{s}" for s in range(3)),
-                          f"strategy2:{BEST_CHI[runs[0]['case']]}", f"shield:30:{G12}",
-                          f"shield:30:{G13}")
-            out.append(line(rows, runs, references, flight))
+    out += section(here, paper_flights, PAPER_REFERENCES, paper_references)
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
             "best chi | ratio to generalist12 | ratio to generalist15 seed 2 |", "|" + "---|" * 8]
-    flights = {label: sorted(here.glob(pattern)) for label, pattern in heldout_flights.items()}
-    rows = rows_of(HELDOUT_REFERENCES + tuple(f for fs in flights.values() for f in fs))
-    for flight, folders in flights.items():
-        for folder in folders:
-            runs = read_runs(folder / "runs.parquet")
-            case = runs[0]["case"]
-            g12 = next(r["policy"] for r in rows
-                       if r["case"] == case and r["policy"].endswith(G12) and
-                       r["policy"].split(":")[1] == runs[0]["policy"].split(":")[1])
-            g15 = next((r["policy"] for r in rows
-                        if r["case"] == case and "generalist15" in r["policy"]), "none")
-            best = best_stable_chi(rows, case)["best"]
-            out.append(line(rows, runs, (best, g12, g15), flight))
+    out += section(here, heldout_flights, HELDOUT_REFERENCES, heldout_references)
     (here / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
