@@ -26,7 +26,6 @@ from edt_gym.envs.reward import (
     DEORBIT_SCALINGS,
     authority_faded_scale,
     dipole_deorbit_scale,
-    high_authority_share,
 )
 from edt_gym.observation import (
     HIGH_V1,
@@ -36,6 +35,7 @@ from edt_gym.observation import (
     N_OBS_V1,
     N_OBS_V1_CHI,
     control_authority,
+    high_authority_share,
     static_features,
 )
 from edt_gym.params import (
@@ -128,7 +128,7 @@ class EnvConfigV1(EnvConfig):
     in units of the scaled deorbit reward at every inclination. Needs a deorbit_scaling."""
     libration_energy_high_authority: bool = False
     """The libration-energy shaping only where the Lorentz torque can overpower the gravity
-    gradient: its weight times ``edt_gym.envs.reward.high_authority_share`` of the
+    gradient: its weight times ``edt_gym.observation.high_authority_share`` of the
     episode's C_u I_max (none at or below 1, all of it from 2). Needs a
     libration_energy_weight."""
     log_uniform: tuple = ()

@@ -77,7 +77,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     (`"dipole_low_authority"`: faded back to 1 as C_u I_max goes from 1 to 2); with
     `tumble_penalty_scaled` the tumble penalty is multiplied by the same factor. With
     `libration_energy_high_authority` the shaping's weight is the episode's: w times
-    `edt_gym.envs.reward.high_authority_share` of its C_u I_max (0 at or below 1, 1 from 2).
+    `edt_gym.observation.high_authority_share` of its C_u I_max (0 at or below 1, 1 from 2).
 
     ## Starting State
 

@@ -72,6 +72,9 @@ from edt_gym.core.layout import (
     O_TUMBLED,
 )
 from edt_gym.core.libration import libration_energy
+
+# AUTHORITY_FADE re-exported: this was its home until the switch's cap shared it.
+from edt_gym.observation import AUTHORITY_FADE as AUTHORITY_FADE
 from edt_gym.observation import high_authority_share, observe_readout
 
 REWARDS = ("paper", "hinge")
@@ -93,6 +96,7 @@ DIPOLE_TILT_DEG = 10.0
 """[deg] the geomagnetic dipole's tilt from the spin axis (IGRF: 9.4-11.5 deg, 1900-2030)."""
 
 DEORBIT_SCALINGS = ("none", "dipole", "dipole_low_authority")
+
 
 def authority_faded_scale(scale: float, authority: float) -> float:
     """1 + (scale - 1) w, w falling linearly from 1 to 0 as C_u I_max goes over
