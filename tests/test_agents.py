@@ -121,6 +121,8 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist16"].libration_energy_high_authority
     assert configs["generalist16"].switch_energy_cap_deg == 30.0
     assert configs["generalist17"].switch_energy_cap_low_authority_deg == 45.0
+    assert configs["generalist18"].switch_chi_deg == (8.0, 45.0)
+    assert configs["generalist18"].switch_energy_cap_low_authority_deg == 60.0
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

@@ -301,3 +301,21 @@ edt-gym:
         switch_energy_cap_deg: 30.0
         switch_energy_cap_high_authority: true
         switch_energy_cap_low_authority_deg: 45.0
+    # The eighteenth: the seventeenth's, trained behind limits drawn in 8-45 deg (not 8-30)
+    # and with the cap where C_u I_max <= 1 at a 60 deg pitch's energy (not 45), so that a
+    # system whose libration may run past 30 deg without a tumble can be flown behind a
+    # wider switch. On the paper's system at 44 deg (K = 32, paired, against the three
+    # hinge-30 specialists flown bare) the switch explains the generalists' gap: the
+    # specialist (seed 0) behind chi 30 takes 1.056-1.075 of their time (generalist17's seed
+    # 2 there: 1.068-1.087), behind chi 45 with the cap at 45 1.107-1.126, and behind chi 45
+    # with or without a cap at 60 1.000 (0.999-1.017), with no tumble in any.
+    generalist18:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist12-kwargs
+        libration_energy_high_authority: true
+        switch_chi_deg: [8.0, 45.0]
+        switch_energy_cap_deg: 30.0
+        switch_energy_cap_high_authority: true
+        switch_energy_cap_low_authority_deg: 60.0
