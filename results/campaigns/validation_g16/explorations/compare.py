@@ -93,15 +93,28 @@ def heldout_references(rows, runs):
     return best_stable_chi(rows, case)["best"], g12, g15
 
 
-def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: dict):
+PAPER_COLUMNS = ("ratio to hinge 30 seed 0", "seed 1", "seed 2",
+                 "ratio to strategy 2 at best chi", "ratio to generalist12 behind 30",
+                 "ratio to generalist13 seed 0 behind 30")
+
+
+def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: dict,
+                 paper_limit: int = 30, extra_paper=None):
     """Writes here/explorations.md: each flight label's folders (glob patterns under here)
-    on the paper's system and on held-out designs, against the references above."""
+    on the paper's system (behind chi paper_limit) and on held-out designs, against the
+    references above; extra_paper (column heading, folders, spec) adds a paper reference."""
+    columns, folders, refs = PAPER_COLUMNS, PAPER_REFERENCES, paper_references
+    if extra_paper:
+        name, extra_folders, spec = extra_paper
+        columns, folders = (*columns, name), (*folders, *extra_folders)
+
+        def refs(rows, runs):
+            return (*paper_references(rows, runs), spec)
     out = [f"# {title} (K = 32, 365 d, paired)", "",
-           "## The paper's system, behind chi 30", "",
-           "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
-           "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist12 behind "
-           "30 | ratio to generalist13 seed 0 behind 30 |", "|" + "---|" * 11]
-    out += section(here, paper_flights, PAPER_REFERENCES, paper_references)
+           f"## The paper's system, behind chi {paper_limit}", "",
+           "| flight | case | tumbles | median d | p95 peak [deg] | " + " | ".join(columns) +
+           " |", "|" + "---|" * (5 + len(columns))]
+    out += section(here, paper_flights, folders, refs)
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
             "best chi | ratio to generalist12 | ratio to generalist15 seed 2 |", "|" + "---|" * 8]
