@@ -21,8 +21,8 @@ def main():
     spec.loader.exec_module(round10)
     round10.explorations(
         HERE, "generalist18: explorations",
-        {f"generalist18 seed {s}": f"paper32_g18s{s}_*" for s in range(3)},
-        {f"generalist18 seed {s}": f"heldout_g18s{s}_*" for s in range(3)},
+        {"generalist18 seed 0 (shipped)": "paper32_g18s0_*"},
+        {"generalist18 seed 0 (shipped)": "heldout_g18s0_*"},
         paper_limit=45,
         extra_paper=("ratio to generalist17 seed 2 behind 30",
                      sorted(G17.glob("paper32_g17s2_*")),
