@@ -10,6 +10,9 @@ behind the paper's switch, and behind the capped switch stays far from the separ
 
 from __future__ import annotations
 
+import math
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -19,6 +22,8 @@ from agents.shield import SwitchShield
 from edt_gym.actions import SEPARATRIX_ENERGY, authority_energy_cap, energy_switch
 from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
 from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
+
+REPO = Path(__file__).resolve().parents[1]
 
 # Validation design 05's system on its orbit (C_u I_max 3.5, 96 deg): every generalist
 # but two of eighteen seeds tumbled there behind the paper's switch.
@@ -365,3 +370,24 @@ def test_a_run_trained_behind_the_high_authority_cap_flies_behind_it(generalist_
                          switch_energy_cap_low_authority_deg=45.0)
     assert describe(str(two)).label.endswith("energy cap 30 (high authority; 45 below)")
     assert build(f"shield:25:{two}").low_authority_cap_deg == 45.0
+
+
+def test_the_shipped_generalist18_flies_behind_its_training_switch_on_any_limit_in_range():
+    """results/agents/generalist18 (validation round 12's pick) was trained behind limits
+    in 8-45 deg and the cap at 30 deg from C_u I_max 2, 60 at or below 1: its bare spec and
+    a shield at 45 keep that cap, its label says so, and one flight task behind chi 45 on
+    the paper's system runs to a finite result (0.02 d)."""
+    from campaigns.execute import run_task
+    from campaigns.policies import build, describe
+    from campaigns.starts import Case
+
+    run = REPO / "results" / "agents" / "generalist18"
+    shield = build(f"shield:45:{run}")
+    assert shield.agent.training_switch_chi_deg == (8.0, 45.0)
+    assert (shield.energy_cap_deg, shield.cap_high_authority,
+            shield.low_authority_cap_deg) == (30.0, True, 60.0)
+    assert describe(f"shield:45:{run}").label.endswith(
+        "shield chi 45, energy cap 30 (high authority; 60 below)")
+    rows = run_task({"policy": f"shield:45:{run}", "case": Case(44.0).as_dict(),
+                     "distribution": "random", "seed": 0, "indices": [0], "max_days": 0.02})
+    assert rows[0]["status"] == "ok" and math.isfinite(rows[0]["J"])
