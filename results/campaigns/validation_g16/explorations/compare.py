@@ -99,7 +99,7 @@ PAPER_COLUMNS = ("ratio to hinge 30 seed 0", "seed 1", "seed 2",
 
 
 def explorations(here: Path, title: str, paper_flights: dict, heldout_flights: dict,
-                 paper_limit: int = 30, extra_paper=None):
+                 paper_limit: int | str = 30, extra_paper=None):
     """Writes here/explorations.md: each flight label's folders (glob patterns under here)
     on the paper's system (behind chi paper_limit) and on held-out designs, against the
     references above; extra_paper (column heading, folders, spec) adds a paper reference."""
