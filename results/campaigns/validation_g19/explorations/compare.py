@@ -1,0 +1,66 @@
+"""Writes explorations.md: validation round 13's explorations of generalist19 (K = 32, 365 d,
+seed 0; never entered into a selection), from the committed run tables:
+
+- the paper's system behind chi 45, against the three hinge-30 specialists flown bare,
+  strategy 2 at its best chi and generalist18 behind the same limit;
+- held-out designs behind round 4's limits, against strategy 2 at the design's best chi,
+  generalist18 and generalist12 behind the same limit.
+
+Ratios: the mean over the starts both reached the goal of days / the reference's days, with
+a 95 % paired bootstrap interval (`campaigns.analysis.mean_paired_ratio`). From the
+repository root:
+
+    python results/campaigns/validation_g19/explorations/compare.py
+"""
+
+import importlib.util
+from pathlib import Path
+
+HERE = Path(__file__).parent
+CAMPAIGNS = HERE.parents[1]
+ROUND_10 = CAMPAIGNS / "validation_g16" / "explorations" / "compare.py"
+G18 = CAMPAIGNS / "validation_g18" / "explorations"
+
+
+def same_limit(rows, runs, name):
+    """The spec of name's flight (a policy spec containing it) on the case of runs, behind
+    the same shield limit; "none" if it was not flown."""
+    case, limit = runs[0]["case"], runs[0]["policy"].split(":")[1]
+    return next((r["policy"] for r in rows if r["case"] == case and name in r["policy"]
+                 and r["policy"].split(":")[1] == limit), "none")
+
+
+def main():
+    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
+    round10 = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(round10)
+
+    def paper_references(rows, runs):
+        return (*(f"ppo-hinge30-seed{s}" for s in range(3)),
+                f"strategy2:{round10.BEST_CHI[runs[0]['case']]}",
+                same_limit(rows, runs, "generalist18"))
+
+    def heldout_references(rows, runs):
+        return (round10.best_stable_chi(rows, runs[0]["case"])["best"],
+                same_limit(rows, runs, "generalist18"), same_limit(rows, runs, "generalist12"))
+
+    out = ["# generalist19: explorations (K = 32, 365 d, paired)", "",
+           "## The paper's system, behind chi 45", "",
+           "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
+           "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist18 behind "
+           "45 |", "|" + "---|" * 10]
+    out += round10.section(HERE, {"generalist19 seed 0": "paper32_g19s*_chi45_*"},
+                           (*round10.PAPER_REFERENCES[:2],
+                            *sorted(G18.glob("paper32_g18s0_chi45_*"))), paper_references)
+    out += ["", "## Held-out designs, behind round 4's limits", "",
+            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
+            "best chi | ratio to generalist18 | ratio to generalist12 |", "|" + "---|" * 8]
+    out += round10.section(HERE, {"generalist19 seed 0": "heldout_g19s*_*"},
+                           (*round10.HELDOUT_REFERENCES, *sorted(G18.glob("heldout_g18s0_*"))),
+                           heldout_references)
+    (HERE / "explorations.md").write_text("\n".join(out) + "\n")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
