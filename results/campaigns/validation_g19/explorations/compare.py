@@ -1,7 +1,8 @@
 """Writes explorations.md: validation round 13's explorations of generalist19 (K = 32, 365 d,
 seed 0; never entered into a selection), from the committed run tables:
 
-- the paper's system behind chi 45, against the three hinge-30 specialists flown bare,
+- the paper's system behind chi 45 (the chosen seed, then the other two, after the
+  protocol's list), against the three hinge-30 specialists flown bare,
   strategy 2 at its best chi and generalist18 behind the same limit;
 - held-out designs behind round 4's limits, against strategy 2 at the design's best chi,
   generalist18 and generalist12 behind the same limit.
@@ -20,6 +21,8 @@ HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
 ROUND_10 = CAMPAIGNS / "validation_g16" / "explorations" / "compare.py"
 G18 = CAMPAIGNS / "validation_g18" / "explorations"
+CHOSEN = "generalist19 seed 2 (chosen)"
+"""The seed the rule chose (`../ranking.md`); the flights' folders are tagged g19s2."""
 
 
 def same_limit(rows, runs, name):
@@ -49,13 +52,15 @@ def main():
            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
            "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist18 behind "
            "45 |", "|" + "---|" * 10]
-    out += round10.section(HERE, {"generalist19 seed 0": "paper32_g19s*_chi45_*"},
+    out += round10.section(HERE, {CHOSEN: "paper32_g19s2_chi45_*",
+                                   "generalist19 seed 0": "paper32_g19s0_chi45_*",
+                                   "generalist19 seed 1": "paper32_g19s1_chi45_*"},
                            (*round10.PAPER_REFERENCES[:2],
                             *sorted(G18.glob("paper32_g18s0_chi45_*"))), paper_references)
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
             "best chi | ratio to generalist18 | ratio to generalist12 |", "|" + "---|" * 8]
-    out += round10.section(HERE, {"generalist19 seed 0": "heldout_g19s*_*"},
+    out += round10.section(HERE, {CHOSEN: "heldout_g19s2_*"},
                            (*round10.HELDOUT_REFERENCES, *sorted(G18.glob("heldout_g18s0_*"))),
                            heldout_references)
     (HERE / "explorations.md").write_text("\n".join(out) + "\n")
