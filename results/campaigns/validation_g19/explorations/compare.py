@@ -1,8 +1,9 @@
 """Writes explorations.md: validation round 13's explorations of generalist19 (K = 32, 365 d,
 seed 0; never entered into a selection), from the committed run tables:
 
-- the paper's system behind chi 45 (the chosen seed, then the other two, after the
-  protocol's list), against the three hinge-30 specialists flown bare,
+- the paper's system behind chi 45 (the chosen seed, then the other two, and two more
+  seeds trained after the protocol's list only to see how the seeds spread there; they
+  were not validated), against the three hinge-30 specialists flown bare,
   strategy 2 at its best chi and generalist18 behind the same limit;
 - held-out designs behind round 4's limits, against strategy 2 at the design's best chi,
   generalist18 and generalist12 behind the same limit.
@@ -54,7 +55,11 @@ def main():
            "45 |", "|" + "---|" * 10]
     out += round10.section(HERE, {CHOSEN: "paper32_g19s2_chi45_*",
                                    "generalist19 seed 0": "paper32_g19s0_chi45_*",
-                                   "generalist19 seed 1": "paper32_g19s1_chi45_*"},
+                                   "generalist19 seed 1": "paper32_g19s1_chi45_*",
+                                   "generalist19 seed 3 (not validated)":
+                                       "paper32_g19s3_chi45_*",
+                                   "generalist19 seed 4 (not validated)":
+                                       "paper32_g19s4_chi45_*"},
                            (*round10.PAPER_REFERENCES[:2],
                             *sorted(G18.glob("paper32_g18s0_chi45_*"))), paper_references)
     out += ["", "## Held-out designs, behind round 4's limits", "",
