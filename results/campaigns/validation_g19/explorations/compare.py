@@ -3,8 +3,9 @@ seed 0; never entered into a selection), from the committed run tables:
 
 - the paper's system behind chi 45 (the chosen seed, then the other two, and two more
   seeds trained after the protocol's list only to see how the seeds spread there; they
-  were not validated), against the three hinge-30 specialists flown bare,
-  strategy 2 at its best chi and generalist18 behind the same limit;
+  were not validated; and the chosen seed behind 30, the paper's switch), against the
+  three hinge-30 specialists flown bare, strategy 2 at its best chi and generalist18
+  behind the same limit;
 - held-out designs behind round 4's limits, against strategy 2 at the design's best chi,
   generalist18 and generalist12 behind the same limit.
 
@@ -49,19 +50,20 @@ def main():
                 same_limit(rows, runs, "generalist18"), same_limit(rows, runs, "generalist12"))
 
     out = ["# generalist19: explorations (K = 32, 365 d, paired)", "",
-           "## The paper's system, behind chi 45", "",
+           "## The paper's system, behind chi 45 (and the chosen seed behind 30)", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
            "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist18 behind "
-           "45 |", "|" + "---|" * 10]
+           "the same limit |", "|" + "---|" * 10]
     out += round10.section(HERE, {CHOSEN: "paper32_g19s2_chi45_*",
                                    "generalist19 seed 0": "paper32_g19s0_chi45_*",
                                    "generalist19 seed 1": "paper32_g19s1_chi45_*",
                                    "generalist19 seed 3 (not validated)":
                                        "paper32_g19s3_chi45_*",
                                    "generalist19 seed 4 (not validated)":
-                                       "paper32_g19s4_chi45_*"},
+                                       "paper32_g19s4_chi45_*",
+                                   f"{CHOSEN} behind 30": "paper32_g19s2_chi30_*"},
                            (*round10.PAPER_REFERENCES[:2],
-                            *sorted(G18.glob("paper32_g18s0_chi45_*"))), paper_references)
+                            *sorted(G18.glob("paper32_g18s0_chi*"))), paper_references)
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
             "best chi | ratio to generalist18 | ratio to generalist12 |", "|" + "---|" * 8]
