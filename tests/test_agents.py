@@ -4,6 +4,7 @@ errors for broken run folders, and a shipped model on a plain gym.make env."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -98,7 +99,7 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     """Each generalist variant's env_kwargs, as the sweep reads them, pass EDTDeorbit-v1's
     checks (a misspelt or out-of-range argument would otherwise surface only at training),
     and the reward options of generalist10-14 and the energy cap of generalist15 arrive as
-    written."""
+    written; generalist19 differs from generalist18 in its hinge alone."""
     import yaml
 
     from edt_gym.envs.config_v1 import EnvConfigV1
@@ -123,6 +124,11 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist17"].switch_energy_cap_low_authority_deg == 45.0
     assert configs["generalist18"].switch_chi_deg == (8.0, 45.0)
     assert configs["generalist18"].switch_energy_cap_low_authority_deg == 60.0
+    # generalist19 is generalist18 with the specialists' hinge, and nothing else changed.
+    assert configs["generalist19"].hinge_limit_deg == 30.0
+    assert configs["generalist18"].hinge_limit_deg == 40.0
+    assert dataclasses.replace(configs["generalist19"], hinge_limit_deg=40.0) == \
+        configs["generalist18"]
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 
