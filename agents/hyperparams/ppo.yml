@@ -312,7 +312,7 @@ edt-gym:
     generalist18:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
+      env_kwargs: &generalist18-kwargs
         <<: *generalist12-kwargs
         libration_energy_high_authority: true
         switch_chi_deg: [8.0, 45.0]
@@ -325,17 +325,11 @@ edt-gym:
     # current (1.07-1.09 of the hinge-30 specialists' time at 44 deg, 1.13-1.20 at 65); the
     # specialist behind the same switch peaks at 39 with the current always on (44 deg). The
     # dipole scale (1.4 at 44 deg, 2.3 at 65) already puts the libration's weight below the
-    # specialists' there. The hinge
-    # went to 40 with the ninth for held-out 07 (97 deg), before the dipole scale (5.8 there)
-    # made the near-polar deorbit worth more.
+    # specialists' there. The hinge went to 40 with the ninth for held-out 07 (97 deg),
+    # before the dipole scale (5.8 there) made the near-polar deorbit worth more.
     generalist19:
       n_timesteps: !!float 5e6
       episode_steps: 14400
       env_kwargs:
-        <<: *generalist12-kwargs
+        <<: *generalist18-kwargs
         hinge_limit_deg: 30.0
-        libration_energy_high_authority: true
-        switch_chi_deg: [8.0, 45.0]
-        switch_energy_cap_deg: 30.0
-        switch_energy_cap_high_authority: true
-        switch_energy_cap_low_authority_deg: 60.0
