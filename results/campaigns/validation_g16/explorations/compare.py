@@ -79,6 +79,14 @@ def section(here: Path, flights: dict, reference_folders, references_of) -> list
             for label, runs_list in flown.items() for runs in runs_list]
 
 
+def same_limit(rows, runs, name):
+    """The spec of name's flight (a policy spec containing it) on the case of runs, behind
+    the same shield limit; "none" if it was not flown."""
+    case, limit = runs[0]["case"], runs[0]["policy"].split(":")[1]
+    return next((r["policy"] for r in rows if r["case"] == case and name in r["policy"]
+                 and r["policy"].split(":")[1] == limit), "none")
+
+
 def paper_references(rows, runs):
     return (*(f"ppo-hinge30-seed{s}" for s in range(3)),
             f"strategy2:{BEST_CHI[runs[0]['case']]}", f"shield:30:{G12}", f"shield:30:{G13}")

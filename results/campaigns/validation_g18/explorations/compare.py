@@ -33,9 +33,8 @@ def main():
                      "shield:30:runs/sweeps/generalist17/runs/ppo-generalist17-seed2"))
 
     def limit_references(rows, runs):
-        limit = runs[0]["policy"].split(":")[1]
         return (round10.best_stable_chi(rows, runs[0]["case"])["best"],
-                f"shield:{limit}:{round10.G12}")
+                round10.same_limit(rows, runs, round10.G12))
     out = ["", "## Held-out 10 behind wider limits (after the protocol's list)", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
            "best chi | ratio to generalist12 behind the same limit |", "|" + "---|" * 7]

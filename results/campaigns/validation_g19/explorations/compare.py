@@ -27,14 +27,6 @@ CHOSEN = "generalist19 seed 2 (chosen)"
 """The seed the rule chose (`../ranking.md`); the flights' folders are tagged g19s2."""
 
 
-def same_limit(rows, runs, name):
-    """The spec of name's flight (a policy spec containing it) on the case of runs, behind
-    the same shield limit; "none" if it was not flown."""
-    case, limit = runs[0]["case"], runs[0]["policy"].split(":")[1]
-    return next((r["policy"] for r in rows if r["case"] == case and name in r["policy"]
-                 and r["policy"].split(":")[1] == limit), "none")
-
-
 def main():
     spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
     round10 = importlib.util.module_from_spec(spec)
@@ -43,11 +35,12 @@ def main():
     def paper_references(rows, runs):
         return (*(f"ppo-hinge30-seed{s}" for s in range(3)),
                 f"strategy2:{round10.BEST_CHI[runs[0]['case']]}",
-                same_limit(rows, runs, "generalist18"))
+                round10.same_limit(rows, runs, "generalist18"))
 
     def heldout_references(rows, runs):
         return (round10.best_stable_chi(rows, runs[0]["case"])["best"],
-                same_limit(rows, runs, "generalist18"), same_limit(rows, runs, "generalist12"))
+                round10.same_limit(rows, runs, "generalist18"),
+                round10.same_limit(rows, runs, "generalist12"))
 
     out = ["# generalist19: explorations (K = 32, 365 d, paired)", "",
            "## The paper's system, behind chi 45 (and the chosen seed behind 30)", "",
