@@ -14,6 +14,12 @@ the six validation designs, to 150 days::
     edt-gym evaluate RUN-seed0 RUN-seed1 RUN-seed2 --designs --design-set validation \
         -k 8 --max-days 150 --name NAME
     edt-gym select runs/NAME
+
+From round 14 (``results/campaigns/validation_r14/PROTOCOL.md``) the cases also include the
+paper's system at 44 and 65 deg (``edt-gym evaluate --paper-validation``, named "validation
+paper 44 deg"), flown from seed 1's starts to 200 days, so that the rule sees the system
+the specialists fly; a round's flights are ranked alone, never pooled with another round's
+other cases.
 """
 
 from __future__ import annotations

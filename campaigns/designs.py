@@ -150,6 +150,13 @@ def validation_designs() -> list[dict]:
     return json.loads(VALIDATION_FILE.read_text())["designs"]
 
 
+def paper_validation_name(inclination_deg: float) -> str:
+    """The name of the paper's system at an inclination flown as a validation case (from
+    round 14, ``results/campaigns/validation_r14/PROTOCOL.md``): the rule chooses on the
+    system the specialists fly, from other starts than the comparisons with them."""
+    return f"validation paper {inclination_deg:g} deg"
+
+
 DESIGN_SETS = {"heldout": heldout_designs, "validation": validation_designs}
 """The design sets by name: the held-out set, flown by a chosen seed, and the validation
 set, on which the seed is chosen."""

@@ -83,6 +83,10 @@ reference, at 44 and 65 deg, K = 16 random starts.""")
                    help="which designs --designs flies: the held-out set (the default) or "
                         "the validation set a generalist's seed is chosen on "
                         "(campaigns/validation_designs.json)")
+    p.add_argument("--paper-validation", action="store_true",
+                   help="name the paper's system at --inclinations as validation cases "
+                        "('validation paper 44 deg'), which edt-gym select chooses on "
+                        "beside the validation designs (round 14's protocol)")
     p.add_argument("--starts", choices=("random", "paper"), default="random",
                    help="the start distribution (paper: the paper's single start)")
     p.add_argument("-k", "--count", type=int, default=None,
@@ -108,11 +112,16 @@ reference, at 44 and 65 deg, K = 16 random starts.""")
 
 def _run_evaluate(args) -> int:
     from campaigns import CampaignSpec, Case, run_campaign
+    from campaigns.designs import paper_validation_name
     from campaigns.report import markdown_table
 
     policies = args.policies or default_policies()
     count = args.count if args.count is not None else (1 if args.starts == "paper" else 16)
     env = {"field_model": args.field_model} if args.field_model else {}
+    if args.designs is not None and args.paper_validation:
+        print("edt-gym evaluate: --paper-validation names the paper's system at "
+              "--inclinations; it cannot go with --designs", file=sys.stderr)
+        return 2
     if args.designs is not None:
         from campaigns.designs import DESIGN_SETS, design_case, select_designs
 
@@ -123,7 +132,8 @@ def _run_evaluate(args) -> int:
             print(f"edt-gym evaluate: {exc}", file=sys.stderr)
             return 2
     else:
-        cases = [Case(inc, env=env) for inc in args.inclinations]
+        cases = [Case(inc, env=env, name=paper_validation_name(inc) if args.paper_validation
+                      else "") for inc in args.inclinations]
     spec = CampaignSpec(policies, cases, count, args.starts, args.seed, None, args.max_days,
                         args.chunk_size, args.name)
     spec.reference = args.reference or ("strategy2:18" if "strategy2:18" in spec.policies

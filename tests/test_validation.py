@@ -198,3 +198,24 @@ def test_the_committed_sources_rank_as_round_8_did_without_the_run_folders(tmp_p
     committed = [line for line in (v / "validation_g14" / "ranking.md").read_text().splitlines()
                  if line.startswith("|")]
     assert table.strip().splitlines() == committed
+
+
+def test_the_paper_system_flies_as_validation_cases_and_the_rule_takes_them(tmp_path,
+                                                                            capsys):
+    """--paper-validation names the paper's system at each inclination 'validation paper
+    I deg' (round 14's cases), and the rule's loader takes that campaign; with --designs
+    it is refused by name."""
+    from agents.validation import load_validation_runs
+    from edt_gym.cli import main
+
+    out = tmp_path / "paper"
+    assert main(["evaluate", "rigid", "--inclinations", "44", "65", "--paper-validation",
+                 "-k", "1", "--max-days", "0.05", "--executor", "inline", "--quiet",
+                 "--no-figures", "--out", str(out)]) == 0
+    rows, max_days = load_validation_runs([out])
+    assert sorted(r["case"] for r in rows) == ["validation paper 44 deg",
+                                               "validation paper 65 deg"]
+    assert max_days == 0.05
+    assert main(["evaluate", "rigid", "--designs", "01", "--paper-validation",
+                 "--quiet"]) == 2
+    assert "--paper-validation" in capsys.readouterr().err
