@@ -372,16 +372,17 @@ def test_a_run_trained_behind_the_high_authority_cap_flies_behind_it(generalist_
     assert build(f"shield:25:{two}").low_authority_cap_deg == 45.0
 
 
-def test_the_shipped_generalist18_flies_behind_its_training_switch_on_any_limit_in_range():
-    """results/agents/generalist18 (validation round 12's pick) was trained behind limits
-    in 8-45 deg and the cap at 30 deg from C_u I_max 2, 60 at or below 1: its bare spec and
-    a shield at 45 keep that cap, its label says so, and one flight task behind chi 45 on
-    the paper's system runs to a finite result (0.02 d)."""
+@pytest.mark.parametrize("shipped", ["generalist18", "generalist19"])
+def test_a_shipped_generalist_flies_behind_its_training_switch_on_any_limit_in_range(shipped):
+    """results/agents/generalist18 (validation round 12's pick) and generalist19 (round
+    14's) were trained behind limits in 8-45 deg and the cap at 30 deg from C_u I_max 2, 60
+    at or below 1: a shield at 45 keeps that cap, its label says so, and one flight task
+    behind chi 45 on the paper's system runs to a finite result (0.02 d)."""
     from campaigns.execute import run_task
     from campaigns.policies import build, describe
     from campaigns.starts import Case
 
-    run = REPO / "results" / "agents" / "generalist18"
+    run = REPO / "results" / "agents" / shipped
     shield = build(f"shield:45:{run}")
     assert shield.agent.training_switch_chi_deg == (8.0, 45.0)
     assert (shield.energy_cap_deg, shield.cap_high_authority,
