@@ -1,0 +1,70 @@
+"""Writes explorations.md: validation round 14's flights of its chosen seed, generalist19's
+seed 4 (shipped as results/agents/generalist19), and of the two seeds trained for the
+round (K = 32, 365 d, seed 0; never entered into a selection), from the committed run
+tables:
+
+- the paper's system behind chi 45: the shipped seed (flown in round 13, before this
+  round's rule was written: `validation_g19/explorations`) and seeds 5 and 6 (flown after
+  the ranking), against the three hinge-30 specialists flown bare, strategy 2 at its best
+  chi, generalist18 and generalist19's seed 2 behind the same limit;
+- the 12 held-out designs behind round 4's limits, against strategy 2 at the design's best
+  chi, generalist18 and generalist19's seed 2 (round 13's chosen seed).
+
+Ratios: the mean over the starts both reached the goal of days / the reference's days, with
+a 95 % paired bootstrap interval (`campaigns.analysis.mean_paired_ratio`). From the
+repository root:
+
+    python results/campaigns/validation_r14/explorations/compare.py
+"""
+
+import importlib.util
+from pathlib import Path
+
+HERE = Path(__file__).parent
+CAMPAIGNS = HERE.parents[1]
+ROUND_10 = CAMPAIGNS / "validation_g16" / "explorations" / "compare.py"
+G18 = CAMPAIGNS / "validation_g18" / "explorations"
+G19 = CAMPAIGNS / "validation_g19" / "explorations"
+SHIPPED = "generalist19 seed 4 (shipped)"
+
+
+def main():
+    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
+    round10 = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(round10)
+
+    def seed2(rows, runs):
+        return round10.same_limit(rows, runs, "ppo-generalist19-seed2")
+
+    def paper_references(rows, runs):
+        return (*(f"ppo-hinge30-seed{s}" for s in range(3)),
+                f"strategy2:{round10.BEST_CHI[runs[0]['case']]}",
+                round10.same_limit(rows, runs, "generalist18"), seed2(rows, runs))
+
+    def heldout_references(rows, runs):
+        return (round10.best_stable_chi(rows, runs[0]["case"])["best"],
+                round10.same_limit(rows, runs, "generalist18"), seed2(rows, runs))
+
+    out = ["# Validation round 14: explorations (K = 32, 365 d, seed 0, paired)", "",
+           "## The paper's system, behind chi 45", "",
+           "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
+           "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist18 | "
+           "ratio to generalist19 seed 2 |", "|" + "---|" * 11]
+    paper = {f"{SHIPPED}, flown in round 13": "validation_g19/explorations/paper32_g19s4_*",
+             "generalist19 seed 5": "validation_r14/explorations/paper32_g19s5_*",
+             "generalist19 seed 6": "validation_r14/explorations/paper32_g19s6_*"}
+    out += round10.section(CAMPAIGNS, paper,
+                           (*round10.PAPER_REFERENCES[:2], *sorted(G18.glob("paper32_g18s0_chi45_*")),
+                            *sorted(G19.glob("paper32_g19s2_chi45_*"))), paper_references)
+    out += ["", "## Held-out designs, behind round 4's limits", "",
+            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
+            "best chi | ratio to generalist18 | ratio to generalist19 seed 2 |", "|" + "---|" * 8]
+    out += round10.section(HERE, {SHIPPED: "heldout_g19s4_*"},
+                           (*round10.HELDOUT_REFERENCES, *sorted(G18.glob("heldout_g18s0_*")),
+                            *sorted(G19.glob("heldout_g19s2_*"))), heldout_references)
+    (HERE / "explorations.md").write_text("\n".join(out) + "\n")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
