@@ -8,7 +8,9 @@ tables:
   the ranking), against the three hinge-30 specialists flown bare, strategy 2 at its best
   chi, generalist18 and generalist19's seed 2 behind the same limit;
 - the 12 held-out designs behind round 4's limits, against strategy 2 at the design's best
-  chi, generalist18 and generalist19's seed 2 (round 13's chosen seed).
+  chi, generalist18 and generalist19's seed 2 (round 13's chosen seed);
+- the same 12 flown again by the shipped seed from seed 1's 32 starts (no reference flew
+  them, so no ratios): whether no tumble holds on other starts.
 
 Ratios: the mean over the starts both reached the goal of days / the reference's days, with
 a 95 % paired bootstrap interval (`campaigns.analysis.mean_paired_ratio`). From the
@@ -18,7 +20,11 @@ repository root:
 """
 
 import importlib.util
+import math
 from pathlib import Path
+
+from campaigns.engine import read_runs
+from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -54,7 +60,8 @@ def main():
              "generalist19 seed 5": "validation_r14/explorations/paper32_g19s5_*",
              "generalist19 seed 6": "validation_r14/explorations/paper32_g19s6_*"}
     out += round10.section(CAMPAIGNS, paper,
-                           (*round10.PAPER_REFERENCES[:2], *sorted(G18.glob("paper32_g18s0_chi45_*")),
+                           (*round10.PAPER_REFERENCES[:2],
+                            *sorted(G18.glob("paper32_g18s0_chi45_*")),
                             *sorted(G19.glob("paper32_g19s2_chi45_*"))), paper_references)
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
@@ -62,6 +69,18 @@ def main():
     out += round10.section(HERE, {SHIPPED: "heldout_g19s4_*"},
                            (*round10.HELDOUT_REFERENCES, *sorted(G18.glob("heldout_g18s0_*")),
                             *sorted(G19.glob("heldout_g19s2_*"))), heldout_references)
+    out += ["", "## Held-out designs from seed 1's starts (the shipped seed alone)", "",
+            "| flight | case | tumbles | arrived | median d | p95 peak [deg] |", "|" + "---|" * 6]
+    for folder in sorted(HERE.glob("heldout_s1_g19s4_*")):
+        runs = read_runs(folder / "runs.parquet")
+        s = policy_summary(runs)
+        days = s["days_osculating_median"]
+        median = "-" if days is None or not math.isfinite(days) else f"{days:.1f}"
+        arrived = sum(r["days_goal_osculating"] is not None and not r["tumbled"] and
+                      math.isfinite(r["days_goal_osculating"]) for r in runs)
+        out.append(f"| {SHIPPED} | {runs[0]['case']} | {s['tumbles']} / {s['runs']} | "
+                   f"{arrived} | {median} | "
+                   f"{s['peak_libration_p95']:.1f} |")
     (HERE / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
