@@ -22,14 +22,16 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
-                  "results/agents/ppo_hinge40", "results/agents/generalist8")
+                  "results/agents/ppo_hinge40", "shield:45:results/agents/generalist19")
 """The shipped agents the default campaign evaluates (relative to the source tree; a spec
 may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
 agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
-agents.validation.VALIDATION_RULE put first on the validation designs
-(results/agents/selection.json). generalist8 flies behind its training switch (chi 20)."""
+agents.validation.VALIDATION_RULE put first in validation round 14, which flies the
+paper's system too (results/campaigns/validation_r14/ranking.md). generalist19 was
+trained behind limits of 8-45 deg; it flies the paper's system behind 45, as it was
+validated there."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "results/agents/generalist8")
+                  "shield:45:results/agents/generalist19")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
 README's campaigns). With the others the default takes 8.5 minutes on 2 cores (511 s
 wall, nothing else running; the agents' runs take 6-11 s each, the baselines' 0-3 s)."""
