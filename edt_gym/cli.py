@@ -33,8 +33,8 @@ validated there."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
                   "shield:45:results/agents/generalist19")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
-README's campaigns). With the others the default takes 8.5 minutes on 2 cores (511 s
-wall, nothing else running; the agents' runs take 6-11 s each, the baselines' 0-3 s)."""
+README's campaigns). With the others the default takes 3.7 minutes on 2 cores (220 s
+wall, nothing else running, measured with generalist19 behind chi 45)."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
