@@ -5,7 +5,7 @@ tables:
 
 - the paper's system behind chi 45: the shipped seed (flown in round 13, before this
   round's rule was written: `validation_g19/explorations`) and seeds 5 and 6 (flown after
-  the ranking), against the three hinge-30 specialists flown bare, strategy 2 at its best
+  the ranking); and the shipped seed behind chi 30, the paper's switch; against the three hinge-30 specialists flown bare, strategy 2 at its best
   chi, generalist18 and generalist19's seed 2 behind the same limit;
 - the 12 held-out designs behind round 4's limits, against strategy 2 at the design's best
   chi, generalist18 and generalist19's seed 2 (round 13's chosen seed);
@@ -52,17 +52,18 @@ def main():
                 round10.same_limit(rows, runs, "generalist18"), seed2(rows, runs))
 
     out = ["# Validation round 14: explorations (K = 32, 365 d, seed 0, paired)", "",
-           "## The paper's system, behind chi 45", "",
+           "## The paper's system, behind chi 45 (and the shipped seed behind 30)", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to hinge 30 seed 0 | "
            "seed 1 | seed 2 | ratio to strategy 2 at best chi | ratio to generalist18 | "
            "ratio to generalist19 seed 2 |", "|" + "---|" * 11]
     paper = {f"{SHIPPED}, flown in round 13": "validation_g19/explorations/paper32_g19s4_*",
              "generalist19 seed 5": "validation_r14/explorations/paper32_g19s5_*",
-             "generalist19 seed 6": "validation_r14/explorations/paper32_g19s6_*"}
+             "generalist19 seed 6": "validation_r14/explorations/paper32_g19s6_*",
+             f"{SHIPPED} behind 30": "validation_r14/explorations/paper32_g19s4_chi30_*"}
     out += round10.section(CAMPAIGNS, paper,
                            (*round10.PAPER_REFERENCES[:2],
-                            *sorted(G18.glob("paper32_g18s0_chi45_*")),
-                            *sorted(G19.glob("paper32_g19s2_chi45_*"))), paper_references)
+                            *sorted(G18.glob("paper32_g18s0_chi*")),
+                            *sorted(G19.glob("paper32_g19s2_chi*"))), paper_references)
     out += ["", "## Held-out designs, behind round 4's limits", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
             "best chi | ratio to generalist18 | ratio to generalist19 seed 2 |", "|" + "---|" * 8]
