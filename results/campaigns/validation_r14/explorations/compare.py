@@ -5,8 +5,9 @@ tables:
 
 - the paper's system behind chi 45: the shipped seed (flown in round 13, before this
   round's rule was written: `validation_g19/explorations`) and seeds 5 and 6 (flown after
-  the ranking); and the shipped seed behind chi 30, the paper's switch; against the three hinge-30 specialists flown bare, strategy 2 at its best
-  chi, generalist18 and generalist19's seed 2 behind the same limit;
+  the ranking); and the shipped seed behind chi 30, the paper's switch; against the three
+  hinge-30 specialists flown bare, strategy 2 at its best chi, generalist18 and
+  generalist19's seed 2 behind the same limit;
 - the 12 held-out designs behind round 4's limits, against strategy 2 at the design's best
   chi, generalist18 and generalist19's seed 2 (round 13's chosen seed);
 - the same 12 flown again by the shipped seed from seed 1's 32 starts (no reference flew
