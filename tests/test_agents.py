@@ -99,7 +99,8 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     """Each generalist variant's env_kwargs, as the sweep reads them, pass EDTDeorbit-v1's
     checks (a misspelt or out-of-range argument would otherwise surface only at training),
     and the reward options of generalist10-14 and the energy cap of generalist15 arrive as
-    written; generalist19 differs from generalist18 in its hinge alone."""
+    written; generalist19 differs from generalist18 in its hinge alone, generalist20
+    from generalist19 in its shaping weight alone."""
     import yaml
 
     from edt_gym.envs.config_v1 import EnvConfigV1
@@ -129,6 +130,11 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist18"].hinge_limit_deg == 40.0
     assert dataclasses.replace(configs["generalist19"], hinge_limit_deg=40.0) == \
         configs["generalist18"]
+    # generalist20 is generalist19 without the libration-energy shaping, nothing else.
+    assert configs["generalist19"].libration_energy_weight == 3.0
+    assert configs["generalist20"].libration_energy_weight == 0.0
+    assert dataclasses.replace(configs["generalist20"], libration_energy_weight=3.0,
+                               libration_energy_high_authority=True) == configs["generalist19"]
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

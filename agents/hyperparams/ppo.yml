@@ -330,6 +330,20 @@ edt-gym:
     generalist19:
       n_timesteps: !!float 5e6
       episode_steps: 14400
-      env_kwargs:
+      env_kwargs: &generalist19-kwargs
         <<: *generalist18-kwargs
         hinge_limit_deg: 30.0
+    # The twentieth: the nineteenth's without the libration-energy shaping (weight 0), the
+    # switch's energy cap now the guard. The shaping (on where C_u I_max > 1) charges the
+    # pumping that tumbled strong-current systems before the cap existed (the thirteenth,
+    # without it and without a cap, tumbled every start of validation 05). Behind an open
+    # switch (chi 45, cap 60) the nineteenth flies held-out 05 (C_u I_max 5.3) with the
+    # current never off but a fifth of the rigid tether's Lorentz work a day (191 d against
+    # 38): the policy's own currents are small there.
+    generalist20:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist19-kwargs
+        libration_energy_weight: 0.0
+        libration_energy_high_authority: false
