@@ -114,7 +114,7 @@ reference, at 44 and 65 deg, K = 16 random starts.""")
 
 def _run_evaluate(args) -> int:
     from campaigns import CampaignSpec, Case, run_campaign
-    from campaigns.designs import paper_validation_name
+    from campaigns.designs import DESIGN_SETS, design_case, paper_validation_name, select_designs
     from campaigns.report import markdown_table
 
     policies = args.policies or default_policies()
@@ -125,8 +125,6 @@ def _run_evaluate(args) -> int:
               "--inclinations; it cannot go with --designs", file=sys.stderr)
         return 2
     if args.designs is not None:
-        from campaigns.designs import DESIGN_SETS, design_case, select_designs
-
         try:
             cases = [design_case(d) for d in select_designs(DESIGN_SETS[args.design_set](),
                                                               args.designs)]

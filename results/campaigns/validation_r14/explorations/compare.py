@@ -78,10 +78,8 @@ def main():
         s = policy_summary(runs)
         days = s["days_osculating_median"]
         median = "-" if days is None or not math.isfinite(days) else f"{days:.1f}"
-        arrived = sum(r["days_goal_osculating"] is not None and not r["tumbled"] and
-                      math.isfinite(r["days_goal_osculating"]) for r in runs)
         out.append(f"| {SHIPPED} | {runs[0]['case']} | {s['tumbles']} / {s['runs']} | "
-                   f"{arrived} | {median} | "
+                   f"{s['runs'] - s['not_reached']} | {median} | "
                    f"{s['peak_libration_p95']:.1f} |")
     (HERE / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
