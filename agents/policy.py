@@ -68,7 +68,8 @@ class TrainedAgent:
                  training_switch_chi_deg=0.0, observes_switch_chi: bool = False,
                  training_energy_cap_deg: float = 0.0,
                  training_cap_high_authority: bool = False,
-                 training_low_authority_cap_deg: float = 0.0):
+                 training_low_authority_cap_deg: float = 0.0,
+                 training_low_inclination_cap_deg: float = 0.0):
         self.model = model
         self.action_frame = action_frame
         """How the action becomes a current (``edt_gym.actions``): the training env's."""
@@ -88,6 +89,9 @@ class TrainedAgent:
         self.training_low_authority_cap_deg = float(training_low_authority_cap_deg)
         """[deg] that cap's level where C_u I_max <= 1 (the env's
         ``switch_energy_cap_low_authority_deg``; 0: none)."""
+        self.training_low_inclination_cap_deg = float(training_low_inclination_cap_deg)
+        """[deg] that cap's level near the equator (the env's
+        ``switch_energy_cap_low_inclination_deg``; 0: the same at every inclination)."""
         self.observes_switch_chi = bool(observes_switch_chi)
         """Whether its observation ends with the switch's limit (the env's
         ``observe_switch_chi``): the shield then tells it the limit it flies behind."""
@@ -146,7 +150,8 @@ class TrainedAgent:
                    env_kwargs.get("observe_switch_chi", False),
                    env_kwargs.get("switch_energy_cap_deg", 0.0),
                    env_kwargs.get("switch_energy_cap_high_authority", False),
-                   env_kwargs.get("switch_energy_cap_low_authority_deg", 0.0))
+                   env_kwargs.get("switch_energy_cap_low_authority_deg", 0.0),
+                   env_kwargs.get("switch_energy_cap_low_inclination_deg", 0.0))
 
     def _extract(self):
         from stable_baselines3 import PPO, SAC

@@ -17,7 +17,10 @@ switch judges by the angles alone, and a fast libration crossing the vertical ca
 pumped over the top there. With ``cap_high_authority`` (``switch_energy_cap_high_authority``
 in training) each system's cap is ``edt_gym.actions.authority_energy_cap`` of its C_u I_max,
 read from the v1 observation: none (or ``low_authority_cap_deg``) where the gravity
-gradient is the stiffer.
+gradient is the stiffer; with ``low_inclination_cap_deg``
+(``switch_energy_cap_low_inclination_deg``) the high-authority cap is
+``edt_gym.actions.inclination_energy_cap`` of the observation's inclination, wider near the
+equator.
 """
 
 from __future__ import annotations
@@ -27,11 +30,12 @@ import math
 import numpy as np
 
 from edt_gym import observation as obs_layout
-from edt_gym.actions import authority_energy_cap, energy_switch
+from edt_gym.actions import authority_energy_cap, energy_switch, inclination_energy_cap
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.params import check_range
 
 CONTROL_AUTHORITY = obs_layout.NAMES_V1.index("control_authority")
+COS_INCLINATION = obs_layout.NAMES_V1.index("cos_inclination")
 
 
 class SwitchShield:
@@ -42,7 +46,7 @@ class SwitchShield:
 
     def __init__(self, agent, chi_deg: float, name: str | None = None,
                  energy_cap_deg: float = 0.0, cap_high_authority: bool = False,
-                 low_authority_cap_deg: float = 0.0):
+                 low_authority_cap_deg: float = 0.0, low_inclination_cap_deg: float = 0.0):
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
@@ -63,6 +67,16 @@ class SwitchShield:
             raise ValueError("shield low_authority_cap_deg > 0 is the high-authority cap's "
                              "level where C_u I_max <= 1: it needs cap_high_authority = True")
         self._low_authority_cap = pitch_amplitude_energy(self.low_authority_cap_deg)
+        self.low_inclination_cap_deg = check_range("shield low_inclination_cap_deg",
+                                                   low_inclination_cap_deg, 0.0, 89.0)
+        """[deg] with cap_high_authority, the high-authority cap within 30 deg of the
+        equatorial plane, falling to energy_cap_deg over 30-60 (0: energy_cap_deg at every
+        inclination)."""
+        if self.low_inclination_cap_deg and not self.cap_high_authority:
+            raise ValueError("shield low_inclination_cap_deg > 0 is the high-authority cap's "
+                             "level near the equator: it needs cap_high_authority = True")
+        self._low_inclination_cap = pitch_amplitude_energy(self.low_inclination_cap_deg) \
+            if self.low_inclination_cap_deg else 0.0
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""
@@ -104,8 +118,11 @@ class SwitchShield:
     def _energy_caps(self, batch) -> np.ndarray:
         if not self.cap_high_authority:
             return np.full(batch.shape[0], self._energy_cap)
-        return np.array([authority_energy_cap(self._energy_cap, a, self._low_authority_cap)
-                         for a in batch[:, CONTROL_AUTHORITY]])
+        return np.array([authority_energy_cap(
+            inclination_energy_cap(self._energy_cap, c, self._low_inclination_cap), a,
+            self._low_authority_cap)
+            for a, c in zip(batch[:, CONTROL_AUTHORITY], batch[:, COS_INCLINATION],
+                            strict=True)])
 
     def summary(self) -> dict:
         """The share of the agent's currents the switch withheld (a campaign row's
@@ -119,6 +136,8 @@ class SwitchShield:
             summary["shield_energy_cap_high_authority"] = True
         if self.low_authority_cap_deg:
             summary["shield_low_authority_cap_deg"] = self.low_authority_cap_deg
+        if self.low_inclination_cap_deg:
+            summary["shield_low_inclination_cap_deg"] = self.low_inclination_cap_deg
         return summary
 
 

@@ -20,7 +20,8 @@ in any worker, and the families they belong to (for fronts and sweeps).
   (``edt_gym.actions.energy_switch``; 0: none), in the family '... (energy cap DEG)'. An
   agent trained with a cap (the env's ``switch_energy_cap_deg``, and the high-authority one
   of ``switch_energy_cap_high_authority``, ', energy cap DEG (high authority)', with
-  ``switch_energy_cap_low_authority_deg`` '(high authority; LOW below)') flies
+  ``switch_energy_cap_low_authority_deg`` '(high authority; LOW below)' and with
+  ``switch_energy_cap_low_inclination_deg`` '(high authority; ...; EQ near the equator)') flies
   behind it unless a cap spec names another, which is the same on every system.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
@@ -196,7 +197,10 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
     cap_label = f", energy cap {cap:g}" if cap else ""
     if cap and kwargs.get("switch_energy_cap_high_authority", False):
         low = kwargs.get("switch_energy_cap_low_authority_deg", 0.0)
-        cap_label += f" (high authority; {low:g} below)" if low else " (high authority)"
+        equator = kwargs.get("switch_energy_cap_low_inclination_deg", 0.0)
+        notes = ["high authority"] + ([f"{low:g} below"] if low else []) + \
+            ([f"{equator:g} near the equator"] if equator else [])
+        cap_label += f" ({'; '.join(notes)})"
     if isinstance(chi, list | tuple):
         return PolicySpec(s, family, parameter, label), (float(chi[0]), float(chi[1])), \
             cap_label
@@ -255,14 +259,16 @@ def build(spec: str, max_current: float = 0.1):
         agent = _load_agent(run, desc.label)
         return SwitchShield(agent, float(chi_text), desc.label,
                             agent.training_energy_cap_deg, agent.training_cap_high_authority,
-                            agent.training_low_authority_cap_deg)
+                            agent.training_low_authority_cap_deg,
+                            agent.training_low_inclination_cap_deg)
     agent = _load_agent(s, desc.label)
     if agent.training_switch_chi_deg > 0.0:
         from agents.shield import SwitchShield
 
         return SwitchShield(agent, agent.training_switch_chi_deg, desc.label,
                             agent.training_energy_cap_deg, agent.training_cap_high_authority,
-                            agent.training_low_authority_cap_deg)
+                            agent.training_low_authority_cap_deg,
+                            agent.training_low_inclination_cap_deg)
     return agent
 
 

@@ -22,7 +22,13 @@ import numpy as np
 from edt_gym.core.layout import KIND_CONSTANT_SWITCHED, TEST_PHYSICAL
 from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
 from edt_gym.core.propagate import direct_current
-from edt_gym.observation import ANGLE_SCALE, EMF_SCALE, FIELD_SCALE, high_authority_share
+from edt_gym.observation import (
+    ANGLE_SCALE,
+    EMF_SCALE,
+    FIELD_SCALE,
+    high_authority_share,
+    low_inclination_share,
+)
 
 ACTION_FRAMES = ("current", "emf")
 
@@ -48,6 +54,22 @@ def authority_energy_cap(energy_cap: float, authority: float,
         return low_authority_cap
     start = low_authority_cap if low_authority_cap > 0.0 else SEPARATRIX_ENERGY
     return energy_cap + (start - energy_cap) * (1.0 - share)
+
+
+def inclination_energy_cap(energy_cap: float, cos_inclination: float,
+                           low_inclination_cap: float) -> float:
+    """The high-authority cap (h) on an orbit of that inclination's cosine when
+    energy_cap is the near-polar one and low_inclination_cap (0: the same everywhere) the
+    near-equatorial one: linear between them in the inclination over
+    ``edt_gym.observation.INCLINATION_FADE``. The cap at a 30 deg pitch's energy holds the
+    near-polar strong-current systems (validation 05, 96 deg, C_u I_max 3.5, tumbled every
+    start with the cap at 60), and on the low-inclination ones it withholds the current
+    that deorbits them (held-out 10, 18 deg, 3.3: 1.06 of strategy 2's time behind it, 0.95
+    behind a cap at 60, with no tumble)."""
+    if low_inclination_cap <= 0.0 or energy_cap <= 0.0:
+        return energy_cap
+    return energy_cap + (low_inclination_cap - energy_cap) * \
+        low_inclination_share(cos_inclination)
 
 
 def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:

@@ -205,6 +205,23 @@ def high_authority_share(authority: float) -> float:
     return min(1.0, max(0.0, (authority - lo) / (hi - lo)))
 
 
+INCLINATION_FADE = (30.0, 60.0)
+"""[deg] the orbit's inclination from the equatorial plane (prograde or retrograde) over
+which the switch's ``switch_energy_cap_low_inclination_deg`` gives way to the polar cap:
+all of it at or below 30, none from 60. Near the equator the field is close to the orbit
+normal and the Lorentz torque is a pitch torque that the switch's angle test sees; near the
+poles it turns the roll too, and changes sign along the orbit."""
+
+
+def low_inclination_share(cos_inclination: float) -> float:
+    """1 at or below INCLINATION_FADE's low end of the inclination whose cosine is given
+    (retrograde folded onto prograde), 0 at or above its high end, linear in degrees
+    between."""
+    lo, hi = INCLINATION_FADE
+    tilt = math.degrees(math.acos(min(1.0, abs(float(cos_inclination)))))
+    return min(1.0, max(0.0, (hi - tilt) / (hi - lo)))
+
+
 def static_features(system, environment, goal_drop: float,
                     switch_chi: float = 0.0) -> np.ndarray:
     """The per-episode entries of a v1 observation (N_FEATURES,): the drop to the goal

@@ -100,7 +100,8 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     checks (a misspelt or out-of-range argument would otherwise surface only at training),
     and the reward options of generalist10-14 and the energy cap of generalist15 arrive as
     written; generalist19 differs from generalist18 in its hinge alone, generalist20
-    from generalist19 in its shaping weight alone."""
+    from generalist19 in its shaping weight alone, generalist21 from it in its cap near the
+    equator alone."""
     import yaml
 
     from edt_gym.envs.config_v1 import EnvConfigV1
@@ -135,6 +136,11 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist20"].libration_energy_weight == 0.0
     assert dataclasses.replace(configs["generalist20"], libration_energy_weight=3.0,
                                libration_energy_high_authority=True) == configs["generalist19"]
+    # generalist21 is generalist19 with a wider high-authority cap near the equator alone.
+    assert configs["generalist21"].switch_energy_cap_low_inclination_deg == 60.0
+    assert dataclasses.replace(configs["generalist21"],
+                               switch_energy_cap_low_inclination_deg=0.0) == \
+        configs["generalist19"]
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

@@ -347,3 +347,16 @@ edt-gym:
         <<: *generalist19-kwargs
         libration_energy_weight: 0.0
         libration_energy_high_authority: false
+    # The twenty-first: the nineteenth's, with the high-authority cap at a 60 deg pitch's
+    # energy on orbits within 30 deg of the equatorial plane (falling to 30 over 30-60 deg;
+    # switch_energy_cap_low_inclination_deg). The cap at 30 holds the near-polar
+    # strong-current systems (the nineteenth behind a cap at 60 everywhere tumbled every
+    # start of validation 05, 96 deg, C_u I_max 3.5), but near the equator it withholds the
+    # current that deorbits them: the nineteenth flies held-out 10 (18 deg, 3.3) in 1.06 of
+    # strategy 2's time behind it and in 0.95 behind chi 45 with a cap at 60, with no tumble.
+    generalist21:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist19-kwargs
+        switch_energy_cap_low_inclination_deg: 60.0

@@ -11,7 +11,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from edt_gym.actions import ACTION_FRAMES, authority_energy_cap
+from edt_gym.actions import ACTION_FRAMES, authority_energy_cap, inclination_energy_cap
 from edt_gym.constants import R_EARTH
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.envs.core import (
@@ -113,6 +113,11 @@ class EnvConfigV1(EnvConfig):
     switch_energy_cap_low_authority_deg: float = 0.0
     """[deg] with switch_energy_cap_high_authority, the cap where C_u I_max <= 1 (0: none),
     from which the cap falls to switch_energy_cap_deg over 1-2."""
+    switch_energy_cap_low_inclination_deg: float = 0.0
+    """[deg] with switch_energy_cap_high_authority, the high-authority cap on orbits within
+    30 deg of the equatorial plane (0: switch_energy_cap_deg at every inclination), from
+    which it falls to switch_energy_cap_deg over 30-60 deg
+    (``edt_gym.actions.inclination_energy_cap``)."""
     observe_switch_chi: bool = False
     """Append the episode's switch limit to the observation (index 21, chi / 30 deg), so
     that one policy trained over a range of limits can be flown behind the one a user
@@ -145,7 +150,8 @@ class EnvConfigV1(EnvConfig):
         high_authority_fraction=(0.0, 1.0, False),
         high_authority_min=(0.0, 100.0, True),
         switch_energy_cap_deg=(0.0, 89.0, False),
-        switch_energy_cap_low_authority_deg=(0.0, 89.0, False))
+        switch_energy_cap_low_authority_deg=(0.0, 89.0, False),
+        switch_energy_cap_low_inclination_deg=(0.0, 89.0, False))
     PAIRS: ClassVar[dict] = dict(
         EnvConfig.PAIRS, max_current=(0.0, 10.0), initial_altitude=(200.0e3, 2000.0e3),
         main_mass=(1.0, 1.0e5), sub_mass=(0.01, 1.0e5), tether_length=(10.0, 1.0e5),
@@ -193,6 +199,12 @@ class EnvConfigV1(EnvConfig):
                 f"switch_energy_cap_low_authority_deg = "
                 f"{self.switch_energy_cap_low_authority_deg:g} is the high-authority cap's "
                 "level where C_u I_max <= 1: it needs switch_energy_cap_high_authority = True")
+        if self.switch_energy_cap_low_inclination_deg > 0.0 and \
+                not self.switch_energy_cap_high_authority:
+            raise ValueError(
+                f"switch_energy_cap_low_inclination_deg = "
+                f"{self.switch_energy_cap_low_inclination_deg:g} is the high-authority cap's "
+                "level near the equator: it needs switch_energy_cap_high_authority = True")
         object.__setattr__(self, "observe_switch_chi",
                            check_bool("observe_switch_chi", self.observe_switch_chi))
         if self.observe_switch_chi and hi == 0.0:
@@ -266,8 +278,19 @@ class EnvConfigV1(EnvConfig):
         if self.switch_energy_cap_high_authority:
             # From C_u I_max as the observation carries it (float32), so that a shield
             # reading the observation caps float for float as training did.
+            # The inclination's cosine as the observation's index 17 carries it at the start
+            # (float32); the shield reads it from every observation, the osculating one,
+            # which drifts by hundredths of a degree: the two caps agree exactly outside
+            # the fade's 30-60 deg.
+            cos_inclination = float(np.float32(math.cos(math.radians(
+                draw.orbit.inclination_deg))))
+            polar = self.switch_energy_cap
+            cap = inclination_energy_cap(
+                polar, cos_inclination,
+                pitch_amplitude_energy(self.switch_energy_cap_low_inclination_deg)
+                if self.switch_energy_cap_low_inclination_deg else 0.0)
             return authority_energy_cap(
-                self.switch_energy_cap, float(np.float32(control_authority(draw.system))),
+                cap, float(np.float32(control_authority(draw.system))),
                 pitch_amplitude_energy(self.switch_energy_cap_low_authority_deg))
         return self.switch_energy_cap
 

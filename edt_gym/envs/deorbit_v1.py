@@ -120,6 +120,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | switch_energy_cap_deg | float | 0 | the switch's energy cap [deg, 0-89, as a pure pitch amplitude]: a current that would add energy to the libration is withheld, inside chi too, while the libration's energy is at or above it (0: none; needs a switch) |
     | switch_energy_cap_high_authority | bool | False | the cap only where C_u I_max > 1 (all of it from 2; between, from the separatrix's energy down to the cap) |
     | switch_energy_cap_low_authority_deg | float | 0 | with the high-authority cap, the cap [deg] where C_u I_max <= 1 (0: none), from which it falls to switch_energy_cap_deg over 1-2 |
+    | switch_energy_cap_low_inclination_deg | float | 0 | with the high-authority cap, its level [deg] on orbits within 30 deg of the equatorial plane (0: switch_energy_cap_deg everywhere), falling to switch_energy_cap_deg over 30-60 deg |
 
     Every range is checked against physics at construction: positive masses, the goal
     below the start, and the tether's end above the atmosphere model's floor down to the
@@ -142,7 +143,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       `libration_energy_high_authority`, the shaping faded out where the gravity gradient
       is the stiffer; `switch_energy_cap_deg`, the switch's energy cap, and
       `switch_energy_cap_high_authority`, that cap faded out where the gravity gradient is
-      the stiffer, and `switch_energy_cap_low_authority_deg`, a wider cap there.
+      the stiffer, and `switch_energy_cap_low_authority_deg`, a wider cap there;
+      `switch_energy_cap_low_inclination_deg`, a wider high-authority cap near the equator.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
@@ -171,6 +173,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
                  libration_energy_high_authority: bool = False,
                  switch_energy_cap_deg: float = 0.0,
                  switch_energy_cap_high_authority: bool = False,
-                 switch_energy_cap_low_authority_deg: float = 0.0):
+                 switch_energy_cap_low_authority_deg: float = 0.0,
+                 switch_energy_cap_low_inclination_deg: float = 0.0):
         self._setup(render_mode, EnvConfigV1,
                     {k: v for k, v in locals().items() if k in CONFIG_FIELDS_V1})
