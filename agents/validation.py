@@ -46,14 +46,20 @@ def _configuration(policy: str) -> tuple[str, int]:
     ('ppo-generalist7 shield 10', 0) of shield:10:.../ppo-generalist7-seed0;
     ('ppo-generalist9 shield per design', 0) of shield:CHI:.../ppo-generalist9-seed0 for an
     agent trained over a range of limits, flown behind each design's own; behind an energy
-    cap (cap:30:...), the configuration's name ends 'energy cap 30'."""
-    from campaigns.policies import split_cap, split_shield
+    cap (cap:30:...), the configuration's name ends 'energy cap 30', and with the cap
+    set near the equator at flight (equator:60:...), 'equator cap 60'."""
+    from campaigns.policies import split_cap, split_equator, split_shield
 
     cap = split_cap(policy)
     if cap:
         deg, inner = cap
         config, seed = _configuration(inner)
         return f"{config} energy cap {float(deg):g}", seed
+    equator = split_equator(policy)
+    if equator:
+        deg, inner = equator
+        config, seed = _configuration(inner)
+        return f"{config} equator cap {float(deg):g}", seed
     shield = split_shield(policy)
     if shield:
         chi, agent = shield
@@ -96,11 +102,12 @@ def load_validation_runs(folders) -> tuple[list[dict], float]:
 def _per_design_pattern(policy: str) -> str:
     """shield:*:RUN for a shield spec of a run trained over a range of limits (behind a
     cap: cap:DEG:shield:*:RUN); else the spec."""
-    from campaigns.policies import split_cap, split_shield
+    from campaigns.policies import split_cap, split_equator, split_shield
 
-    cap = split_cap(policy)
-    if cap:
-        return f"cap:{cap[0]}:{_per_design_pattern(cap[1])}"
+    for head, split in (("cap", split_cap), ("equator", split_equator)):
+        wrapped = split(policy)
+        if wrapped:
+            return f"{head}:{wrapped[0]}:{_per_design_pattern(wrapped[1])}"
     shield = split_shield(policy)
     if shield and _trained_over_limits(shield[1]):
         return f"shield:*:{shield[1]}"
@@ -108,11 +115,15 @@ def _per_design_pattern(policy: str) -> str:
 
 
 def _split_shielded(policy: str) -> tuple[str, str, str] | None:
-    """(cap prefix or '', CHI text, RUN) of a ``[cap:DEG:]shield:CHI:RUN`` spec."""
-    from campaigns.policies import split_cap, split_shield
+    """(cap or equator prefix or '', CHI text, RUN) of a
+    ``[cap:DEG:|equator:DEG:]shield:CHI:RUN`` spec."""
+    from campaigns.policies import split_cap, split_equator, split_shield
 
-    cap = split_cap(policy)
-    prefix, inner = (f"cap:{cap[0]}:", cap[1]) if cap else ("", policy)
+    prefix, inner = "", policy
+    for head, split in (("cap", split_cap), ("equator", split_equator)):
+        wrapped = split(policy)
+        if wrapped:
+            prefix, inner = f"{head}:{wrapped[0]}:", wrapped[1]
     shield = split_shield(inner)
     return (prefix, *shield) if shield else None
 

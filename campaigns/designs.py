@@ -16,6 +16,13 @@ A second, smaller set, the validation designs (``validation_designs.json``, draw
 way by ``draw_designs(6, VALIDATION_SEED)`` and named "validation NN"), is the one a
 generalist's seed is chosen on (``agents.validation``), so that the held-out set is flown
 only by the seed already chosen.
+
+A third, the equatorial validation designs (``validation_equatorial_designs.json``,
+``draw_equatorial_validation_designs()``: 3 of the candidates of seed 2028 whose C_u I_max
+is at least 2 and whose orbit lies within 30 deg of the equatorial plane, named "validation
+07-09"), adds the regime where the switch binds hardest and the Lorentz torque is a pitch
+torque: the six validation designs have one such design (03), the held-out set two (05, 10).
+It was added in validation round 18 (``results/campaigns/validation_r18/PROTOCOL.md``).
 """
 
 from __future__ import annotations
@@ -35,6 +42,11 @@ HELDOUT_FILE = Path(__file__).resolve().parent / "heldout_designs.json"
 VALIDATION_SEED = 2027
 VALIDATION_COUNT = 6
 VALIDATION_FILE = Path(__file__).resolve().parent / "validation_designs.json"
+EQUATORIAL_SEED = 2028
+EQUATORIAL_COUNT = 3
+EQUATORIAL_FILE = Path(__file__).resolve().parent / "validation_equatorial_designs.json"
+EQUATORIAL_MIN_AUTHORITY = 2.0
+EQUATORIAL_MAX_TILT_DEG = 30.0
 MIN_ESTIMATED_DAYS = 20.0
 MAX_ESTIMATED_DAYS = 160.0
 CANDIDATES = 4000
@@ -69,9 +81,10 @@ def control_authority(design: dict) -> float:
     return authority(TetherSystem(**{k: design[k] for k in SYSTEM_KEYS}))
 
 
-def draw_designs(n: int = 12, seed: int = HELDOUT_SEED) -> list[dict]:
+def draw_designs(n: int = 12, seed: int = HELDOUT_SEED, keep=None) -> list[dict]:
     """n designs spread over the control authority, the deorbit authority, the inclination
-    and the altitude (see the module docstring)."""
+    and the altitude (see the module docstring), of the candidates for which keep(design)
+    is true (all when keep is None)."""
     rng = np.random.default_rng(seed)
     pool = []
     for _ in range(CANDIDATES):
@@ -82,7 +95,11 @@ def draw_designs(n: int = 12, seed: int = HELDOUT_SEED) -> list[dict]:
         if MIN_ESTIMATED_DAYS <= days <= MAX_ESTIMATED_DAYS:
             d["estimated_rigid_days"] = days
             d["control_authority"] = control_authority(d)
-            pool.append(d)
+            if keep is None or keep(d):
+                pool.append(d)
+    if len(pool) < n:
+        raise ValueError(f"only {len(pool)} of {CANDIDATES} candidates qualify; valid: n <= "
+                         f"{len(pool)}, or a wider keep")
     # Farthest-point selection in the normalised space of what a controller sees.
     x = np.array([[math.log(d["control_authority"]), math.log(d["estimated_rigid_days"]),
                    d["inclination_deg"] / 98.0, (d["initial_altitude"] - 450e3) / 350e3]
@@ -150,6 +167,28 @@ def validation_designs() -> list[dict]:
     return json.loads(VALIDATION_FILE.read_text())["designs"]
 
 
+def is_equatorial_strong_current(design: dict) -> bool:
+    """C_u I_max of at least EQUATORIAL_MIN_AUTHORITY on an orbit within
+    EQUATORIAL_MAX_TILT_DEG of the equatorial plane (prograde or retrograde)."""
+    i = design["inclination_deg"]
+    return design["control_authority"] >= EQUATORIAL_MIN_AUTHORITY and \
+        min(i, 180.0 - i) <= EQUATORIAL_MAX_TILT_DEG
+
+
+def draw_equatorial_validation_designs() -> list[dict]:
+    """The equatorial validation designs: drawn as the others, from their own seed, among
+    the strong-current near-equatorial candidates, and named "validation 07" onwards."""
+    designs = draw_designs(EQUATORIAL_COUNT, EQUATORIAL_SEED, is_equatorial_strong_current)
+    for k, d in enumerate(designs):
+        d["name"] = f"validation {VALIDATION_COUNT + k + 1:02d}"
+    return designs
+
+
+def equatorial_validation_designs() -> list[dict]:
+    """The committed equatorial validation designs."""
+    return json.loads(EQUATORIAL_FILE.read_text())["designs"]
+
+
 def paper_validation_name(inclination_deg: float) -> str:
     """The name of the paper's system at an inclination flown as a validation case (from
     round 14, ``results/campaigns/validation_r14/PROTOCOL.md``): the rule chooses on the
@@ -157,9 +196,10 @@ def paper_validation_name(inclination_deg: float) -> str:
     return f"validation paper {inclination_deg:g} deg"
 
 
-DESIGN_SETS = {"heldout": heldout_designs, "validation": validation_designs}
+DESIGN_SETS = {"heldout": heldout_designs, "validation": validation_designs,
+               "validation-equatorial": equatorial_validation_designs}
 """The design sets by name: the held-out set, flown by a chosen seed, and the validation
-set, on which the seed is chosen."""
+sets, on which the seed is chosen."""
 
 
 def write_validation_designs(path: Path = VALIDATION_FILE) -> Path:
@@ -171,6 +211,19 @@ def write_validation_designs(path: Path = VALIDATION_FILE) -> Path:
                                       f"{VALIDATION_COUNT}, {VALIDATION_SEED})); a seed is "
                                       "chosen on them, never on the held-out designs",
                              "designs": draw_validation_designs()})
+
+
+def write_equatorial_validation_designs(path: Path = EQUATORIAL_FILE) -> Path:
+    """Write the equatorial validation set (done once, before any flight on it)."""
+    from edt_gym.io import write_json
+
+    return write_json(path, {"about": "equatorial validation designs of the generalist "
+                                      "(campaigns.designs.draw_equatorial_validation_designs"
+                                      f"(): draw_designs({EQUATORIAL_COUNT}, "
+                                      f"{EQUATORIAL_SEED}, is_equatorial_strong_current)); a "
+                                      "seed or flight configuration is chosen on them, never "
+                                      "on the held-out designs",
+                             "designs": draw_equatorial_validation_designs()})
 
 
 def write_heldout_designs(path: Path = HELDOUT_FILE) -> Path:

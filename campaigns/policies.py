@@ -22,7 +22,13 @@ in any worker, and the families they belong to (for fronts and sweeps).
   of ``switch_energy_cap_high_authority``, ', energy cap DEG (high authority)', with
   ``switch_energy_cap_low_authority_deg`` '(high authority; LOW below)' and with
   ``switch_energy_cap_low_inclination_deg`` '(high authority; ...; EQ near the equator)') flies
-  behind it unless a cap spec names another, which is the same on every system.
+  behind it unless a cap spec names another, which is the same on every system;
+- ``equator:DEG:SHIELDED``: a shielded agent whose cap is the high-authority one, flown
+  with that cap at the energy of a pure pitch libration of DEG on orbits within 30 deg of
+  the equatorial plane, falling to its own over 30-60 deg
+  (``edt_gym.actions.inclination_energy_cap``; the env's
+  ``switch_energy_cap_low_inclination_deg``, here at flight only), in the family
+  '... (equator cap DEG)'.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -89,6 +95,11 @@ def split_cap(spec: str) -> tuple[str, str] | None:
     return _split_wrapper(spec, "cap")
 
 
+def split_equator(spec: str) -> tuple[str, str] | None:
+    """(DEG text, SHIELDED spec) of an ``equator:DEG:SHIELDED`` spec; None for any other."""
+    return _split_wrapper(spec, "equator")
+
+
 def split_shield(spec: str) -> tuple[str, str] | None:
     """(CHI text, AGENT spec) of a ``shield:CHI:AGENT`` spec; None for any other spec."""
     return _split_wrapper(spec, "shield")
@@ -119,6 +130,8 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "rigid tether", None, "rigid tether")
     if head == "cap":
         return _describe_cap(s, spec)
+    if head == "equator":
+        return _describe_equator(s, spec)
     if head == "shield":
         chi_text, agent = split_shield(s)
         if not agent:
@@ -168,6 +181,26 @@ def _describe_cap(s: str, spec: str) -> PolicySpec:
         return PolicySpec(s, inner.family, inner.parameter, label)
     return PolicySpec(s, f"{inner.family} (energy cap {deg:g})", inner.parameter,
                       f"{label}, energy cap {deg:g}")
+
+
+def _describe_equator(s: str, spec: str) -> PolicySpec:
+    """An ``equator:DEG:SHIELDED`` spec: the shielded agent's high-authority cap set to DEG
+    near the equator at flight."""
+    deg_text, inner_spec = split_equator(s)
+    deg = check_range("equator cap", _number(deg_text, spec), 0.0, 89.0, low_open=True)
+    head = inner_spec.partition(":")[0] if inner_spec else ""
+    inner = describe(inner_spec) if head not in ("", "cap", "equator", *DIRECT,
+                                                 "strategy3", "rigid") else None
+    if inner is None or not inner.family.endswith("(shield)") or \
+            "(high authority" not in inner.label:
+        raise ValueError(f"policy {spec!r}: the equator cap sets the level of an agent's "
+                         "high-authority cap (switch_energy_cap_high_authority in training) "
+                         "near the equator; write equator:DEG:shield:CHI:AGENT for such an "
+                         "agent")
+    label = inner.label.split(" near the equator")[0].rsplit("; ", 1)[0] \
+        if " near the equator" in inner.label else inner.label[:-1]
+    return PolicySpec(s, f"{inner.family} (equator cap {deg:g})", inner.parameter,
+                      f"{label}; {deg:g} near the equator at flight)")
 
 
 def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
@@ -252,6 +285,13 @@ def build(spec: str, max_current: float = 0.1):
                                 float(deg_text))
         inner = build(inner_spec, max_current)
         return SwitchShield(inner.agent, inner.chi_deg, desc.label, float(deg_text))
+    if head == "equator":
+        from agents.shield import SwitchShield
+
+        deg_text, inner_spec = split_equator(s)
+        inner = build(inner_spec, max_current)
+        return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
+                            True, inner.low_authority_cap_deg, float(deg_text))
     if head == "shield":
         from agents.shield import SwitchShield
 

@@ -41,6 +41,38 @@ def test_validation_designs_are_their_draw_inside_the_training_ranges_and_apart(
     assert sum(d["control_authority"] > 2 for d in committed) >= 2
 
 
+def test_equatorial_validation_designs_are_their_draw_strong_current_and_near_the_equator():
+    """The committed file is draw_equatorial_validation_designs() (3 of seed 2028's
+    candidates with C_u I_max >= 2 within 30 deg of the equatorial plane, farthest apart),
+    named validation 07-09, inside the training ranges, and none of them a held-out or a
+    validation design; a filter that too few candidates pass is refused."""
+    from agents.config import load_hyperparams
+    from campaigns.designs import (
+        DESIGN_SETS,
+        draw_designs,
+        draw_equatorial_validation_designs,
+        equatorial_validation_designs,
+        heldout_designs,
+        validation_designs,
+    )
+
+    committed = equatorial_validation_designs()
+    assert committed == json.loads(json.dumps(draw_equatorial_validation_designs()))
+    assert [d["name"] for d in committed] == ["validation 07", "validation 08",
+                                              "validation 09"]
+    assert DESIGN_SETS["validation-equatorial"]() == committed
+    others = {d["main_mass"] for d in heldout_designs() + validation_designs()}
+    assert not others & {d["main_mass"] for d in committed}
+    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
+    for d in committed:
+        assert d["control_authority"] >= 2.0 and d["inclination_deg"] <= 30.0, d["name"]
+        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
+                    "initial_altitude", "inclination_deg", "f107"):
+            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
+    with pytest.raises(ValueError, match="candidates qualify"):
+        draw_designs(3, 2028, keep=lambda d: d["control_authority"] > 1e6)
+
+
 def _row(policy, case, start, days, tumbled=False, status="ok"):
     return {"policy": policy, "case": case, "start": start, "status": status,
             "days_goal_osculating": days, "tumbled": tumbled}
