@@ -1,6 +1,6 @@
 """The high-authority energy cap by inclination (the env's
 ``switch_energy_cap_low_inclination_deg``, ``edt_gym.actions.inclination_energy_cap``, the
-shield's ``low_inclination_cap_deg``).
+shield's ``low_inclination_cap_deg``, the campaigns' ``equator:DEG:SHIELDED``).
 
 Compared with the uniform cap of ``switch_energy_cap_deg``, whose physics
 ``tests/test_energy_cap.py`` checks against the libration's Jacobi integral: on an orbit
@@ -138,3 +138,40 @@ def test_a_run_trained_with_the_cap_by_inclination_flies_behind_it(generalist_ru
                            switch_energy_cap_low_authority_deg=60.0)
     assert describe(f"shield:45:{plain}").label.endswith("(high authority; 60 below)")
     assert build(f"shield:45:{plain}").low_inclination_cap_deg == 0.0
+
+
+def test_an_equator_spec_sets_a_shipped_agents_cap_near_the_equator_at_flight(generalist_run):
+    """equator:60:shield:CHI:RUN flies RUN's shield with its high-authority cap at 60 deg
+    near the equator (its own elsewhere), in its own family and configuration; it is refused
+    on an agent without a high-authority cap, on a direct strategy and around a cap spec."""
+    from agents.validation import _configuration, _per_design_pattern
+    from campaigns.policies import build, describe
+
+    run = generalist_run("ppo-shipped-seed4", switch_chi_deg=[8.0, 45.0],
+                         observe_switch_chi=True, switch_energy_cap_deg=30.0,
+                         switch_energy_cap_high_authority=True,
+                         switch_energy_cap_low_authority_deg=60.0)
+    spec = f"equator:60:shield:45:{run}"
+    desc = describe(spec)
+    assert desc.family.endswith("(shield) (equator cap 60)")
+    assert desc.label.endswith("energy cap 30 (high authority; 60 below; 60 near the equator "
+                               "at flight)")
+    shield = build(spec)
+    assert (shield.chi_deg, shield.energy_cap_deg, shield.cap_high_authority,
+            shield.low_authority_cap_deg, shield.low_inclination_cap_deg) == \
+        (45.0, 30.0, True, 60.0, 60.0)
+    obs = np.zeros((2, shield.n_obs))
+    obs[:, 14] = 3.5
+    obs[:, 17] = [math.cos(math.radians(d)) for d in (10.0, 96.0)]
+    np.testing.assert_allclose(shield._energy_caps(obs), [EQUATOR, POLAR], rtol=1e-12)
+    assert _configuration(spec) == ("ppo-shipped shield per design equator cap 60", 4)
+    assert _per_design_pattern(spec) == f"equator:60:shield:*:{run}"
+
+    plain = generalist_run("ppo-plain-seed0", switch_chi_deg=20.0,
+                           switch_energy_cap_deg=30.0)
+    for bad in (f"equator:60:shield:20:{plain}", "equator:60:strategy2:20",
+                f"equator:60:cap:30:shield:45:{run}"):
+        with pytest.raises(ValueError, match="the equator cap sets the level"):
+            describe(bad)
+    with pytest.raises(ValueError, match="equator cap"):
+        describe(f"equator:0:shield:45:{run}")
