@@ -22,16 +22,19 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
-                  "results/agents/ppo_hinge40", "shield:45:results/agents/generalist19")
+                  "results/agents/ppo_hinge40",
+                  "equator:60:shield:45:results/agents/generalist19")
 """The shipped agents the default campaign evaluates (relative to the source tree; a spec
 may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
 agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
 agents.validation.VALIDATION_RULE put first in validation round 14, which flies the
 paper's system too (results/campaigns/validation_r14/ranking.md). generalist19 was
 trained behind limits of 8-45 deg; it flies the paper's system behind 45, as it was
-validated there."""
+validated there, and with its cap at 60 near the equator, as validation round 18 chose
+(results/campaigns/validation_r18/ranking.md; on the paper's system, C_u I_max 0.88, that
+cap is its training one)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "shield:45:results/agents/generalist19")
+                  "equator:60:shield:45:results/agents/generalist19")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
 README's campaigns). With the others the default takes 3.7 minutes on 2 cores (220 s
 wall, nothing else running, measured with generalist19 behind chi 45)."""
@@ -39,15 +42,21 @@ DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
 def in_source_tree(spec: str) -> str | None:
-    """An agent spec relative to the source tree (a run folder, ``PATH@best`` or
-    ``shield:CHI:PATH``) with its path made absolute; None if its model is not there."""
-    from campaigns.policies import split_shield
+    """An agent spec relative to the source tree (a run folder, ``PATH@best``,
+    ``shield:CHI:PATH``, or either behind ``cap:DEG:`` or ``equator:DEG:``) with its path
+    made absolute; None if its model is not there."""
+    from campaigns.policies import split_cap, split_equator, split_shield
 
-    shield = split_shield(spec)
-    chi, path = shield if shield else (None, spec)
+    prefix, inner = "", spec
+    for head, split in (("equator", split_equator), ("cap", split_cap)):
+        wrapped = split(inner)
+        if wrapped:
+            prefix, inner = f"{prefix}{head}:{wrapped[0]}:", wrapped[1]
+    shield = split_shield(inner)
+    chi, path = shield if shield else (None, inner)
     if not (REPO / path.split("@")[0] / "model.zip").exists():
         return None
-    return (f"shield:{chi}:" if shield else "") + str(REPO / path)
+    return prefix + (f"shield:{chi}:" if shield else "") + str(REPO / path)
 
 
 def default_policies() -> list[str]:

@@ -188,7 +188,8 @@ def test_an_agent_trained_behind_the_switch_flies_behind_it(generalist_run):
 
 def test_default_agent_specs_resolve_in_the_source_tree():
     """The default campaign's agent lists may name shielded agents: shield:CHI:PATH keeps
-    its chi and gets the absolute path; a missing model is left out."""
+    its chi (and a cap: or equator: wrapper its level) and gets the absolute path; a
+    missing model is left out."""
     from edt_gym.cli import REPO, in_source_tree
 
     assert in_source_tree("shield:20:results/agents/generalist7") == \
@@ -196,6 +197,11 @@ def test_default_agent_specs_resolve_in_the_source_tree():
     assert in_source_tree("results/agents/generalist@best") == \
         str(REPO / "results/agents/generalist@best")
     assert in_source_tree("shield:20:results/agents/no-such-agent") is None
+    assert in_source_tree("equator:60:shield:45:results/agents/generalist19") == \
+        f"equator:60:shield:45:{REPO / 'results/agents/generalist19'}"
+    assert in_source_tree("cap:30:shield:20:results/agents/generalist8") == \
+        f"cap:30:shield:20:{REPO / 'results/agents/generalist8'}"
+    assert in_source_tree("equator:60:shield:45:results/agents/no-such-agent") is None
 
 
 class ChiReadingAgent(WavingAgent):
