@@ -175,3 +175,30 @@ def test_an_equator_spec_sets_a_shipped_agents_cap_near_the_equator_at_flight(ge
             describe(bad)
     with pytest.raises(ValueError, match="equator cap"):
         describe(f"equator:0:shield:45:{run}")
+
+
+def test_the_cap_by_inclination_reaches_make_vec_and_the_sb3_adapter():
+    """gym.make_vec and the SB3 adapter, with the cap by inclination on validation 05's
+    system moved to 10 deg, give the single env's observations after 150 steps of the
+    constant +1 action. That action tumbles the system there within 200 steps (3.3 h)
+    behind the cap at 60, and holds it for 720 behind a uniform cap at 30: near the equator
+    the wide cap does not hold a policy that pumps (as 3 of generalist19's 7 seeds do on
+    validation 03, results/campaigns/validation_r18/seeds/seeds.md)."""
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    kwargs = dict(HIGH_AUTHORITY, inclination_deg=10.0, **BY_INCLINATION)
+    single, env = _fly_constant(**kwargs)
+    assert len(single) < 201 and env._batch.energy_caps[0] == EQUATOR
+    polar, _ = _fly_constant(steps=720, **dict(HIGH_AUTHORITY, inclination_deg=10.0),
+                             switch_energy_cap_deg=30.0)
+    assert len(polar) == 721
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs)
+    vec.reset(seed=2)
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
+    sb3.seed(2)
+    sb3.reset()
+    for _ in range(150):
+        obs_vec, *_ = vec.step(np.ones((2, 1), np.float32))
+        obs_sb3, *_ = sb3.step(np.ones((2, 1), np.float32))
+    np.testing.assert_array_equal(obs_vec[0], single[150])
+    np.testing.assert_array_equal(obs_sb3[0], single[150])
