@@ -181,9 +181,9 @@ def test_the_cap_by_inclination_reaches_make_vec_and_the_sb3_adapter():
     """gym.make_vec and the SB3 adapter, with the cap by inclination on validation 05's
     system moved to 10 deg, give the single env's observations after 150 steps of the
     constant +1 action. That action tumbles the system there within 200 steps (3.3 h)
-    behind the cap at 60, and holds it for 720 behind a uniform cap at 30: near the equator
-    the wide cap does not hold a policy that pumps (as 3 of generalist19's 7 seeds do on
-    validation 03, results/campaigns/validation_r18/seeds/seeds.md)."""
+    behind the cap at 60, and not within 720 behind a uniform cap at 30: near the equator
+    the wide cap does not hold every policy (3 of generalist19's 7 seeds tumble validation
+    03 behind it, results/campaigns/validation_r18/seeds/seeds.md)."""
     from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
 
     kwargs = dict(HIGH_AUTHORITY, inclination_deg=10.0, **BY_INCLINATION)
