@@ -23,18 +23,18 @@ REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
                   "results/agents/ppo_hinge40",
-                  "equator:60:shield:45:results/agents/generalist19")
+                  "equator:45:shield:45:results/agents/generalist19")
 """The shipped agents the default campaign evaluates (relative to the source tree; a spec
 may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
 agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
 agents.validation.VALIDATION_RULE put first in validation round 14, which flies the
 paper's system too (results/campaigns/validation_r14/ranking.md). generalist19 was
 trained behind limits of 8-45 deg; it flies the paper's system behind 45, as it was
-validated there, and with its cap at 60 near the equator, as validation round 18 chose
-(results/campaigns/validation_r18/ranking.md; on the paper's system, C_u I_max 0.88, that
+validated there, and with its cap at 45 near the equator, as validation round 19 chose
+(results/campaigns/validation_r19/ranking.md; on the paper's system, C_u I_max 0.88, that
 cap is its training one)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "equator:60:shield:45:results/agents/generalist19")
+                  "equator:45:shield:45:results/agents/generalist19")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
 README's campaigns). With the others the default takes 3.7 minutes on 2 cores (220 s
 wall, nothing else running, measured with generalist19 behind chi 45)."""

@@ -27,6 +27,13 @@ FLIGHTS = {
 }
 
 
+NOTE = """Flown after round 18 (two at a time, about 11 min). The cap at 45 holds every run of every
+seed on these cases (0 / 224); the cap at 60 tumbled seeds 0, 5 and 6 on validation 03.
+Validation round 19 (`results/campaigns/validation_r19/`) ranks the shipped seed's flight
+with the cap at 45 against round 18's.
+"""
+
+
 def rows_of(*pairs):
     rows = []
     for root, pattern in zip(pairs[::2], pairs[1::2], strict=True):
@@ -61,7 +68,8 @@ def main():
                 tumbles = sum(bool(r["tumbled"]) for r in runs)
                 cells.append(f"{tumbles} / {len(runs)}, {np.median(days):.1f}")
             out.append(f"| {seed} | {flight} | " + " | ".join(cells) + " |")
-    (HERE / "cap45.md").write_text("\n".join(out) + "\n")
+    out += ["", NOTE]
+    (HERE / "cap45.md").write_text("\n".join(out))
     print("\n".join(out))
 
 
