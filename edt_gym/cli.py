@@ -36,8 +36,8 @@ cap is its training one)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
                   "equator:45:shield:45:results/agents/generalist19")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
-README's campaigns). With the others the default takes 3.7 minutes on 2 cores (220 s
-wall, nothing else running, measured with generalist19 behind chi 45)."""
+README's campaigns). With the others the default takes 3.7-4.6 minutes on 2 cores (220 and
+274 s wall in two runs, nothing else running, measured with generalist19 behind chi 45)."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
