@@ -75,8 +75,7 @@ class SwitchShield:
         if self.low_inclination_cap_deg and not self.cap_high_authority:
             raise ValueError("shield low_inclination_cap_deg > 0 is the high-authority cap's "
                              "level near the equator: it needs cap_high_authority = True")
-        self._low_inclination_cap = pitch_amplitude_energy(self.low_inclination_cap_deg) \
-            if self.low_inclination_cap_deg else 0.0
+        self._low_inclination_cap = pitch_amplitude_energy(self.low_inclination_cap_deg)
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""

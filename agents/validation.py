@@ -102,28 +102,18 @@ def load_validation_runs(folders) -> tuple[list[dict], float]:
 def _per_design_pattern(policy: str) -> str:
     """shield:*:RUN for a shield spec of a run trained over a range of limits (behind a
     cap: cap:DEG:shield:*:RUN); else the spec."""
-    from campaigns.policies import split_cap, split_equator, split_shield
-
-    for head, split in (("cap", split_cap), ("equator", split_equator)):
-        wrapped = split(policy)
-        if wrapped:
-            return f"{head}:{wrapped[0]}:{_per_design_pattern(wrapped[1])}"
-    shield = split_shield(policy)
-    if shield and _trained_over_limits(shield[1]):
-        return f"shield:*:{shield[1]}"
+    parts = _split_shielded(policy)
+    if parts and _trained_over_limits(parts[2]):
+        return f"{parts[0]}shield:*:{parts[2]}"
     return policy
 
 
 def _split_shielded(policy: str) -> tuple[str, str, str] | None:
     """(cap or equator prefix or '', CHI text, RUN) of a
     ``[cap:DEG:|equator:DEG:]shield:CHI:RUN`` spec."""
-    from campaigns.policies import split_cap, split_equator, split_shield
+    from campaigns.policies import split_shield, unwrap
 
-    prefix, inner = "", policy
-    for head, split in (("cap", split_cap), ("equator", split_equator)):
-        wrapped = split(policy)
-        if wrapped:
-            prefix, inner = f"{head}:{wrapped[0]}:", wrapped[1]
+    prefix, inner = unwrap(policy)
     shield = split_shield(inner)
     return (prefix, *shield) if shield else None
 

@@ -100,6 +100,20 @@ def split_equator(spec: str) -> tuple[str, str] | None:
     return _split_wrapper(spec, "equator")
 
 
+def unwrap(spec: str) -> tuple[str, str]:
+    """(the ``cap:DEG:`` and ``equator:DEG:`` prefixes of a spec, the spec they wrap): ('',
+    spec) for a spec without them."""
+    prefix, inner = "", str(spec)
+    while True:
+        for head in ("cap", "equator"):
+            wrapped = _split_wrapper(inner, head)
+            if wrapped:
+                prefix, inner = f"{prefix}{head}:{wrapped[0]}:", wrapped[1]
+                break
+        else:
+            return prefix, inner
+
+
 def split_shield(spec: str) -> tuple[str, str] | None:
     """(CHI text, AGENT spec) of a ``shield:CHI:AGENT`` spec; None for any other spec."""
     return _split_wrapper(spec, "shield")

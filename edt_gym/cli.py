@@ -45,13 +45,9 @@ def in_source_tree(spec: str) -> str | None:
     """An agent spec relative to the source tree (a run folder, ``PATH@best``,
     ``shield:CHI:PATH``, or either behind ``cap:DEG:`` or ``equator:DEG:``) with its path
     made absolute; None if its model is not there."""
-    from campaigns.policies import split_cap, split_equator, split_shield
+    from campaigns.policies import split_shield, unwrap
 
-    prefix, inner = "", spec
-    for head, split in (("equator", split_equator), ("cap", split_cap)):
-        wrapped = split(inner)
-        if wrapped:
-            prefix, inner = f"{prefix}{head}:{wrapped[0]}:", wrapped[1]
+    prefix, inner = unwrap(spec)
     shield = split_shield(inner)
     chi, path = shield if shield else (None, inner)
     if not (REPO / path.split("@")[0] / "model.zip").exists():

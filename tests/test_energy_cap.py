@@ -107,8 +107,6 @@ def test_the_envs_cap_is_the_shields_step_for_step_and_reaches_make_vec_and_sb3(
     """The env with switch chi 20 and cap 30, stepped by the adversary's constant +1,
     flies float for float as the env without a switch stepped through SwitchShield(20,
     cap 30); gym.make_vec and the SB3 adapter give the single env's observations."""
-    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
-
     class Full:
         action_frame, n_obs, name = "current", N_OBS_V1, "full"
 
@@ -138,16 +136,8 @@ def test_the_envs_cap_is_the_shields_step_for_step_and_reaches_make_vec_and_sb3(
     assert len(inside) == 201  # no tumble behind the cap
     assert not np.array_equal(inside[:len(uncapped)], uncapped[:len(inside)])
 
-    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **capped)
-    vec.reset(seed=2)
-    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **capped)
-    sb3.seed(2)
-    sb3.reset()
-    for _ in range(200):
-        obs_vec, *_ = vec.step(np.ones((2, 1), np.float32))
-        obs_sb3, *_ = sb3.step(np.ones((2, 1), np.float32))
-    np.testing.assert_array_equal(obs_vec[0], inside[-1])
-    np.testing.assert_array_equal(obs_sb3[0], inside[-1])
+    for obs in _vec_and_sb3_after(200, **capped):
+        np.testing.assert_array_equal(obs, inside[-1])
 
 
 @pytest.mark.parametrize("kwargs,message", [
@@ -268,6 +258,22 @@ def test_a_low_authority_cap_level_is_the_uniform_cap_on_the_papers_system():
     obs[:, 14] = (0.88, 3.5)
     np.testing.assert_array_equal(shield._energy_caps(obs), [pitch_amplitude_energy(45.0),
                                                              pitch_amplitude_energy(30.0)])
+
+
+def _vec_and_sb3_after(steps, **kwargs):
+    """The first env's observation of gym.make_vec and of the SB3 adapter (two envs each,
+    seed 2) after steps of the constant +1 action."""
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs)
+    vec.reset(seed=2)
+    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
+    sb3.seed(2)
+    sb3.reset()
+    for _ in range(steps):
+        obs_vec, *_ = vec.step(np.ones((2, 1), np.float32))
+        obs_sb3, *_ = sb3.step(np.ones((2, 1), np.float32))
+    return obs_vec[0], obs_sb3[0]
 
 
 def _fly_constant(steps=200, **kwargs):

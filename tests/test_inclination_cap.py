@@ -21,7 +21,7 @@ from agents.shield import SwitchShield
 from edt_gym.actions import inclination_energy_cap
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.observation import N_OBS_V1, low_inclination_share
-from tests.test_energy_cap import HIGH_AUTHORITY, _fly_constant
+from tests.test_energy_cap import HIGH_AUTHORITY, _fly_constant, _vec_and_sb3_after
 
 POLAR, EQUATOR = pitch_amplitude_energy(30.0), pitch_amplitude_energy(60.0)
 BY_INCLINATION = dict(switch_energy_cap_deg=30.0, switch_energy_cap_high_authority=True,
@@ -184,21 +184,11 @@ def test_the_cap_by_inclination_reaches_make_vec_and_the_sb3_adapter():
     behind the cap at 60, and not within 720 behind a uniform cap at 30: near the equator
     the wide cap does not hold every policy (3 of generalist19's 7 seeds tumble validation
     03 behind it, results/campaigns/validation_r18/seeds/seeds.md)."""
-    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
-
     kwargs = dict(HIGH_AUTHORITY, inclination_deg=10.0, **BY_INCLINATION)
     single, env = _fly_constant(**kwargs)
     assert len(single) < 201 and env._batch.energy_caps[0] == EQUATOR
     polar, _ = _fly_constant(steps=720, **dict(HIGH_AUTHORITY, inclination_deg=10.0),
                              switch_energy_cap_deg=30.0)
     assert len(polar) == 721
-    vec = gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs)
-    vec.reset(seed=2)
-    sb3 = EDTDeorbitSB3VecEnv(2, version=1, **kwargs)
-    sb3.seed(2)
-    sb3.reset()
-    for _ in range(150):
-        obs_vec, *_ = vec.step(np.ones((2, 1), np.float32))
-        obs_sb3, *_ = sb3.step(np.ones((2, 1), np.float32))
-    np.testing.assert_array_equal(obs_vec[0], single[150])
-    np.testing.assert_array_equal(obs_sb3[0], single[150])
+    for obs in _vec_and_sb3_after(150, **kwargs):
+        np.testing.assert_array_equal(obs, single[150])

@@ -284,11 +284,9 @@ class EnvConfigV1(EnvConfig):
             # the fade's 30-60 deg.
             cos_inclination = float(np.float32(math.cos(math.radians(
                 draw.orbit.inclination_deg))))
-            polar = self.switch_energy_cap
             cap = inclination_energy_cap(
-                polar, cos_inclination,
-                pitch_amplitude_energy(self.switch_energy_cap_low_inclination_deg)
-                if self.switch_energy_cap_low_inclination_deg else 0.0)
+                self.switch_energy_cap, cos_inclination,
+                pitch_amplitude_energy(self.switch_energy_cap_low_inclination_deg))
             return authority_energy_cap(
                 cap, float(np.float32(control_authority(draw.system))),
                 pitch_amplitude_energy(self.switch_energy_cap_low_authority_deg))
