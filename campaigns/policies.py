@@ -7,6 +7,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
 - ``strategy3`` or ``strategy3:W_E``: the optimal reference with tracking
   (``baselines.optimal.OptimalStrategy``, default w_E = 0.25);
 - ``rigid``: the rigid-tether reference (``baselines.reference``);
+- ``tilt`` or ``tilt:DEG``: the tilt hold at that pitch [deg] (default the drag-optimal
+  35.26) behind the energy switch at chi 45 with its cap at 45 (``baselines.tilt``), on
+  EDTDeorbit-v1's observation;
 - the path of a training run folder (or model .zip), ``PATH@best`` for its best
   evaluation model: a trained agent (``agents.policy.TrainedAgent``);
 - ``shield:CHI:AGENT``: that agent behind the paper's energy switch with limit chi
@@ -142,6 +145,12 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "strategy 3", w, f"strategy 3, w_E {w:g}")
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
+    if head == "tilt":
+        from baselines.tilt import DRAG_OPTIMAL_TILT_DEG, TiltHold
+
+        tilt = check_range("tilt hold's tilt", _number(rest, spec), 0.0, 60.0) if rest \
+            else DRAG_OPTIMAL_TILT_DEG
+        return PolicySpec(s, "tilt hold", tilt, TiltHold(tilt).name)
     if head == "cap":
         return _describe_cap(s, spec)
     if head == "equator":
@@ -153,8 +162,8 @@ def describe(spec: str) -> PolicySpec:
                              "folder)")
         chi = check_range("shield chi", _number(chi_text, spec), 0.0, 90.0, low_open=True,
                           high_open=True)
-        if split_shield(agent) or agent.partition(":")[0] in (*DIRECT, "strategy3") or \
-                agent == "rigid":
+        if split_shield(agent) or agent.partition(":")[0] in (*DIRECT, "strategy3", "tilt") \
+                or agent == "rigid":
             raise ValueError(f"policy {spec!r}: the shield wraps a trained agent (a run "
                              f"folder), not {agent!r}")
         inner, training_chi, cap_label = _describe_run(agent, spec)
@@ -204,7 +213,7 @@ def _describe_equator(s: str, spec: str) -> PolicySpec:
     deg = check_range("equator cap", _number(deg_text, spec), 0.0, 89.0, low_open=True)
     head = inner_spec.partition(":")[0] if inner_spec else ""
     inner = describe(inner_spec) if head not in ("", "cap", "equator", *DIRECT,
-                                                 "strategy3", "rigid") else None
+                                                 "strategy3", "rigid", "tilt") else None
     if inner is None or not inner.family.endswith("(shield)") or \
             "(high authority" not in inner.label:
         raise ValueError(f"policy {spec!r}: the equator cap sets the level of an agent's "
@@ -226,7 +235,7 @@ def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
     config_path = run_dir / "config.json"
     if not config_path.exists():
         raise ValueError(f"policy {spec!r}: not strategy1:CHI, strategy2:CHI, strategy3, "
-                         "rigid, or a training run folder (with config.json) / model .zip")
+                         "rigid, tilt, or a training run folder (with config.json) / model .zip")
     config = json.loads(config_path.read_text())
     kwargs = config["hyperparams"].get("env_kwargs") or {}
     reward = kwargs.get("reward") or (config["hyperparams"].get("reward") or {}).get("kind",
@@ -286,6 +295,10 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.reference import RigidTetherReference
 
         return RigidTetherReference(max_current)
+    if head == "tilt":
+        from baselines.tilt import TiltHold
+
+        return TiltHold(desc.parameter)
     if head == "cap":
         from agents.shield import SwitchShield
 
