@@ -94,7 +94,8 @@ class TiltHold:
         observations (n, N_OBS_V1)."""
         theta = batch[:, 0] * obs_layout.ANGLE_SCALE
         theta_rate = batch[:, 2]
-        torque = full_current_torque(batch)
+        # Qbar_theta carries 1 / cos^2(phi): a rolled tether turns more for the torque.
+        torque = full_current_torque(batch) / np.cos(batch[:, 1] * obs_layout.ANGLE_SCALE) ** 2
         target = np.sign(torque) * math.radians(self.tilt_deg)
         needed = 3.0 * np.sin(theta) * np.cos(theta) - self.stiffness * (theta - target) - \
             self.damping * theta_rate
