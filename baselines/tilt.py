@@ -33,29 +33,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from edt_gym import observation as obs_layout
-from edt_gym.actions import energy_switch
-from edt_gym.constants import DIPOLE_MOMENT_PAPER, MU_EARTH
+from edt_gym.actions import (
+    DRAG_OPTIMAL_TILT_DEG,
+    TILT_DAMPING,
+    TILT_STIFFNESS,
+    energy_switch,
+    full_current_torque,
+    tilt_fraction,
+)
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.params import check_range
 
-DRAG_OPTIMAL_TILT_DEG = math.degrees(math.atan(1.0 / math.sqrt(2.0)))
-"""[deg] the steady pitch that maximises sin(theta) cos^2(theta): 35.26."""
-
-_AUTHORITY = obs_layout.NAMES_V1.index("control_authority")
-_ORBIT_RATE = obs_layout.NAMES_V1.index("orbit_rate")
-
-
-def full_current_torque(obs) -> np.ndarray:
-    """(n,) the pitch torque of the full drag current I_max sgn(E_m) over the gravity
-    gradient's scale m* l^2 omega_O^2 (the normalised Qbar_theta at phi = 0, e = 0), from
-    EDTDeorbit-v1 observations (n, >= N_OBS_V1)."""
-    o = np.asarray(obs, dtype=np.float64)
-    omega = o[:, _ORBIT_RATE] * obs_layout.ORBIT_RATE_500
-    b_theta = o[:, obs_layout.INDEX["b_theta"]] * obs_layout.FIELD_SCALE
-    # C_u I_max = mu_m (m_M - m_S) I_max / (2 m m* mu): the torque (m_M - m_S) l^2 I_max
-    # b_theta / (2 m) over m* l^2 omega^2 is then this.
-    return np.sign(o[:, obs_layout.INDEX["emf"]]) * o[:, _AUTHORITY] * \
-        (MU_EARTH / DIPOLE_MOMENT_PAPER) * b_theta / omega ** 2
+__all__ = ["DRAG_OPTIMAL_TILT_DEG", "TiltHold", "full_current_torque"]
 
 
 @dataclass(frozen=True)
@@ -64,9 +53,9 @@ class TiltHold:
     behind the energy switch with limit ``chi_deg`` and cap ``energy_cap_deg``."""
 
     tilt_deg: float = DRAG_OPTIMAL_TILT_DEG
-    stiffness: float = 3.0
+    stiffness: float = TILT_STIFFNESS
     """k_p, over the orbital rate squared."""
-    damping: float = 2.5
+    damping: float = TILT_DAMPING
     """k_d, over the orbital rate."""
     chi_deg: float = 45.0
     """[deg] the energy switch's limit."""
@@ -91,16 +80,8 @@ class TiltHold:
 
     def fractions(self, batch) -> np.ndarray:
         """(n,) the law's drag-current fraction in [0, 1] before the switch, from v1
-        observations (n, N_OBS_V1)."""
-        theta = batch[:, 0] * obs_layout.ANGLE_SCALE
-        theta_rate = batch[:, 2]
-        # Qbar_theta carries 1 / cos^2(phi): a rolled tether turns more for the torque.
-        torque = full_current_torque(batch) / np.cos(batch[:, 1] * obs_layout.ANGLE_SCALE) ** 2
-        target = np.sign(torque) * math.radians(self.tilt_deg)
-        needed = 3.0 * np.sin(theta) * np.cos(theta) - self.stiffness * (theta - target) - \
-            self.damping * theta_rate
-        safe = np.where(torque != 0.0, torque, 1.0)
-        return np.where(torque != 0.0, np.clip(needed / safe, 0.0, 1.0), 0.0)
+        observations (n, N_OBS_V1) (``edt_gym.actions.tilt_fraction``)."""
+        return tilt_fraction(batch, self.tilt_deg, self.stiffness, self.damping)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3-style: v1 observations (N_OBS_V1,) or (n, N_OBS_V1) -> the drag current's

@@ -67,7 +67,7 @@ class PredictPolicy:
             action, _ = self.policy.predict(self.obs[running], None, None, True)
             currents[running] = action_currents(
                 np.asarray(action, dtype=np.float64).reshape(-1), sim.max_current[running],
-                readout[running, O_EMF], self.frame)
+                readout[running, O_EMF], self.frame, self.obs[running])
         return currents
 
 

@@ -7,6 +7,11 @@ defined, for the environments and for the campaigns that fly trained agents.
   the field's direction), a < 1 less of it, a < 0 a thrust. On near-polar and retrograde
   orbits E_m changes sign along the orbit, and a policy in the current frame must learn
   every one of those switches from a small observation entry.
+- ``"tilt"`` (v1 only): I = clip(f + a, -1, 1) I_max sgn(E_m), f the tilt hold's drag
+  fraction (``tilt_fraction``) on the observation the policy saw: a residual on an
+  analytic law. a = 0 holds the pitch at the drag-optimal tilt; a = -f switches the current
+  off. The analytic law alone (``baselines.tilt``) flies held-out design 04 in 0.70 of the
+  shipped generalist's time, and 05 in 0.94.
 
 ``energy_switch`` is the paper's energy switch (MODEL.md section 8, the physical test) on
 any candidate current: the env's ``switch_chi_deg`` and the campaigns' shield
@@ -16,9 +21,12 @@ trained behind the switch flies behind the same decisions.
 
 from __future__ import annotations
 
+import math
+
 import numba as nb
 import numpy as np
 
+from edt_gym.constants import DIPOLE_MOMENT_PAPER, MU_EARTH
 from edt_gym.core.layout import KIND_CONSTANT_SWITCHED, TEST_PHYSICAL
 from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
 from edt_gym.core.propagate import direct_current
@@ -26,11 +34,25 @@ from edt_gym.observation import (
     ANGLE_SCALE,
     EMF_SCALE,
     FIELD_SCALE,
+    INDEX,
+    N_OBS_V1,
+    NAMES_V1,
+    ORBIT_RATE_500,
     high_authority_share,
     low_inclination_share,
 )
 
-ACTION_FRAMES = ("current", "emf")
+ACTION_FRAMES = ("current", "emf", "tilt")
+
+DRAG_OPTIMAL_TILT_DEG = math.degrees(math.atan(1.0 / math.sqrt(2.0)))
+"""[deg] the steady pitch that maximises sin(theta) cos^2(theta) (35.26): the tilt whose
+gravity-gradient balance sustains the most Lorentz work (``baselines.tilt``)."""
+TILT_STIFFNESS = 3.0
+"""The tilt hold's k_p, over the orbital rate squared."""
+TILT_DAMPING = 2.5
+"""The tilt hold's k_d, over the orbital rate."""
+_AUTHORITY = NAMES_V1.index("control_authority")
+_ORBIT_RATE = NAMES_V1.index("orbit_rate")
 
 SEPARATRIX_ENERGY = pitch_amplitude_energy(90.0)
 """h of the pitch separatrix (1.5): above it a pure pitch libration goes over the top."""
@@ -72,14 +94,60 @@ def inclination_energy_cap(energy_cap: float, cos_inclination: float,
         low_inclination_share(cos_inclination)
 
 
-def action_currents(actions, max_currents, emf, frame: str) -> np.ndarray:
+def full_current_torque(obs) -> np.ndarray:
+    """(n,) the pitch torque of the full drag current I_max sgn(E_m) over the gravity
+    gradient's scale m* l^2 omega_O^2 (the normalised Qbar_theta at phi = 0, e = 0), from
+    EDTDeorbit-v1 observations (n, >= N_OBS_V1)."""
+    o = np.asarray(obs, dtype=np.float64)
+    omega = o[:, _ORBIT_RATE] * ORBIT_RATE_500
+    b_theta = o[:, INDEX["b_theta"]] * FIELD_SCALE
+    # C_u I_max = mu_m (m_M - m_S) I_max / (2 m m* mu): the torque (m_M - m_S) l^2 I_max
+    # b_theta / (2 m) over m* l^2 omega^2 is then this.
+    return np.sign(o[:, INDEX["emf"]]) * o[:, _AUTHORITY] * \
+        (MU_EARTH / DIPOLE_MOMENT_PAPER) * b_theta / omega ** 2
+
+
+def tilt_fraction(obs, tilt_deg: float = DRAG_OPTIMAL_TILT_DEG,
+                  stiffness: float = TILT_STIFFNESS,
+                  damping: float = TILT_DAMPING) -> np.ndarray:
+    """(n,) the tilt hold's drag fraction in [0, 1] from v1 observations (n, >= N_OBS_V1):
+    the fraction of I_max sgn(E_m) whose torque makes the pitch follow theta'' =
+    -k_p (theta - theta*) - k_d theta', theta* = tilt_deg towards the drag torque, by
+    feedback linearisation of MODEL.md's pitch equation (the gravity gradient
+    3 sin(theta) cos(theta) and the torque's 1 / cos^2(phi)); 0 where the torque is 0."""
+    o = np.asarray(obs, dtype=np.float64)
+    theta = o[:, 0] * ANGLE_SCALE
+    # Qbar_theta carries 1 / cos^2(phi): a rolled tether turns more for the torque.
+    torque = full_current_torque(o) / np.cos(o[:, 1] * ANGLE_SCALE) ** 2
+    target = np.sign(torque) * math.radians(tilt_deg)
+    needed = 3.0 * np.sin(theta) * np.cos(theta) - stiffness * (theta - target) - \
+        damping * o[:, 2]
+    safe = np.where(torque != 0.0, torque, 1.0)
+    return np.where(torque != 0.0, np.clip(needed / safe, 0.0, 1.0), 0.0)
+
+
+def drag_fractions(actions, obs, frame: str) -> np.ndarray:
+    """(N,) the current over I_max sgn(E_m) in the current frame's terms: actions (N,) in
+    the tilt frame as the clipped residual on the tilt hold (obs: the v1 observations the
+    policy saw), in the others unchanged."""
+    a = np.asarray(actions, dtype=np.float64)
+    if frame != "tilt":
+        return a
+    if obs is None or np.shape(obs)[-1] < N_OBS_V1:
+        raise ValueError(f"action_frame = 'tilt' needs the EDTDeorbit-v1 observation (>= "
+                         f"{N_OBS_V1} entries) the policy saw")
+    return np.clip(tilt_fraction(obs) + a, -1.0, 1.0)
+
+
+def action_currents(actions, max_currents, emf, frame: str, obs=None) -> np.ndarray:
     """(N,) currents [A] from actions (N,) in [-1, 1], each system's I_max (N,) [A] and
-    E_m (N,) [V/m] (only read in the emf frame)."""
-    currents = np.asarray(actions, dtype=np.float64) * max_currents
-    if frame == "emf":
-        return currents * np.sign(emf)
-    if frame != "current":
+    E_m (N,) [V/m] (read in the emf and tilt frames); obs (N, >= N_OBS_V1), the
+    observations the policy saw, only in the tilt frame."""
+    if frame not in ACTION_FRAMES:
         raise ValueError(f"action_frame = {frame!r}; valid: {', '.join(ACTION_FRAMES)}")
+    currents = drag_fractions(actions, obs, frame) * max_currents
+    if frame in ("emf", "tilt"):
+        return currents * np.sign(emf)
     return currents
 
 

@@ -74,7 +74,8 @@ starts of each inclination, in batches on Ray (an embedded local instance bound 
 figures into runs/NAME/ (or --out) and prints the table. Exits 1 if any run failed.
 
 Policies: strategy1:CHI, strategy2:CHI (comma lists sweep chi: strategy2:12,15,18),
-strategy3[:W_E], rigid (the rigid-tether reference), a training run folder (PATH@best
+strategy3[:W_E], rigid (the rigid-tether reference), tilt[:DEG] (the tilt hold at DEG,
+default 35.26, behind the switch at chi 45, cap 45), a training run folder (PATH@best
 for its best evaluation model; an agent trained behind the energy switch flies behind it),
 shield:CHI:RUN (that agent behind the paper's energy switch at chi), or cap:DEG:SHIELDED
 (a shielded agent with the switch's energy cap at a DEG pitch libration's). With none: the

@@ -113,3 +113,75 @@ def test_bad_settings_observations_and_specs_are_refused():
     assert describe("tilt").parameter == pytest.approx(DRAG_OPTIMAL_TILT_DEG)
     assert describe("tilt:30").label == "tilt hold, 30 deg (chi 45, cap 45)"
     assert build("tilt:30") == TiltHold(30.0)
+
+
+def test_the_tilt_frame_at_zero_flies_the_law_and_at_minus_the_law_is_off():
+    """EDTDeorbit-v1 with action_frame='tilt': the action 0 flies the law's fraction in the
+    emf frame (TiltHold without its switch) to 1e-5 relative over 150 steps (the law hands
+    the env a float32 fraction, the frame a float64 one); make_vec and the SB3 adapter
+    convert it alike; the action -f makes no current (index 13 reads 0)."""
+    from edt_gym.actions import tilt_fraction
+
+    law = TiltHold(chi_deg=89.0, energy_cap_deg=0.0)
+    kwargs = dict(HIGH_AUTHORITY, inclination_deg=11.0, switch_chi_deg=0.0)
+    tilt = gym.make("EDTDeorbit-v1", **kwargs, action_frame="tilt")
+    emf = gym.make("EDTDeorbit-v1", **kwargs, action_frame="emf")
+    obs_t, _ = tilt.reset(seed=4)
+    obs_e, _ = emf.reset(seed=4)
+    for _ in range(150):
+        obs_t, *_ = tilt.step(np.zeros(1, np.float32))
+        obs_e, *_ = emf.step(law.predict(obs_e)[0])
+        np.testing.assert_allclose(obs_t, obs_e, rtol=1e-5, atol=1e-6)
+    assert 0.0 < abs(float(obs_t[13])) < 1.0
+    off = -tilt_fraction(obs_t[None]).astype(np.float32)
+    obs_t, *_ = tilt.step(off)
+    assert abs(float(obs_t[13])) < 1e-6
+    # The batched envs convert the same way, each from its own observations.
+    from edt_gym.envs.sb3 import EDTDeorbitSB3VecEnv
+
+    def start(env):
+        if isinstance(env, EDTDeorbitSB3VecEnv):  # SB3's VecEnv: seed, then reset
+            env.seed(2)
+            return env.reset()
+        return env.reset(seed=2)[0]
+
+    for make in (lambda frame: gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs,
+                                            action_frame=frame),
+                 lambda frame: EDTDeorbitSB3VecEnv(2, version=1, **kwargs,
+                                                   action_frame=frame)):
+        tilt_vec, emf_vec = make("tilt"), make("emf")
+        obs_t, obs_e = start(tilt_vec), start(emf_vec)
+        for _ in range(60):
+            obs_t = tilt_vec.step(np.zeros((2, 1), np.float32))[0]
+            obs_e = emf_vec.step(law.predict(obs_e)[0])[0]
+        np.testing.assert_allclose(obs_t, obs_e, rtol=1e-5, atol=1e-6)
+        assert np.all(np.abs(obs_t[:, 13]) > 0.0)
+
+
+def test_the_tilt_frame_needs_v1_observations_and_the_shield_switches_it_off():
+    """action_currents refuses the tilt frame without a v1 observation; a shielded tilt-frame
+    agent acts in the emf frame, its withheld residuals at 0 (no current), the rest at
+    clip(f + a)."""
+    from agents.shield import SwitchShield
+    from edt_gym.actions import action_currents, tilt_fraction
+
+    with pytest.raises(ValueError, match="action_frame = 'tilt' needs the EDTDeorbit-v1"):
+        action_currents(np.zeros(1), np.ones(1), np.ones(1), "tilt")
+    with pytest.raises(ValueError, match="valid: current, emf, tilt"):
+        action_currents(np.zeros(1), np.ones(1), np.ones(1), "thrust")
+
+    class Residual:
+        action_frame, n_obs, name = "tilt", N_OBS_V1, "residual"
+
+        def predict(self, obs, state=None, episode_start=None, deterministic=True):
+            return np.full((len(obs), 1), 0.1, np.float32), state
+
+    obs = np.zeros((2, N_OBS_V1), np.float32)
+    obs[:, 0] = math.radians(30.0) / ANGLE_SCALE
+    obs[:, 7], obs[:, 8], obs[:, 14], obs[:, 18] = 1.0, 0.5, 3.0, 1.0
+    obs[:, 2] = (-0.8, 0.3)  # the second row's torque would pump outside chi 20
+    shield = SwitchShield(Residual(), 20.0)
+    assert shield.action_frame == "emf"
+    action, _ = shield.predict(obs)
+    expected = np.clip(tilt_fraction(obs) + np.float64(np.float32(0.1)), -1, 1)
+    assert action[0, 0] == np.float32(expected[0]) and action[1, 0] == 0.0

@@ -360,3 +360,17 @@ edt-gym:
       env_kwargs:
         <<: *generalist19-kwargs
         switch_energy_cap_low_inclination_deg: 60.0
+    # The twenty-second: the nineteenth's, with the action a residual on the tilt hold
+    # (action_frame "tilt": I = clip(f + a, -1, 1) I_max sgn(E_m), f the drag fraction
+    # that holds the pitch at 35.26 deg, edt_gym.actions.tilt_fraction). The analytic law
+    # alone, behind chi 45 with the cap at 45, flies validation 05 in 104.5 d, 06 in 53.4
+    # and 09 in 58.8, where the shipped nineteenth takes 116.7, 78.7 and 62.5 (K = 8, the
+    # same starts), and it is slower on the paper's system (122.3 d at 44 deg against
+    # 109.6). At a = 0 the policy starts from the law; the residual can learn where to
+    # leave it.
+    generalist22:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist19-kwargs
+        action_frame: tilt

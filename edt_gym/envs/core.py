@@ -417,7 +417,7 @@ class EpisodeBatch:
         episode's I_max, in the configuration's action frame: ``edt_gym.actions``),
         behind the configuration's energy switch if it has one."""
         currents = action_currents(actions, self.max_currents, self._after[:, L.O_EMF],
-                                   self.config.action_frame)
+                                   self.config.action_frame, self.out.obs)
         if self.switch_chis.any():
             # Decided on the observation the policy saw, as the campaigns' shield does.
             currents = np.where(energy_switch(currents, self.out.obs, self.switch_chis,
