@@ -21,6 +21,7 @@ import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi
+from campaigns.engine import read_runs
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
@@ -56,6 +57,17 @@ def references(rows, runs):
     return best, rigid, shipped(rows, case) or "not flown"
 
 
+def section(pattern, reference_folders) -> list[str]:
+    """A table row per case of the tilt hold's folders (a glob under HERE; a folder may hold
+    several cases), paired with the reference folders' runs."""
+    flown = [r for f in sorted(HERE.glob(pattern)) for r in read_runs(f / "runs.parquet")]
+    rows = round10.rows_of(*reference_folders) + flown
+    cases = sorted({r["case"] for r in flown}, key=lambda c: (len(c), c))
+    return [round10.line(rows, [r for r in flown if r["case"] == case],
+                         references(rows, [r for r in flown if r["case"] == case]),
+                         "tilt hold") for case in cases]
+
+
 def main():
     columns = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
                "ratio to the shipped generalist's flight")
@@ -64,14 +76,12 @@ def main():
     out = ["# Round 20: the tilt hold against strategy 2, the rigid tether and the shipped "
            "generalist (paired)", "",
            "## Validation designs and the paper's system (K = 8, seed 1, 200 d)", "", *head]
-    out += round10.section(HERE, {"tilt hold": "sources/tilt20_validation*"},
-                           (*STRATEGY2_VALIDATION, *SHIPPED_VALIDATION), references)
-    out += round10.section(HERE, {"tilt hold": "sources/tilt20_paper"},
-                           (*STRATEGY2_VALIDATION, *SHIPPED_VALIDATION), references)
+    out += section("sources/tilt20_validation*", (*STRATEGY2_VALIDATION, *SHIPPED_VALIDATION))
+    out += section("sources/tilt20_paper", (*STRATEGY2_VALIDATION, *SHIPPED_VALIDATION))
     out += ["", "## Held-out designs (K = 32, seed 0, 365 d)", "", *head]
-    out += round10.section(HERE, {"tilt hold": "sources/tilt20_heldout_s0_*"},
-                           (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
-                            *SHIPPED_HELDOUT), references)
+    out += section("sources/tilt20_heldout_s0_*",
+                   (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
+                    *SHIPPED_HELDOUT))
     (HERE / "tilt.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
