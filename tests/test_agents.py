@@ -101,7 +101,8 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     and the reward options of generalist10-14 and the energy cap of generalist15 arrive as
     written; generalist19 differs from generalist18 in its hinge alone, generalist20
     from generalist19 in its shaping weight alone, generalist21 from it in its cap near the
-    equator alone, generalist22 in its action frame (the tilt hold's residual) alone."""
+    equator alone, generalist22 in its action frame (the tilt hold's residual) alone, and
+    generalist23 from generalist22 in its hinge alone."""
     import yaml
 
     from edt_gym.envs.config_v1 import EnvConfigV1
@@ -144,6 +145,9 @@ def test_every_generalist_variant_makes_a_valid_v1_configuration():
     assert configs["generalist22"].action_frame == "tilt"
     assert dataclasses.replace(configs["generalist22"], action_frame="emf") == \
         configs["generalist19"]
+    assert configs["generalist23"].hinge_limit_deg == 45.0
+    assert dataclasses.replace(configs["generalist23"], hinge_limit_deg=30.0) == \
+        configs["generalist22"]
     assert configs["generalist12"].deorbit_scaling == "dipole_low_authority"
     assert configs["generalist9"].deorbit_scaling == "none"
 

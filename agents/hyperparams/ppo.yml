@@ -374,3 +374,14 @@ edt-gym:
       env_kwargs:
         <<: *generalist19-kwargs
         action_frame: tilt
+    # The twenty-third: the twenty-second's with the hinge at 45 deg (was 30). In round 21
+    # the residual left the tilt hold behind the switch: a steady 35 deg pitch costs the
+    # hinge at 30 20 (|theta| - 30 deg)^2 per unit time, though it is not an oscillation
+    # that grows into a tumble. At 45 the tilt is free.
+    generalist23:
+      n_timesteps: !!float 5e6
+      episode_steps: 14400
+      env_kwargs:
+        <<: *generalist19-kwargs
+        action_frame: tilt
+        hinge_limit_deg: 45.0
