@@ -57,15 +57,15 @@ def references(rows, runs):
     return best, rigid, shipped(rows, case) or "not flown"
 
 
-def section(pattern, reference_folders) -> list[str]:
-    """A table row per case of the tilt hold's folders (a glob under HERE; a folder may hold
+def section(pattern, reference_folders, here=HERE, label="tilt hold") -> list[str]:
+    """A table row per case of the folders of a flight (a glob under here; a folder may hold
     several cases), paired with the reference folders' runs."""
-    flown = [r for f in sorted(HERE.glob(pattern)) for r in read_runs(f / "runs.parquet")]
+    flown = [r for f in sorted(here.glob(pattern)) for r in read_runs(f / "runs.parquet")]
     rows = round10.rows_of(*reference_folders) + flown
     cases = sorted({r["case"] for r in flown}, key=lambda c: (len(c), c))
     return [round10.line(rows, [r for r in flown if r["case"] == case],
-                         references(rows, [r for r in flown if r["case"] == case]),
-                         "tilt hold") for case in cases]
+                         references(rows, [r for r in flown if r["case"] == case]), label)
+            for case in cases]
 
 
 def main():
