@@ -146,11 +146,16 @@ def describe(spec: str) -> PolicySpec:
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
     if head == "tilt":
-        from baselines.tilt import DRAG_OPTIMAL_TILT_DEG, TiltHold
+        from baselines.tilt import (
+            DRAG_OPTIMAL_TILT_DEG,
+            SWITCH_CHI_DEG,
+            SWITCH_ENERGY_CAP_DEG,
+            TiltHold,
+        )
 
-        tilt = check_range("tilt hold's tilt", _number(rest, spec), 0.0, 60.0) if rest \
-            else DRAG_OPTIMAL_TILT_DEG
-        return PolicySpec(s, "tilt hold", tilt, TiltHold(tilt).name)
+        law = TiltHold(_number(rest, spec) if rest else DRAG_OPTIMAL_TILT_DEG)
+        return PolicySpec(s, "tilt hold", law.tilt_deg,
+                          f"{law.name} (chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})")
     if head == "cap":
         return _describe_cap(s, spec)
     if head == "equator":
@@ -296,9 +301,11 @@ def build(spec: str, max_current: float = 0.1):
 
         return RigidTetherReference(max_current)
     if head == "tilt":
-        from baselines.tilt import TiltHold
+        from agents.shield import SwitchShield
+        from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG, TiltHold
 
-        return TiltHold(desc.parameter)
+        return SwitchShield(TiltHold(desc.parameter), SWITCH_CHI_DEG, desc.label,
+                            SWITCH_ENERGY_CAP_DEG)
     if head == "cap":
         from agents.shield import SwitchShield
 

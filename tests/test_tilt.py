@@ -15,8 +15,10 @@ import numpy as np
 import pytest
 
 import edt_gym  # noqa: F401
-from baselines.tilt import DRAG_OPTIMAL_TILT_DEG, TiltHold, full_current_torque
+from agents.shield import SwitchShield
+from baselines.tilt import DRAG_OPTIMAL_TILT_DEG, TiltHold
 from campaigns.policies import build, describe
+from edt_gym.actions import full_current_torque
 from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
 from tests.test_energy_cap import HIGH_AUTHORITY
 
@@ -54,14 +56,14 @@ def test_the_full_current_torque_is_models_lorentz_torque_over_the_gravity_gradi
 
 def test_the_pitch_settles_at_the_tilt_asked_for():
     """Validation 05's system (C_u I_max 3.5) on a circular equatorial orbit, no switch in
-    the env: flown by TiltHold's law (chi 89, no cap, so the switch never acts inside
-    it), stiffness 1, from the vertical at rest. Over the third and fourth orbit the pitch
-    stays within 3 deg of -25 deg (the side the drag torque pushes to here) and the
-    current is neither off nor full: a torque scale 20 % wrong would settle it about
-    10 deg away. (Low solar activity at 900 km: the air drag torque, which the law does not
-    know, tilts it a further 10 deg at validation 05's 476 km and F10.7 245. The single
-    current pumps the roll to 30 deg by the fourth orbit: behind the switch in flight.)"""
-    law = TiltHold(25.0, stiffness=1.0, damping=1.4, chi_deg=89.0, energy_cap_deg=0.0)
+    the env: flown by TiltHold's law (no switch), stiffness 1, from the vertical at rest.
+    Over the second orbit the pitch stays within 3 deg of -25 deg (the side the drag
+    torque pushes to here) and the current is neither off nor full: a torque scale 20 %
+    wrong would settle it about 10 deg away. (Low solar activity at 900 km: the air drag
+    torque, which the law does not know, tilts it a further 10 deg at validation 05's
+    476 km and F10.7 245. The single current pumps the roll to 30 deg by the fourth orbit:
+    behind the switch in flight.)"""
+    law = TiltHold(25.0, stiffness=1.0, damping=1.4)
     env = gym.make("EDTDeorbit-v1", **EQUATORIAL)
     obs, _ = env.reset(seed=0)
     period = 2 * math.pi / env.unwrapped.simulator.orbit_rate[0]
@@ -81,26 +83,26 @@ def test_the_pitch_settles_at_the_tilt_asked_for():
 def test_the_switch_withholds_the_laws_current_where_it_would_pump():
     """Outside chi with the pitch moving the way the drag torque pushes, the energy switch
     withholds the law's current; moving back, it lets it through."""
-    law = TiltHold(chi_deg=20.0, energy_cap_deg=0.0)
+    law = SwitchShield(TiltHold(), 20.0)
     obs = np.zeros(N_OBS_V1, np.float32)
     obs[0] = math.radians(30.0) / ANGLE_SCALE  # theta 30 deg, outside chi
     obs[7], obs[8] = 1.0, 0.5  # E_m > 0, b_theta > 0: the drag torque pushes theta up
     obs[14], obs[18] = 3.0, 1.0
     obs[2] = -0.8  # moving back toward the vertical: the torque takes energy out
-    assert law.fractions(obs[None])[0] > 0.0
-    assert law.predict(obs)[0][0] == law.fractions(obs[None])[0].astype(np.float32)
+    assert TiltHold().predict(obs)[0][0] > 0.0
+    assert law.predict(obs)[0][0] == TiltHold().predict(obs)[0][0]
     obs[2] = 0.3  # moving out: the torque adds energy
-    assert law.fractions(obs[None])[0] > 0.0
+    assert TiltHold().predict(obs)[0][0] > 0.0
     assert law.predict(obs)[0][0] == 0.0
 
 
 def test_bad_settings_observations_and_specs_are_refused():
     with pytest.raises(ValueError, match=r"TiltHold.tilt_deg .*\[0.0, 60.0\]"):
         TiltHold(70.0)
-    with pytest.raises(ValueError, match="TiltHold.chi_deg"):
-        TiltHold(chi_deg=0.0)
-    with pytest.raises(ValueError, match="TiltHold.energy_cap_deg"):
-        TiltHold(energy_cap_deg=95.0)
+    with pytest.raises(ValueError, match="shield chi_deg"):
+        SwitchShield(TiltHold(), 0.0)
+    with pytest.raises(ValueError, match="shield energy_cap_deg"):
+        SwitchShield(TiltHold(), 45.0, None, 95.0)
     with pytest.raises(ValueError, match=f"shape \\({N_OBS_V1},\\)"):
         TiltHold().predict(np.zeros(14, np.float32))
     bad = np.zeros(N_OBS_V1, np.float32)
@@ -112,7 +114,10 @@ def test_bad_settings_observations_and_specs_are_refused():
             describe(spec)
     assert describe("tilt").parameter == pytest.approx(DRAG_OPTIMAL_TILT_DEG)
     assert describe("tilt:30").label == "tilt hold, 30 deg (chi 45, cap 45)"
-    assert build("tilt:30") == TiltHold(30.0)
+    built = build("tilt:30")
+    assert isinstance(built, SwitchShield) and built.agent == TiltHold(30.0)
+    assert (built.chi_deg, built.energy_cap_deg, built.name) == \
+        (45.0, 45.0, "tilt hold, 30 deg (chi 45, cap 45)")
 
 
 def test_the_tilt_frame_at_zero_flies_the_law_and_at_minus_the_law_is_off():
@@ -122,7 +127,7 @@ def test_the_tilt_frame_at_zero_flies_the_law_and_at_minus_the_law_is_off():
     convert it alike; the action -f makes no current (index 13 reads 0)."""
     from edt_gym.actions import tilt_fraction
 
-    law = TiltHold(chi_deg=89.0, energy_cap_deg=0.0)
+    law = TiltHold()
     kwargs = dict(HIGH_AUTHORITY, inclination_deg=11.0, switch_chi_deg=0.0)
     tilt = gym.make("EDTDeorbit-v1", **kwargs, action_frame="tilt")
     emf = gym.make("EDTDeorbit-v1", **kwargs, action_frame="emf")
