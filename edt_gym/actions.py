@@ -114,7 +114,52 @@ def tilt_fraction(obs, tilt_deg: float = DRAG_OPTIMAL_TILT_DEG,
     the fraction of I_max sgn(E_m) whose torque makes the pitch follow theta'' =
     -k_p (theta - theta*) - k_d theta', theta* = tilt_deg towards the drag torque, by
     feedback linearisation of MODEL.md's pitch equation (the gravity gradient
-    3 sin(theta) cos(theta) and the torque's 1 / cos^2(phi)); 0 where the torque is 0."""
+    3 sin(theta) cos(theta) and the torque's 1 / cos^2(phi)); 0 where the torque is 0.
+
+    Compiled (``_tilt_fraction_rows``): in numpy its twenty array operations on a batch of
+    a few systems cost 30-55 % of an env step. The kernel does the same floating-point
+    operations in the same order as ``tilt_fraction_numpy``, and a test holds the two
+    equal to the bit."""
+    o = np.ascontiguousarray(obs, dtype=np.float64)
+    if o.ndim != 2:
+        raise ValueError(f"tilt_fraction: observations of shape {o.shape}; valid: (n, >= "
+                         f"{N_OBS_V1})")
+    out = np.empty(o.shape[0])
+    _tilt_fraction_rows(o, math.radians(tilt_deg), float(stiffness), float(damping), out)
+    return out
+
+
+_TORQUE_SCALE = MU_EARTH / DIPOLE_MOMENT_PAPER
+_B_THETA = INDEX["b_theta"]
+_EMF = INDEX["emf"]
+
+
+@nb.njit(cache=True)
+def _sign(x):
+    # np.sign's values for finite x and for 0.
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
+
+
+@nb.njit(cache=True)
+def _tilt_fraction_rows(o, tilt, stiffness, damping, out):
+    for i in range(o.shape[0]):
+        omega = o[i, _ORBIT_RATE] * ORBIT_RATE_500
+        b_theta = o[i, _B_THETA] * FIELD_SCALE
+        full = _sign(o[i, _EMF]) * o[i, _AUTHORITY] * _TORQUE_SCALE * b_theta / omega ** 2
+        cos_phi = math.cos(o[i, 1] * ANGLE_SCALE)
+        torque = full / cos_phi ** 2
+        theta = o[i, 0] * ANGLE_SCALE
+        target = _sign(torque) * tilt
+        needed = 3.0 * math.sin(theta) * math.cos(theta) - stiffness * (theta - target) - \
+            damping * o[i, 2]
+        out[i] = min(max(needed / torque, 0.0), 1.0) if torque != 0.0 else 0.0
+
+
+def tilt_fraction_numpy(obs, tilt_deg: float = DRAG_OPTIMAL_TILT_DEG,
+                        stiffness: float = TILT_STIFFNESS,
+                        damping: float = TILT_DAMPING) -> np.ndarray:
+    """``tilt_fraction`` in numpy, as the tilt frame's committed flights (rounds 20-22)
+    were flown: the reference its compiled kernel is tested against."""
     o = np.asarray(obs, dtype=np.float64)
     theta = o[:, 0] * ANGLE_SCALE
     # Qbar_theta carries 1 / cos^2(phi): a rolled tether turns more for the torque.

@@ -11,8 +11,8 @@ import pytest
 
 FIGURES = ("rhs_ns", "step_us", "batch64_step_per_s", "batch64_step_1thread_per_s",
            "batch64_loop_per_s", "deorbit_s", "import_cold_s", "import_cached_s",
-           "env_single_per_s", "env_vector64_per_s", "campaign_s2_64_s",
-           "campaign_ray_overhead")
+           "env_single_per_s", "env_vector64_per_s", "env_v1_tilt_vector64_per_s",
+           "campaign_s2_64_s", "campaign_ray_overhead")
 MACHINE = ("cpu_model", "cores", "python", "numpy", "numba", "date")
 
 

@@ -18,7 +18,7 @@ import edt_gym  # noqa: F401
 from agents.shield import SwitchShield
 from baselines.tilt import DRAG_OPTIMAL_TILT_DEG, TiltHold
 from campaigns.policies import build, describe
-from edt_gym.actions import full_current_torque
+from edt_gym.actions import full_current_torque, tilt_fraction, tilt_fraction_numpy
 from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
 from tests.test_energy_cap import HIGH_AUTHORITY
 
@@ -52,6 +52,26 @@ def test_the_full_current_torque_is_models_lorentz_torque_over_the_gravity_gradi
         assert full_current_torque(obs[None])[0] == pytest.approx(expected, rel=1e-5)
         for _ in range(20):
             obs, *_ = env.step(np.zeros(1, np.float32))
+
+
+def test_the_compiled_law_equals_the_numpy_one_to_the_bit():
+    """tilt_fraction (numba) against tilt_fraction_numpy, the law the tilt frame's
+    committed flights were flown with: exactly equal on 100,000 random v1 observations
+    (float32, as the env hands them over) and on rows with no torque (E_m = 0 or
+    b_theta = 0), at the default tilt and gains and at others. Equal on this machine; on
+    another, numpy's and LLVM's sin and cos may differ in the last bit."""
+    from edt_gym.observation import INDEX
+
+    rng = np.random.default_rng(12)
+    obs = rng.uniform(-1.5, 1.5, (100_000, N_OBS_V1)).astype(np.float32)
+    obs[:50, INDEX["emf"]] = 0.0
+    obs[50:100, INDEX["b_theta"]] = 0.0
+    for args in ((), (30.0, 1.0, 1.4), (0.0, 0.0, 0.0)):
+        compiled, reference = tilt_fraction(obs, *args), tilt_fraction_numpy(obs, *args)
+        assert np.array_equal(compiled, reference)
+    assert np.all(tilt_fraction(obs[:100]) == 0.0)
+    with pytest.raises(ValueError, match="tilt_fraction"):
+        tilt_fraction(obs[0])
 
 
 def test_the_pitch_settles_at_the_tilt_asked_for():

@@ -143,13 +143,14 @@ def bench_env_single(n, repeats):
                   better="higher", note=f"{n} steps per repeat, action 0")
 
 
-def bench_env_vector(n, repeats):
-    """gym.make_vec("EDTDeorbit-v0", num_envs=64): the native batched VectorEnv."""
+def _vector_env_rates(n, repeats, env_id, **kwargs):
+    """env-steps/s of gym.make_vec(env_id, num_envs=64, **kwargs), one sample a repeat of
+    n steps after a first (compiling) step."""
     import gymnasium as gym
 
     import edt_gym  # noqa: F401
 
-    env = gym.make_vec("EDTDeorbit-v0", num_envs=BATCH)
+    env = gym.make_vec(env_id, num_envs=BATCH, **kwargs)
     env.reset(seed=0)
     rng = np.random.default_rng(0)
     actions = rng.uniform(-0.2, 0.2, (BATCH, 1)).astype(np.float32)
@@ -161,8 +162,24 @@ def bench_env_vector(n, repeats):
         for _ in range(n):
             env.step(actions)
         samples.append(n * BATCH / (time.perf_counter() - t))
-    return figure(f"vector env, {BATCH} envs (make_vec)", samples, "env-steps/s", repeats,
+    return samples
+
+
+def bench_env_vector(n, repeats):
+    """gym.make_vec("EDTDeorbit-v0", num_envs=64): the native batched VectorEnv."""
+    return figure(f"vector env, {BATCH} envs (make_vec)",
+                  _vector_env_rates(n, repeats, "EDTDeorbit-v0"), "env-steps/s", repeats,
                   target=100_000.0, better="higher", note=f"{n} steps of {BATCH} per repeat")
+
+
+def bench_env_vector_tilt(n, repeats):
+    """gym.make_vec("EDTDeorbit-v1", num_envs=64, action_frame="tilt"): the generalist's
+    env with the action a residual on the tilt hold (edt_gym.actions.tilt_fraction each
+    step), the shipped generalist23's training env."""
+    return figure(f"v1 vector env, tilt frame, {BATCH} envs (make_vec)",
+                  _vector_env_rates(n, repeats, "EDTDeorbit-v1", action_frame="tilt"),
+                  "env-steps/s", repeats, better="higher",
+                  note=f"{n} steps of {BATCH} per repeat")
 
 
 def bench_ppo(seconds, repeats):
@@ -316,7 +333,8 @@ def run_env(quick: bool, log) -> dict:
     plan = PLAN["quick" if quick else "full"]
     log("env ...")
     return {"env_single_per_s": bench_env_single(*plan["env_single"]),
-            "env_vector64_per_s": bench_env_vector(*plan["env_vector"])}
+            "env_vector64_per_s": bench_env_vector(*plan["env_vector"]),
+            "env_v1_tilt_vector64_per_s": bench_env_vector_tilt(*plan["env_vector"])}
 
 
 def run_agents(quick: bool, log) -> dict:
