@@ -23,21 +23,22 @@ REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
                   "results/agents/ppo_hinge40",
-                  "equator:45:shield:45:results/agents/generalist19")
+                  "equator:45:shield:45:results/agents/generalist23")
 """The shipped agents the default campaign evaluates (relative to the source tree; a spec
 may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
 agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
-agents.validation.VALIDATION_RULE put first in validation round 14, which flies the
-paper's system too (results/campaigns/validation_r14/ranking.md). generalist19 was
-trained behind limits of 8-45 deg; it flies the paper's system behind 45, as it was
-validated there, and with its cap at 45 near the equator, as validation round 19 chose
-(results/campaigns/validation_r19/ranking.md; on the paper's system, C_u I_max 0.88, that
-cap is its training one)."""
+agents.validation.VALIDATION_RULE put first in the latest validation round, which flies
+the paper's system too: generalist23's seed 0 in round 22
+(results/campaigns/validation_r22/ranking.md), after round 14 and 19 had put generalist19
+first. generalist23 was trained behind limits of 8-45 deg, as a residual on the tilt hold;
+it flies the paper's system behind 45, as it was validated there, and with its cap at 45
+near the equator (on the paper's system, C_u I_max 0.88, that cap is its training one)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "equator:45:shield:45:results/agents/generalist19")
+                  "equator:45:shield:45:results/agents/generalist23")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
-README's campaigns). With the others the default takes 3.7-4.6 minutes on 2 cores (220 and
-274 s wall in two runs, nothing else running, measured with generalist19 behind chi 45)."""
+README's campaigns). With the others the default took 3.7-4.6 minutes on 2 cores with
+generalist19 (220 and 274 s wall, nothing else running); with generalist23, 377 s on a day
+the same machine took 310 s with generalist19."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
