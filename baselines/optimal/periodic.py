@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from baselines.optimal.dipole import Dipole
-from baselines.optimal.model import _context, control_coefficient, model_terms
+from baselines.optimal.model import N_CTX, _context, control_coefficient, model_terms
 from edt_gym.constants import R_EARTH
 from edt_gym.params import TetherSystem, check_range
 
@@ -96,6 +96,37 @@ def orbit_context(system: TetherSystem, dipole: Dipole, inclination_deg: float,
     return ctx
 
 
+def work_step(h: float, tilt: float, c_u: float, max_current: float, ctx=None):
+    """A CasADi Function (x, f, s, ctx) -> (x after h, the Lorentz work over it): RK4 with
+    RK4_SUBSTEPS substeps of the libration model under the current f I_max, held over the
+    segment, and the work (I / I_max)(E_m / E_0) (drag positive) integrated alongside.
+
+    tilt [rad], c_u [1/A], max_current [A]; ctx: the frozen orbit (numbers: folded into
+    the expression graph; None: symbolic, so one Function serves every orbit)."""
+    import casadi as ca
+
+    cs = ca.SX.sym("c", N_CTX)
+    context = cs if ctx is None else ctx
+
+    def rhs(x, frac, s):
+        d, f_f = model_terms(x, frac * max_current, s, context, tilt, c_u, max_current, m=ca)
+        # f_F at w_E = 1 less its libration part is (I / I_max)(-E_m / E_0), negative
+        # while the current drags; the work is its opposite.
+        return ca.vertcat(*d), -(f_f - x[0] ** 2 - x[1] ** 2)
+
+    xs, fs, ss = ca.SX.sym("x", 4), ca.SX.sym("f"), ca.SX.sym("s")
+    x, w, hh = xs, 0.0, h / RK4_SUBSTEPS
+    for q in range(RK4_SUBSTEPS):
+        s0 = ss + q * hh
+        k1, w1 = rhs(x, fs, s0)
+        k2, w2 = rhs(x + hh / 2 * k1, fs, s0 + hh / 2)
+        k3, w3 = rhs(x + hh / 2 * k2, fs, s0 + hh / 2)
+        k4, w4 = rhs(x + hh * k3, fs, s0 + hh)
+        x = x + hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        w = w + hh / 6 * (w1 + 2 * w2 + 2 * w3 + w4)
+    return ca.Function("work_step", [xs, fs, ss, cs], [x, w])
+
+
 def periodic_work(system: TetherSystem, dipole: Dipole, inclination_deg: float,
                   altitude: float, longitude_deg: float, *, angle_bound_deg: float = 45.0,
                   orbits: int = 1, segments_per_orbit: int = 96,
@@ -121,32 +152,16 @@ def periodic_work(system: TetherSystem, dipole: Dipole, inclination_deg: float,
     c_u = control_coefficient(system, dipole.moment)
     i_max = system.max_current
 
-    def rhs(x, frac, s):
-        d, f_f = model_terms(x, frac * i_max, s, ctx, tilt, c_u, i_max, m=ca)
-        # f_F at w_E = 1 less its libration part is -(I / I_max)(E_m / E_0)... with the
-        # drag sign negative; the work is its opposite.
-        return ca.vertcat(*d), -(f_f - x[0] ** 2 - x[1] ** 2)
-
     n = orbits * segments_per_orbit
     h = TWO_PI * orbits / n
-    xs, fs, ss = ca.SX.sym("x", 4), ca.SX.sym("f"), ca.SX.sym("s")
-    x, w, hh = xs, 0.0, h / RK4_SUBSTEPS
-    for q in range(RK4_SUBSTEPS):
-        s0 = ss + q * hh
-        k1, w1 = rhs(x, fs, s0)
-        k2, w2 = rhs(x + hh / 2 * k1, fs, s0 + hh / 2)
-        k3, w3 = rhs(x + hh / 2 * k2, fs, s0 + hh / 2)
-        k4, w4 = rhs(x + hh * k3, fs, s0 + hh)
-        x = x + hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        w = w + hh / 6 * (w1 + 2 * w2 + 2 * w3 + w4)
-    step = ca.Function("step", [xs, fs, ss], [x, w])
+    step = work_step(h, tilt, c_u, i_max, ctx)
 
     opti = ca.Opti()
     states = opti.variable(4, n + 1)
     fractions = opti.variable(1, n)
     total = 0.0
     for j in range(n):
-        x_end, w_j = step(states[:, j], fractions[j], j * h)
+        x_end, w_j = step(states[:, j], fractions[j], j * h, ctx)
         opti.subject_to(states[:, j + 1] == x_end)
         total = total + w_j
     opti.subject_to(states[:, 0] == states[:, n])

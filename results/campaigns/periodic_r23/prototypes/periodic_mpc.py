@@ -23,7 +23,8 @@ import casadi as ca
 import numpy as np
 
 from baselines.optimal.dipole import Dipole
-from baselines.optimal.model import N_CTX, control_coefficient, horizon_context, model_terms
+from baselines.optimal.model import N_CTX, control_coefficient, horizon_context
+from baselines.optimal.periodic import work_step
 from baselines.optimal.strategy import (
     sim_control_gain,
     sim_nondimensional_state,
@@ -57,22 +58,7 @@ class PeriodicPlanner:
 
     def _build(self, c_u, tilt):
         i_max, n, h = self.i_max, 2 * self.segments, self.h
-        xs, fs, ss, cs = ca.SX.sym("x", 4), ca.SX.sym("f"), ca.SX.sym("s"), ca.SX.sym("c", N_CTX)
-
-        def rhs(x, f, s):
-            d, f_f = model_terms(x, f * i_max, s, cs, tilt, c_u, i_max, m=ca)
-            return ca.vertcat(*d), -(f_f - x[0] ** 2 - x[1] ** 2)
-
-        x, w, hh = xs, 0.0, h / 2
-        for q in range(2):
-            s0 = ss + q * hh
-            k1, w1 = rhs(x, fs, s0)
-            k2, w2 = rhs(x + hh / 2 * k1, fs, s0 + hh / 2)
-            k3, w3 = rhs(x + hh / 2 * k2, fs, s0 + hh / 2)
-            k4, w4 = rhs(x + hh * k3, fs, s0 + hh)
-            x = x + hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-            w = w + hh / 6 * (w1 + 2 * w2 + 2 * w3 + w4)
-        step = ca.Function("step", [xs, fs, ss, cs], [x, w])
+        step = work_step(h, tilt, c_u, i_max)
         o = ca.Opti()
         self.X, self.F = o.variable(4, n + 1), o.variable(1, n)
         self.P0, self.C, self.LB = o.parameter(4), o.parameter(N_CTX), o.parameter(1)
