@@ -2,7 +2,8 @@
 equator cap at 45 on 04, 05, 08 and 10; behind round 4's limit 25 on 01 and 07), from seed
 0's 32 starts (365 d), against strategy 2 at the design's best chi, the rigid tether and
 the shipped generalist's flight, paired, from the committed run tables (round 20's
-comparison, `tilt_r20/compare.py`). From the repository root:
+comparison, `tilt_r20/compare.py`). The run tables are in `../heldout/`, among the
+shipping flights they became part of. From the repository root:
 
     python results/campaigns/validation_r22/explorations/compare.py
 """
@@ -12,6 +13,8 @@ from pathlib import Path
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
+FLOWN = HERE.parent / "heldout"
+DESIGNS = ("01", "04", "05", "07", "08", "10")
 _spec = importlib.util.spec_from_file_location("tilt_r20_compare",
                                                CAMPAIGNS / "tilt_r20" / "compare.py")
 tilt_r20 = importlib.util.module_from_spec(_spec)
@@ -25,9 +28,11 @@ def main():
            "365 d, paired)", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | " + " | ".join(columns) +
            " |", "|" + "---|" * (5 + len(columns))]
-    out += tilt_r20.section("heldout_s0_g23wq45_*",
-                            (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
-                             *tilt_r20.SHIPPED_HELDOUT), HERE, "generalist23 seed 0")
+    references = (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
+                  *tilt_r20.SHIPPED_HELDOUT)
+    for design in DESIGNS:
+        out += tilt_r20.section(f"heldout_s0_g23wq45_{design}", references, FLOWN,
+                                "generalist23 seed 0")
     (HERE / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
