@@ -38,6 +38,7 @@ import numpy as np
 
 from baselines.optimal.dipole import Dipole
 from baselines.optimal.model import N_CTX, _context, control_coefficient, model_terms
+from baselines.optimal.ocp import SUCCESS_STATUSES
 from edt_gym.constants import R_EARTH
 from edt_gym.params import TetherSystem, check_range
 
@@ -62,7 +63,10 @@ class PeriodicWork:
     fractions: np.ndarray = field(repr=False)
     guess: str
     status: str
-    success: bool
+
+    @property
+    def success(self) -> bool:
+        return self.status in SUCCESS_STATUSES
 
     @property
     def ratio(self) -> float:
@@ -96,17 +100,16 @@ def orbit_context(system: TetherSystem, dipole: Dipole, inclination_deg: float,
     return ctx
 
 
-def work_step(h: float, tilt: float, c_u: float, max_current: float, ctx=None):
+def work_step(h: float, tilt: float, c_u: float, max_current: float):
     """A CasADi Function (x, f, s, ctx) -> (x after h, the Lorentz work over it): RK4 with
     RK4_SUBSTEPS substeps of the libration model under the current f I_max, held over the
-    segment, and the work (I / I_max)(E_m / E_0) (drag positive) integrated alongside.
+    segment, and the work (I / I_max)(E_m / E_0) (drag positive) integrated alongside, on
+    the frozen orbit ctx (:func:`orbit_context`, or a horizon's context).
 
-    tilt [rad], c_u [1/A], max_current [A]; ctx: the frozen orbit (numbers: folded into
-    the expression graph; None: symbolic, so one Function serves every orbit)."""
+    tilt [rad], c_u [1/A], max_current [A]."""
     import casadi as ca
 
-    cs = ca.SX.sym("c", N_CTX)
-    context = cs if ctx is None else ctx
+    context = ca.SX.sym("c", N_CTX)
 
     def rhs(x, frac, s):
         d, f_f = model_terms(x, frac * max_current, s, context, tilt, c_u, max_current, m=ca)
@@ -124,7 +127,7 @@ def work_step(h: float, tilt: float, c_u: float, max_current: float, ctx=None):
         k4, w4 = rhs(x + hh * k3, fs, s0 + hh)
         x = x + hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         w = w + hh / 6 * (w1 + 2 * w2 + 2 * w3 + w4)
-    return ca.Function("work_step", [xs, fs, ss, cs], [x, w])
+    return ca.Function("work_step", [xs, fs, ss, context], [x, w])
 
 
 def periodic_work(system: TetherSystem, dipole: Dipole, inclination_deg: float,
@@ -154,7 +157,7 @@ def periodic_work(system: TetherSystem, dipole: Dipole, inclination_deg: float,
 
     n = orbits * segments_per_orbit
     h = TWO_PI * orbits / n
-    step = work_step(h, tilt, c_u, i_max, ctx)
+    step = work_step(h, tilt, c_u, i_max)
 
     opti = ca.Opti()
     states = opti.variable(4, n + 1)
@@ -181,20 +184,17 @@ def periodic_work(system: TetherSystem, dipole: Dipole, inclination_deg: float,
         opti.set_initial(fractions, 0.5)
         try:
             sol = opti.solve()
-            ok = True
-        except RuntimeError:
-            sol = opti.debug
-            ok = False
-        status = sol.stats()["return_status"]
+        except RuntimeError:  # this guess failed; the others may not
+            continue
         work = -float(sol.value(opti.f))
-        if ok and (best is None or work > best[0]):
+        if best is None or work > best[0]:
             best = (work, np.asarray(sol.value(states)).T,
-                    np.atleast_1d(np.asarray(sol.value(fractions))).ravel(), name, status)
+                    np.atleast_1d(np.asarray(sol.value(fractions))).ravel(), name,
+                    sol.stats()["return_status"])
     if best is None:
         raise RuntimeError(f"periodic_work: IPOPT failed from every initial guess "
                            f"(inclination {inclination_deg} deg, lambda_m {longitude_deg} deg)")
-    return PeriodicWork(best[0], rigid_work(system, dipole, ctx, orbits), best[1], best[2],
-                        best[3], best[4], True)
+    return PeriodicWork(best[0], rigid_work(system, dipole, ctx, orbits), *best[1:])
 
 
 def rigid_work(system: TetherSystem, dipole: Dipole, ctx: np.ndarray, orbits: int = 1,
@@ -222,14 +222,14 @@ class WorkEstimate:
 
     @property
     def ratio(self) -> float:
-        return (sum(o.work for o in self.orbits) / sum(o.rigid_work for o in self.orbits))
+        return sum(o.work for o in self.orbits) / sum(o.rigid_work for o in self.orbits)
 
 
 def work_estimate(system: TetherSystem, dipole: Dipole, inclination_deg: float, altitude: float,
-               *, longitudes_deg=DEFAULT_LONGITUDES_DEG, **kwargs) -> WorkEstimate:
+                  *, longitudes_deg=DEFAULT_LONGITUDES_DEG, **kwargs) -> WorkEstimate:
     """:func:`periodic_work` at each dipole longitude; kwargs as periodic_work's."""
     lons = tuple(float(x) for x in longitudes_deg)
     if not lons:
         raise ValueError("longitudes_deg is empty; valid: one longitude or more [deg]")
     return WorkEstimate(lons, [periodic_work(system, dipole, inclination_deg, altitude, lon,
-                                          **kwargs) for lon in lons])
+                                             **kwargs) for lon in lons])
