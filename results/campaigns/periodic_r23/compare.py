@@ -9,6 +9,7 @@ repository root:
 """
 
 import json
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -23,17 +24,23 @@ LIMIT = {"01": 25, "07": 25, "10": 45}
 """The shipped generalist's limit on these designs (round 4's on 01 and 07, wide on 10)."""
 
 
+@cache
+def runs_of(folder: Path) -> list[dict]:
+    """A committed run table, read once for all the designs."""
+    return read_runs(folder / "runs.parquet")
+
+
 def flights(design):
     """(label, runs) of each flight of the design, seed 0's starts."""
     case = f"design {design}"
-    base = [r for r in read_runs(CAMPAIGNS / "designs32" / "sources" / "designs32_baselines"
-                                 / "runs.parquet") if r["case"] == case]
+    base = [r for r in runs_of(CAMPAIGNS / "designs32" / "sources" / "designs32_baselines")
+            if r["case"] == case]
     best = best_stable_chi(base, case)
     g19 = (CAMPAIGNS / "validation_r19" / "explorations" / f"heldout_s0_g19wq45_{design}"
            if design == "10" else
            CAMPAIGNS / "validation_r14" / "explorations" / f"heldout_g19s4_{design}")
-    tilt = [r for r in read_runs(CAMPAIGNS / "tilt_r20" / "sources" / "tilt20_heldout_s0_010710"
-                                 / "runs.parquet") if r["case"] == case]
+    tilt = [r for r in runs_of(CAMPAIGNS / "tilt_r20" / "sources" / "tilt20_heldout_s0_010710")
+            if r["case"] == case]
     return base, [
         (f"strategy 2 at its best chi ({best['chi_deg']:g})",
          [r for r in base if r["policy"] == best["best"]]),

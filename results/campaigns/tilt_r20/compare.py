@@ -58,9 +58,11 @@ def references(rows, runs):
 
 
 def section(pattern, reference_folders, here=HERE, label="tilt hold") -> list[str]:
-    """A table row per case of the folders of a flight (a glob under here; a folder may hold
-    several cases), paired with the reference folders' runs."""
-    flown = [r for f in sorted(here.glob(pattern)) for r in read_runs(f / "runs.parquet")]
+    """A table row per case of the folders of a flight (a glob under here, or a tuple of
+    them; a folder may hold several cases), paired with the reference folders' runs."""
+    patterns = (pattern,) if isinstance(pattern, str) else tuple(pattern)
+    folders = sorted({f for p in patterns for f in here.glob(p)})
+    flown = [r for f in folders for r in read_runs(f / "runs.parquet")]
     rows = round10.rows_of(*reference_folders) + flown
     cases = sorted({r["case"] for r in flown}, key=lambda c: (len(c), c))
     return [round10.line(rows, [r for r in flown if r["case"] == case],

@@ -28,11 +28,9 @@ def main():
            "365 d, paired)", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | " + " | ".join(columns) +
            " |", "|" + "---|" * (5 + len(columns))]
-    references = (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
-                  *tilt_r20.SHIPPED_HELDOUT)
-    for design in DESIGNS:
-        out += tilt_r20.section(f"heldout_s0_g23wq45_{design}", references, FLOWN,
-                                "generalist23 seed 0")
+    out += tilt_r20.section(tuple(f"heldout_s0_g23wq45_{d}" for d in DESIGNS),
+                            (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
+                             *tilt_r20.SHIPPED_HELDOUT), FLOWN, "generalist23 seed 0")
     (HERE / "explorations.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
