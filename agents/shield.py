@@ -102,6 +102,14 @@ class SwitchShield:
         """How many of the agent's non-zero actions the switch has withheld."""
         self.decisions = 0
 
+    def attach(self, simulator):
+        """Pass the simulator on to an agent that reads it beyond the observation (one
+        with ``attach``, such as ``baselines.optimal.planner.PeriodicPlanner``). Returns
+        self."""
+        if hasattr(self.agent, "attach"):
+            self.agent.attach(simulator)
+        return self
+
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3-style: the agent's action, or 0 where the switch withholds it."""
         batch, single = obs_layout.check_observations(observation, self.n_obs)
@@ -139,8 +147,9 @@ class SwitchShield:
 
     def summary(self) -> dict:
         """The share of the agent's currents the switch withheld (a campaign row's
-        policy_summary)."""
-        summary = {"shield_chi_deg": self.chi_deg,
+        policy_summary), after the agent's own summary if it has one."""
+        summary = dict(self.agent.summary()) if hasattr(self.agent, "summary") else {}
+        summary |= {"shield_chi_deg": self.chi_deg,
                    "withheld_fraction": self.switched_off / self.decisions if self.decisions
                    else 0.0}
         if self.energy_cap_deg:

@@ -86,6 +86,8 @@ def run_task(task: dict) -> list[dict]:
                     environment=[s.environment for s in starts],
                     settings=Settings(rigid_tether=rigid),
                     goal_altitude=[s.goal_altitude for s in starts])
+    if hasattr(policy, "attach"):  # it reads the simulator beyond the observation
+        policy.attach(sim)
     if hasattr(policy, "control_row"):
         control = policy
     elif hasattr(policy, "predict") and not callable(policy):

@@ -10,6 +10,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
 - ``tilt`` or ``tilt:DEG``: the tilt hold at that pitch [deg] (default the drag-optimal
   35.26) behind the energy switch at chi 45 with its cap at 45 (``baselines.tilt``), on
   EDTDeorbit-v1's observation;
+- ``planner`` or ``planner:DEG``: the receding-horizon periodic planner with its
+  repeating orbit within DEG (default 40) behind the energy switch at chi 45 with its cap
+  at 45, as the tilt hold (``baselines.optimal.planner``);
 - the path of a training run folder (or model .zip), ``PATH@best`` for its best
   evaluation model: a trained agent (``agents.policy.TrainedAgent``);
 - ``shield:CHI:AGENT``: that agent behind the paper's energy switch with limit chi
@@ -145,17 +148,8 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "strategy 3", w, f"strategy 3, w_E {w:g}")
     if s == "rigid":
         return PolicySpec(s, "rigid tether", None, "rigid tether")
-    if head == "tilt":
-        from baselines.tilt import (
-            DRAG_OPTIMAL_TILT_DEG,
-            SWITCH_CHI_DEG,
-            SWITCH_ENERGY_CAP_DEG,
-            TiltHold,
-        )
-
-        law = TiltHold(_number(rest, spec) if rest else DRAG_OPTIMAL_TILT_DEG)
-        return PolicySpec(s, "tilt hold", law.tilt_deg,
-                          f"{law.name} (chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})")
+    if head in ("tilt", "planner"):
+        return _describe_switched_law(head, rest, s, spec)
     if head == "cap":
         return _describe_cap(s, spec)
     if head == "equator":
@@ -167,7 +161,8 @@ def describe(spec: str) -> PolicySpec:
                              "folder)")
         chi = check_range("shield chi", _number(chi_text, spec), 0.0, 90.0, low_open=True,
                           high_open=True)
-        if split_shield(agent) or agent.partition(":")[0] in (*DIRECT, "strategy3", "tilt") \
+        if split_shield(agent) or agent.partition(":")[0] in (*DIRECT, "strategy3", "tilt",
+                                                               "planner") \
                 or agent == "rigid":
             raise ValueError(f"policy {spec!r}: the shield wraps a trained agent (a run "
                              f"folder), not {agent!r}")
@@ -188,6 +183,32 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, f"{inner.family} (shield)", inner.parameter,
                           f"{inner.label}, shield chi {training_chi:g}{cap_label}")
     return inner
+
+
+def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpec:
+    """A ``tilt[:DEG]`` or ``planner[:DEG]`` spec: a law flown behind the energy switch at
+    chi 45 with its cap at 45."""
+    if head == "tilt":
+        from baselines.tilt import (
+            DRAG_OPTIMAL_TILT_DEG,
+            SWITCH_CHI_DEG,
+            SWITCH_ENERGY_CAP_DEG,
+            TiltHold,
+        )
+
+        law = TiltHold(_number(rest, spec) if rest else DRAG_OPTIMAL_TILT_DEG)
+        return PolicySpec(s, "tilt hold", law.tilt_deg,
+                          f"{law.name} (chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})")
+    if head == "planner":
+        from baselines.optimal.planner import DEFAULT_BOUND_DEG
+        from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
+
+        bound = check_range("planner bound", _number(rest, spec), 0.0, 80.0, low_open=True) \
+            if rest else DEFAULT_BOUND_DEG
+        return PolicySpec(s, "periodic planner", bound,
+                          f"periodic planner, bound {bound:g} (chi {SWITCH_CHI_DEG:g}, cap "
+                          f"{SWITCH_ENERGY_CAP_DEG:g})")
+    raise ValueError(f"policy {spec!r}: not a switched law")
 
 
 def _describe_cap(s: str, spec: str) -> PolicySpec:
@@ -218,7 +239,8 @@ def _describe_equator(s: str, spec: str) -> PolicySpec:
     deg = check_range("equator cap", _number(deg_text, spec), 0.0, 89.0, low_open=True)
     head = inner_spec.partition(":")[0] if inner_spec else ""
     inner = describe(inner_spec) if head not in ("", "cap", "equator", *DIRECT,
-                                                 "strategy3", "rigid", "tilt") else None
+                                                 "strategy3", "rigid", "tilt",
+                                                 "planner") else None
     if inner is None or not inner.family.endswith("(shield)") or \
             "(high authority" not in inner.label:
         raise ValueError(f"policy {spec!r}: the equator cap sets the level of an agent's "
@@ -305,6 +327,13 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG, TiltHold
 
         return SwitchShield(TiltHold(desc.parameter), SWITCH_CHI_DEG, desc.label,
+                            SWITCH_ENERGY_CAP_DEG)
+    if head == "planner":
+        from agents.shield import SwitchShield
+        from baselines.optimal.planner import PeriodicPlanner
+        from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
+
+        return SwitchShield(PeriodicPlanner(desc.parameter), SWITCH_CHI_DEG, desc.label,
                             SWITCH_ENERGY_CAP_DEG)
     if head == "cap":
         from agents.shield import SwitchShield

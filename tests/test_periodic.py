@@ -31,12 +31,14 @@ def system_with_authority(authority):
     return TetherSystem(max_current=authority / c_u)
 
 
-def reintegrate(result, authority):
-    """DOP853 (rtol 1e-11) through the solution's piecewise-constant fractions: the end
-    state and the mean work per radian."""
+def reintegrate(result, authority, orbits=1, states=False):
+    """DOP853 (rtol 1e-11) through the solution's piecewise-constant fractions over
+    ``orbits`` orbits: the end state (with ``states``, every segment's end) and the mean
+    work per radian."""
     n = len(result.fractions)
-    h = 2 * math.pi / n
+    h = 2 * math.pi * orbits / n
     y = np.append(result.states[0], 0.0)
+    ends = []
     for j, f in enumerate(result.fractions):
         def rhs(s, z, f=f):
             th, ph, dth, dph = z[:4]
@@ -47,7 +49,8 @@ def reintegrate(result, authority):
                     f * math.cos(th) * math.cos(ph)]
         y = solve_ivp(rhs, (j * h, (j + 1) * h), y, method="DOP853", rtol=1e-11,
                       atol=1e-12).y[:, -1]
-    return y[:4], y[4] / (2 * math.pi)
+        ends.append(y[:4])
+    return np.array(ends) if states else y[:4], y[4] / (2 * math.pi * orbits)
 
 
 @pytest.mark.parametrize("bound_deg", [20.0, 45.0])

@@ -37,7 +37,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from baselines.optimal.dipole import Dipole
-from baselines.optimal.model import N_CTX, _context, control_coefficient, model_terms
+from baselines.optimal.model import (
+    N_CTX,
+    _context,
+    control_coefficient,
+    model_terms,
+    model_terms_sc,
+)
 from baselines.optimal.ocp import SUCCESS_STATUSES
 from edt_gym.constants import R_EARTH
 from edt_gym.params import TetherSystem, check_range
@@ -100,19 +106,32 @@ def orbit_context(system: TetherSystem, dipole: Dipole, inclination_deg: float,
     return ctx
 
 
-def work_step(h: float, tilt: float, c_u: float, max_current: float):
-    """A CasADi Function (x, f, s, ctx) -> (x after h, the Lorentz work over it): RK4 with
-    RK4_SUBSTEPS substeps of the libration model under the current f I_max, held over the
-    segment, and the work (I / I_max)(E_m / E_0) (drag positive) integrated alongside, on
-    the frozen orbit ctx (:func:`orbit_context`, or a horizon's context).
+N_MODEL = 4
+"""The model constants of :func:`parametric_work_step`: sin(beta_m), cos(beta_m), C_u [1/A],
+I_max [A]."""
 
-    tilt [rad], c_u [1/A], max_current [A]."""
+
+def model_constants(tilt: float, c_u: float, max_current: float) -> np.ndarray:
+    """The model vector of :func:`parametric_work_step` for a tilt [rad], C_u [1/A] and
+    I_max [A]."""
+    return np.array([math.sin(tilt), math.cos(tilt), c_u, max_current])
+
+
+def parametric_work_step(h: float):
+    """A CasADi Function (x, f, s, ctx, model) -> (x after h, the Lorentz work over it):
+    RK4 with RK4_SUBSTEPS substeps of the libration model under the current f I_max, held
+    over the segment, and the work (I / I_max)(E_m / E_0) (drag positive) integrated
+    alongside, on the frozen orbit ctx (:func:`orbit_context`, or a horizon's context),
+    with the model constants as an input (:func:`model_constants`), so that one compiled
+    function serves every system and dipole."""
     import casadi as ca
 
-    context = ca.SX.sym("c", N_CTX)
+    context, model = ca.SX.sym("c", N_CTX), ca.SX.sym("m", N_MODEL)
+    sin_b, cos_b, c_u, max_current = (model[k] for k in range(N_MODEL))
 
     def rhs(x, frac, s):
-        d, f_f = model_terms(x, frac * max_current, s, context, tilt, c_u, max_current, m=ca)
+        d, f_f = model_terms_sc(x, frac * max_current, s, context, sin_b, cos_b, c_u,
+                                max_current, m=ca)
         # f_F at w_E = 1 less its libration part is (I / I_max)(-E_m / E_0), negative
         # while the current drags; the work is its opposite.
         return ca.vertcat(*d), -(f_f - x[0] ** 2 - x[1] ** 2)
@@ -127,6 +146,18 @@ def work_step(h: float, tilt: float, c_u: float, max_current: float):
         k4, w4 = rhs(x + hh * k3, fs, s0 + hh)
         x = x + hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         w = w + hh / 6 * (w1 + 2 * w2 + 2 * w3 + w4)
+    return ca.Function("work_step", [xs, fs, ss, context, model], [x, w])
+
+
+def work_step(h: float, tilt: float, c_u: float, max_current: float):
+    """:func:`parametric_work_step` with the model constants bound: a CasADi Function
+    (x, f, s, ctx) -> (x after h, the work over it). tilt [rad], c_u [1/A], max_current [A]."""
+    import casadi as ca
+
+    step = parametric_work_step(h)
+    xs, fs, ss, context = ca.SX.sym("x", 4), ca.SX.sym("f"), ca.SX.sym("s"), \
+        ca.SX.sym("c", N_CTX)
+    x, w = step(xs, fs, ss, context, ca.DM(model_constants(tilt, c_u, max_current)))
     return ca.Function("work_step", [xs, fs, ss, context], [x, w])
 
 
