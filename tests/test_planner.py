@@ -211,3 +211,14 @@ def test_planner_spec_flies_behind_the_switch_in_a_campaign(tmp_path):
     summary = json.loads(rows[0]["policy_summary"])
     assert summary["bound_deg"] == 30.0 and summary["n_solves"] >= 4
     assert summary["shield_chi_deg"] == 45.0
+
+
+def test_the_planner_benchmark_writes_its_figures():
+    """edt-gym benchmark optimal's planner figures, in a smoke run (speed itself is the
+    benchmark's business, not a test's)."""
+    from edt_gym.benchmark.optimal import bench_planner
+
+    solve, day = bench_planner(0.05, 1)
+    assert solve["unit"] == day["unit"] == "s" and solve["repeats"] == 1
+    assert solve["value"] > 0.0 and day["value"] > 0.0 and solve["n_solves"] >= 4
+    assert len(day["cpu_seconds_per_day"]) == 1

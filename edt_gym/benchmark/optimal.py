@@ -1,7 +1,8 @@
 """``edt-gym benchmark optimal``: strategy 3 (``baselines.optimal``). Figures: building the
 problem (generate and compile C into an empty cache, and loading it from the cache), a
 one-orbit LG solve (N = 50) cold and warm, and a full strategy-3 deorbit at 44 deg (w_E
-default) with its time split into the IPOPT solves and the per-period loop. Each figure
+default) with its time split into the IPOPT solves and the per-period loop; the periodic
+planner's re-plan and its wall time per simulated day. Each figure
 records the load average around it; the deorbit records its CPU time beside its wall time
 (on a shared machine the difference is other processes' work)."""
 
@@ -138,6 +139,44 @@ def bench_optimal_deorbit(max_days, repeats, fast):
                   load_average=loads, cpu_seconds=cpu, **extra)
 
 
+def bench_planner(days, repeats):
+    """The periodic planner (``baselines.optimal.planner``, its defaults) behind the switch
+    at chi 45 cap 45, flying one strong-current system (600 kg / 1 kg, 0.3 A, 20 deg) for
+    ``days``: its re-plans' median wall time (the samples: the median of each repeat) and
+    the wall time per simulated day, the compile excluded (a short warm-up flight first)."""
+    from campaigns.execute import PredictPolicy
+    from campaigns.policies import build
+    from edt_gym import InitialOrbit, TetherSystem
+
+    def flight(max_days):
+        sim = Simulator(system=TetherSystem(sub_mass=1.0, max_current=0.3),
+                        orbit=InitialOrbit(inclination_deg=20.0))
+        policy = build("planner", 0.3)
+        policy.attach(sim)
+        t, c = time.perf_counter(), time.process_time()
+        sim.run_deorbit(PredictPolicy(policy, 1, sim, [50.0e3]), max_days=max_days,
+                        progress=False)
+        return time.perf_counter() - t, time.process_time() - c, policy.summary(), sim
+
+    flight(0.02)  # compiles the NLP on an empty cache, loads it otherwise
+    solves, days_wall, cpu, loads, extra = [], [], [], [], {}
+    for _ in range(repeats):
+        load = _load()
+        wall, used, summary, sim = flight(days)
+        simulated = float(sim.time[0]) / 86400.0
+        solves.append(summary["solve_wall_median"])
+        days_wall.append(wall / simulated)
+        cpu.append(used / simulated)
+        loads.append([load, _load()])
+        extra = {"n_solves": summary["n_solves"], "n_failures": summary["n_failures"],
+                 "solve_iterations_median": summary["solve_iterations_median"],
+                 "days_simulated": simulated}
+    return (figure("periodic planner: one re-plan (32 segments an orbit, two orbits)", solves,
+                   "s", repeats, load_average=loads, **extra),
+            figure("periodic planner: one simulated day behind the switch", days_wall, "s",
+                   repeats, load_average=loads, cpu_seconds_per_day=cpu))
+
+
 def run_optimal(quick: bool, log, solver: str = "fast") -> dict:
     """Strategy 3's figures with the fast (default) or the legacy solver."""
     if solver not in ("fast", "legacy"):
@@ -154,6 +193,9 @@ def run_optimal(quick: bool, log, solver: str = "fast") -> dict:
     log("strategy 3: deorbit ...")
     figures["optimal_deorbit_s"] = bench_optimal_deorbit(1.0 if quick else 365.0,
                                                          1 if quick else 3, fast)
+    log("periodic planner: one day behind the switch ...")
+    figures["planner_solve_s"], figures["planner_day_s"] = bench_planner(
+        0.1 if quick else 1.0, 1 if quick else 3)
     d = figures["optimal_deorbit_s"]
     log(f"strategy 3 deorbit: CPU {statistics.median(d['cpu_seconds']):.1f} s, "
         f"{d['days_goal_osculating']:.2f} days, {d['n_solves']} solves "
