@@ -4,18 +4,20 @@ estimate (:mod:`baselines.optimal.periodic`) turned into a controller.
 Every ``resolve_fraction`` of an orbit, from the measured state, IPOPT plans two orbits on
 strategy 3's frozen-orbit model: a lead orbit, then an orbit that must repeat
 (x(4 pi) = x(2 pi)), with the most Lorentz work over both, |theta| and |phi| within
-``bound_deg`` at the segment ends of the repeating orbit and within max(bound, the start's
-reach on the lead one (:func:`lead_bound`). Asking for a repeating orbit at the end is what keeps
-the plan from spending the libration: a plan of the most work over a fixed horizon would
-pump the libration up to the bound by the horizon's end. Strategy 3's tracking law
+``bound_deg`` at the segment ends of the repeating orbit and within :func:`lead_bound` (the
+bound, or the reach of a free libration from the start, if more) on the lead one. Asking
+for a repeating orbit at the end is what keeps the plan from spending the libration: a
+plan of the most work over a fixed horizon would pump the libration up to the bound by the
+horizon's end. Strategy 3's tracking law
 (:func:`baselines.optimal.strategy.tracking_current`) flies the plan; a failed solve keeps
 the previous plan, shifted, and a system with no plan left flies strategy 2 at chi 18.
 
 Why: where strategy 2's switch binds, the estimate finds a bang-bang cycle (the full drag
 current most of the orbit, the full reverse current near the bound, the pitch swinging
-between 20 and 45 deg four times an orbit) with 1.2-1.5 times the tilt hold's work on
-held-out design 10. Tracking a fixed periodic reference tumbles; re-planning from the
-measured state does not (round 23).
+between 20 and 45 deg four times an orbit) with 1.16-1.47 times the tilt hold's work on
+held-out design 10 (within 30-60 deg). Tracking a fixed periodic reference tumbles;
+re-planning from the measured state does not (round 23). Over full deorbits of held-out
+10, behind the switch, it is 0.903 of strategy 2's time at its best chi (round 24).
 
 Transcription: multiple shooting, ``segments_per_orbit`` segments an orbit with the current
 fraction constant on each, RK4 of :func:`baselines.optimal.periodic.parametric_work_step`.
