@@ -50,6 +50,9 @@ from pathlib import Path
 from edt_gym.params import check_range
 
 DIRECT = {"strategy1": ("strategy 1", "constant"), "strategy2": ("strategy 2", "signed")}
+LAWS = (*DIRECT, "strategy3", "rigid", "tilt", "planner")
+"""The heads of specs that name a law, not a trained agent (the shield and the equator cap
+wrap agents only)."""
 
 
 @dataclass(frozen=True)
@@ -161,9 +164,7 @@ def describe(spec: str) -> PolicySpec:
                              "folder)")
         chi = check_range("shield chi", _number(chi_text, spec), 0.0, 90.0, low_open=True,
                           high_open=True)
-        if split_shield(agent) or agent.partition(":")[0] in (*DIRECT, "strategy3", "tilt",
-                                                               "planner") \
-                or agent == "rigid":
+        if split_shield(agent) or agent.partition(":")[0] in LAWS:
             raise ValueError(f"policy {spec!r}: the shield wraps a trained agent (a run "
                              f"folder), not {agent!r}")
         inner, training_chi, cap_label = _describe_run(agent, spec)
@@ -238,9 +239,7 @@ def _describe_equator(s: str, spec: str) -> PolicySpec:
     deg_text, inner_spec = split_equator(s)
     deg = check_range("equator cap", _number(deg_text, spec), 0.0, 89.0, low_open=True)
     head = inner_spec.partition(":")[0] if inner_spec else ""
-    inner = describe(inner_spec) if head not in ("", "cap", "equator", *DIRECT,
-                                                 "strategy3", "rigid", "tilt",
-                                                 "planner") else None
+    inner = describe(inner_spec) if head not in ("", "cap", "equator", *LAWS) else None
     if inner is None or not inner.family.endswith("(shield)") or \
             "(high authority" not in inner.label:
         raise ValueError(f"policy {spec!r}: the equator cap sets the level of an agent's "

@@ -222,3 +222,16 @@ def test_the_planner_benchmark_writes_its_figures():
     assert solve["unit"] == day["unit"] == "s" and solve["repeats"] == 1
     assert solve["value"] > 0.0 and day["value"] > 0.0 and solve["n_solves"] >= 4
     assert len(day["cpu_seconds_per_day"]) == 1
+
+
+def test_planner_pickles_as_its_settings():
+    import pickle
+
+    sim = strong_simulator(1)
+    planner = PeriodicPlanner(30.0, resolve_fraction=0.25)
+    sim.run_deorbit(planner, max_days=0.02, progress=False)
+    assert planner.summary()["n_solves"] >= 1
+    copy = pickle.loads(pickle.dumps(planner))
+    assert (copy.bound_deg, copy.resolve_segments, copy.gains) == (30.0, 8, planner.gains)
+    # A copy starts afresh: no solver, no plans, no counts.
+    assert copy.summary()["n_solves"] == 0 and copy.summary()["compiled"] is None

@@ -44,6 +44,8 @@ from baselines.optimal.ocp import SUCCESS_STATUSES, TWO_PI, limit_blas_threads
 from baselines.optimal.periodic import N_MODEL, model_constants, parametric_work_step
 from baselines.optimal.strategy import (
     DEFAULT_GAINS,
+    _check_integer,
+    check_gains,
     sim_control_gain,
     sim_nondimensional_state,
     tracking_current,
@@ -242,10 +244,7 @@ class PeriodicPlanner:
                  time_limit: float = 1.0, fallback: DirectStrategy | None = None,
                  dipole: Dipole | None = None, compiled: bool = True):
         self.bound_deg = check_range("bound_deg", bound_deg, 0.0, 80.0, low_open=True)
-        if isinstance(segments_per_orbit, bool) or int(segments_per_orbit) != \
-                segments_per_orbit or segments_per_orbit < 8:
-            raise ValueError(f"segments_per_orbit = {segments_per_orbit!r}; valid: an integer "
-                             ">= 8")
+        _check_integer("segments_per_orbit", segments_per_orbit, 8)
         self.segments_per_orbit = int(segments_per_orbit)
         self.resolve_fraction = check_range("resolve_fraction", resolve_fraction, 0.0, 1.0,
                                             low_open=True)
@@ -255,13 +254,7 @@ class PeriodicPlanner:
                              f"of the {self.segments_per_orbit} segments an orbit; valid: a "
                              f"multiple of 1/{self.segments_per_orbit} in (0, 1]")
         self.resolve_segments = int(round(k))
-        try:
-            pair = tuple(float(g) for g in gains)
-        except (TypeError, ValueError):
-            pair = ()
-        if len(pair) != 2 or not all(math.isfinite(g) for g in pair):
-            raise ValueError(f"gains = {gains!r}; valid: two finite numbers (k_H, k_Hdot)")
-        self.gains = pair
+        self.gains = check_gains(gains)
         self.time_limit = check_range("time_limit", time_limit, 0.0, 3600.0, low_open=True)
         if fallback is not None and not isinstance(fallback, DirectStrategy):
             raise ValueError(f"fallback = {fallback!r}; valid: a baselines.direct."
@@ -272,8 +265,7 @@ class PeriodicPlanner:
         self.dipole = dipole
         self.compiled = bool(compiled)
         self._nlp = None
-        self._sim = None
-        self._bound_sim = None
+        self._unbind()
 
     @property
     def name(self) -> str:
@@ -281,24 +273,34 @@ class PeriodicPlanner:
 
     def __getstate__(self):
         # Settings travel (e.g. to a Ray worker); the solver and the plans do not.
-        state = dict(self.__dict__)
-        for key in ("_nlp", "_sim", "_bound_sim", "_plans", "_model", "_dipoles", "_s",
-                    "_u_last", "_solves", "_failures", "_fallback_periods", "_walls",
-                    "_iterations"):
-            state.pop(key, None)
-        return state
+        return {k: self.__dict__[k] for k in _SETTINGS}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
-        self._nlp = self._sim = self._bound_sim = None
+        self._nlp = None
+        self._unbind()
 
     # ------------------------------------------------------------------ binding
+
+    def _unbind(self):
+        """No simulator: no plans, and the counters of a run of no system."""
+        self._sim = self._bound_sim = None
+        self._alloc(0)
+
+    def _alloc(self, n):
+        self._plans: list[Plan | None] = [None] * n
+        self._s = np.zeros(n)
+        self._u_last = np.full(n, np.nan)
+        self._solves = np.zeros(n, dtype=np.int64)
+        self._failures = np.zeros(n, dtype=np.int64)
+        self._fallback_periods = np.zeros(n, dtype=np.int64)
+        self._walls: list[float] = []
+        self._iterations: list[int] = []
 
     def _bind(self, sim):
         if self._nlp is None:
             self._nlp = PlanNLP(self.segments_per_orbit, self.time_limit,
                                 compiled=self.compiled)
-        n = sim.n
         dipoles: dict = {}
         self._dipoles = []
         for env in sim.environments:
@@ -311,14 +313,7 @@ class PeriodicPlanner:
         self._model = [model_constants(math.radians(d.tilt_deg),
                                        control_coefficient(s, d.moment), s.max_current)
                        for s, d in zip(sim.systems, self._dipoles, strict=True)]
-        self._plans: list[Plan | None] = [None] * n
-        self._s = np.zeros(n)
-        self._u_last = np.full(n, np.nan)
-        self._solves = np.zeros(n, dtype=np.int64)
-        self._failures = np.zeros(n, dtype=np.int64)
-        self._fallback_periods = np.zeros(n, dtype=np.int64)
-        self._walls: list[float] = []
-        self._iterations: list[int] = []
+        self._alloc(sim.n)
         self._bound_sim = sim
 
     def attach(self, simulator):
@@ -415,18 +410,20 @@ class PeriodicPlanner:
 
     def summary(self) -> dict:
         """Solver counters over the run (a campaign row's policy_summary)."""
-        bound = self._bound_sim is not None
-        walls = self._walls if bound else []
-        iters = self._iterations if bound else []
+        walls, iters = self._walls, self._iterations
         return {"bound_deg": self.bound_deg, "segments_per_orbit": self.segments_per_orbit,
                 "resolve_fraction": self.resolve_fraction, "gains": list(self.gains),
                 "compiled": None if self._nlp is None else self._nlp.compiled,
-                "n_solves": int(self._solves.sum()) if bound else 0,
-                "n_failures": int(self._failures.sum()) if bound else 0,
-                "n_fallback_periods": int(self._fallback_periods.sum()) if bound else 0,
+                "n_solves": int(self._solves.sum()),
+                "n_failures": int(self._failures.sum()),
+                "n_fallback_periods": int(self._fallback_periods.sum()),
                 "solve_wall_median": float(np.median(walls)) if walls else None,
                 "solve_wall_total": float(np.sum(walls)) if walls else 0.0,
                 "solve_iterations_median": float(np.median(iters)) if iters else None}
+
+
+_SETTINGS = ("bound_deg", "segments_per_orbit", "resolve_fraction", "resolve_segments",
+             "gains", "time_limit", "fallback", "dipole", "compiled")
 
 
 __all__ = ["DEFAULT_BOUND_DEG", "LEAD_ROOM", "PeriodicPlanner", "Plan", "PlanNLP",

@@ -214,6 +214,18 @@ def _check_positive(name, value, unit=""):
         raise ValueError(f"{name} = {value!r}; valid: a finite number > 0{unit}")
 
 
+def check_gains(gains) -> tuple[float, float]:
+    """The tracking law's (k_H, k_Hdot) as two floats; ``ValueError`` naming ``gains``
+    unless they are two finite numbers."""
+    try:
+        pair = tuple(float(g) for g in gains)
+    except (TypeError, ValueError):
+        pair = ()
+    if len(pair) != 2 or not all(math.isfinite(g) for g in pair):
+        raise ValueError(f"gains = {gains!r}; valid: two finite numbers (k_H, k_Hdot)")
+    return pair
+
+
 def _check_integer(name, value, low):
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
         raise ValueError(f"{name} = {value!r}; valid: an integer >= {low}")
@@ -270,12 +282,7 @@ class OptimalStrategy:
         _check_positive("horizon", horizon, " [rad of argument of latitude]")
         _check_integer("max_periods", max_periods, 1)
         _check_positive("time_limit", time_limit, " [s]")
-        try:
-            pair = tuple(float(g) for g in gains)
-        except (TypeError, ValueError):
-            pair = ()
-        if len(pair) != 2 or not all(math.isfinite(g) for g in pair):
-            raise ValueError(f"gains = {gains!r}; valid: two finite numbers (k_H, k_Hdot)")
+        pair = check_gains(gains)
         if fallback is not None and not isinstance(fallback, DirectStrategy):
             raise ValueError(f"fallback = {fallback!r}; valid: a baselines.direct."
                              "DirectStrategy (e.g. strategy_2(18.0)) or None")
