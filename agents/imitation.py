@@ -1,0 +1,334 @@
+"""A generalist taught by the periodic planner: DAgger with a distillation anchor.
+
+Where strategy 2's switch binds (C_u I_max >= 2 near the equator), the receding-horizon
+planner (:mod:`baselines.optimal.planner`) does more Lorentz work than any trained policy
+(round 24: 0.903 of strategy 2's time on held-out 10, generalist23 0.972), but it reads
+the orbit, the epoch and the field model beyond the observation and costs 6 s a simulated
+day. This module teaches its currents to a generalist network acting on the v1
+observation, so that the policy is an agent (a few microseconds an action) again:
+
+- **teacher designs**: equatorial strong-current designs drawn as the validation ones,
+  from ``TEACHER_SEED`` (never a held-out or validation seed), flown behind the planner's
+  own switch (chi 45, cap 45). Each control period the planner's current is the label;
+- **anchor designs**: every other kind of design, from ``ANCHOR_SEED``, flown by the base
+  generalist behind its shipped switch; its own action is the label, so that the student
+  keeps what the base does where the planner has nothing to teach (distillation);
+- **DAgger**: in round 0 the teachers fly; in later rounds the student flies (with
+  probability 1 - beta per control period) and the teachers label the states it visits.
+  The planner can label any state because it re-plans from the measured one.
+
+Labels are in the student's action frame, the tilt frame of the base generalist
+(``edt_gym.actions``): a = clip(d - f, -1, 1) for the planner's drag fraction d and the
+tilt hold's f on the same observation. The student is the base network, fine-tuned by
+least squares on the labels (its ``VecNormalize`` statistics kept), written as a run
+folder that :class:`agents.policy.TrainedAgent` loads like any other.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from agents.shield import SwitchShield
+from edt_gym import observation as obs_layout
+from edt_gym.actions import drag_fractions, tilt_fraction
+
+TEACHER_SEED = 2030
+"""The draw of the teacher designs (campaigns.designs.draw_designs)."""
+ANCHOR_SEED = 2031
+"""The draw of the anchor designs."""
+START_SEED = 2032
+"""The start seed of the recorded flights (the campaigns' 'random' distribution)."""
+PLANNER_SPEC = "planner"
+"""The teacher's flight: the planner at its default bound behind chi 45 with the cap at 45,
+as round 24 flew it on held-out 10."""
+ALTITUDE_TO_GO = obs_layout.INDEX["altitude_to_go"]
+ALTITUDE_TO_GO_SPAN = (0.0, 1.05)
+"""The altitude to go (over the drop) that a teacher sample is given in a fit: a deorbit's
+whole span, from a little above the start to the goal."""
+ANCHOR_CHIS = (12.0, 20.0, 30.0, 45.0)
+"""[deg] the switch limits the anchor designs are flown behind, one per design in turn:
+the shipped flight's limits span 8-45."""
+
+
+def base_flight(base_run: str, chi_deg: float) -> str:
+    """The campaign spec of the base generalist's shipped kind of flight at chi_deg."""
+    return f"equator:45:shield:{chi_deg:g}:{base_run}"
+
+
+class Pilot:
+    """A ``predict`` policy for :class:`agents.shield.SwitchShield` that flies either its
+    teacher or a student and records the teacher's label on every observation it is given.
+
+    The shield tells it the limit (it observes the switch's chi, as the student does), and
+    it answers in the EMF frame. teacher: the planner (EMF frame, 21 entries) or a tilt-frame
+    generalist (22 entries). student: None or a tilt-frame generalist; beta: the share of
+    control periods, per system, in which the teacher's action is flown."""
+
+    action_frame = "emf"
+    observes_switch_chi = True
+    n_obs = obs_layout.N_OBS_V1 + 1
+
+    def __init__(self, teacher, student=None, beta: float = 1.0, seed: int = 0):
+        if not 0.0 <= beta <= 1.0:
+            raise ValueError(f"beta = {beta!r}; valid: a share in [0, 1]")
+        if student is None and beta < 1.0:
+            raise ValueError("beta < 1 flies a student: give one")
+        self.teacher = teacher
+        self.teacher_frame = getattr(teacher, "action_frame", "current")
+        if self.teacher_frame not in ("emf", "tilt"):
+            raise ValueError(f"teacher frame {self.teacher_frame!r}; valid: emf or tilt")
+        self.student = student
+        self.beta = float(beta)
+        self._rng = np.random.default_rng(seed)
+        self.name = f"pilot ({getattr(teacher, 'name', 'teacher')})"
+        self.observations: list[np.ndarray] = []
+        self.labels: list[np.ndarray] = []
+        self.flown_teacher = 0
+        self.flown_student = 0
+
+    def attach(self, simulator):
+        if hasattr(self.teacher, "attach"):
+            self.teacher.attach(simulator)
+        return self
+
+    def _teacher_fractions(self, obs) -> tuple[np.ndarray, np.ndarray]:
+        """(drag fractions, labels in the tilt frame)."""
+        if self.teacher_frame == "tilt":
+            a, _ = self.teacher.predict(obs, None, None, True)
+            a = np.asarray(a, dtype=np.float64).reshape(-1)
+            return drag_fractions(a, obs, "tilt"), a
+        d, _ = self.teacher.predict(obs[:, :obs_layout.N_OBS_V1], None, None, True)
+        d = np.asarray(d, dtype=np.float64).reshape(-1)
+        return d, np.clip(d - tilt_fraction(obs), -1.0, 1.0)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = np.atleast_2d(np.asarray(observation, dtype=np.float32))
+        d, label = self._teacher_fractions(obs)
+        self.observations.append(obs.copy())
+        self.labels.append(label.astype(np.float32))
+        out = d
+        if self.beta < 1.0:
+            a, _ = self.student.predict(obs, None, None, True)
+            d_student = drag_fractions(np.asarray(a, dtype=np.float64).reshape(-1), obs, "tilt")
+            flies_student = self._rng.random(len(d)) >= self.beta
+            out = np.where(flies_student, d_student, d)
+            self.flown_student += int(flies_student.sum())
+            self.flown_teacher += int((~flies_student).sum())
+        else:
+            self.flown_teacher += len(d)
+        return out.astype(np.float32)[:, None], state
+
+    def summary(self) -> dict:
+        inner = dict(self.teacher.summary()) if hasattr(self.teacher, "summary") else {}
+        return inner | {"flown_teacher": self.flown_teacher,
+                        "flown_student": self.flown_student}
+
+
+def record_flight(task: dict) -> dict:
+    """One recorded flight: task {"design": design dict, "teacher": spec, "student": run
+    folder or None, "beta", "starts": indices, "days"}. Returns the observations (n, 22)
+    float32, the labels (n,) float32, and the flight's Lorentz work a day per start."""
+    from campaigns.designs import design_case
+    from campaigns.execute import PredictPolicy, _single_threaded
+    from campaigns.policies import build
+    from campaigns.starts import draw_starts
+    from edt_gym.simulator import Simulator
+
+    _single_threaded()
+    start_wall = time.perf_counter()
+    case = design_case(task["design"])
+    shield = build(task["teacher"], case.max_current)
+    student = None
+    if task.get("student"):
+        from agents.policy import TrainedAgent
+
+        student = TrainedAgent.load(task["student"])
+    pilot = Pilot(shield.agent, student, float(task.get("beta", 1.0)),
+                  seed=int(task.get("pilot_seed", 0)))
+    flown = SwitchShield(pilot, shield.chi_deg, pilot.name, shield.energy_cap_deg,
+                         shield.cap_high_authority, shield.low_authority_cap_deg,
+                         shield.low_inclination_cap_deg)
+    starts = draw_starts("random", START_SEED, task["starts"], case)
+    sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
+                    libration=[s.libration for s in starts],
+                    environment=[s.environment for s in starts],
+                    goal_altitude=[s.goal_altitude for s in starts])
+    flown.attach(sim)
+    control = PredictPolicy(flown, sim.n, sim, [s.drop for s in starts])
+    result = sim.run_deorbit(control, max_days=float(task["days"]), progress=False)
+    work = [result.summary(j)["lorentz_work"] / max(result.summary(j)["days_simulated"], 1e-9)
+            for j in range(sim.n)]
+    obs = np.concatenate(pilot.observations) if pilot.observations else \
+        np.zeros((0, Pilot.n_obs), np.float32)
+    labels = np.concatenate(pilot.labels) if pilot.labels else np.zeros(0, np.float32)
+    return {"name": task["design"]["name"], "kind": task["kind"], "observations": obs,
+            "labels": labels, "work_per_day": work,
+            "tumbled": [bool(result.summary(j)["tumbled"]) for j in range(sim.n)],
+            "summary": flown.summary(), "wall": time.perf_counter() - start_wall}
+
+
+def fit_student(base_run, datasets: list[dict], out_dir, epochs: int = 20,
+                learning_rate: float = 1e-4, batch_size: int = 4096,
+                anchor_weight: float = 0.5, seed: int = 0, log=print) -> dict:
+    """Fine-tune the base run's actor on the recorded labels by least squares (the
+    Gaussian mean against the label); the anchor designs' samples weigh anchor_weight of
+    the loss, the teacher designs' the rest. Writes out_dir as a run folder (the base's
+    config with an "imitation" record, the model and the base's normalisation); returns
+    the fit's record."""
+    import torch
+
+    from agents.policy import TrainedAgent
+
+    base_run = Path(base_run)
+    base = TrainedAgent.load(base_run, fast=False)
+    policy = base.model.policy
+    teach = [d for d in datasets if d["kind"] == "teacher" and len(d["labels"])]
+    anchor = [d for d in datasets if d["kind"] == "anchor" and len(d["labels"])]
+    if not teach:
+        raise ValueError("fit_student: no teacher samples")
+    groups = [(teach, 1.0 - anchor_weight if anchor else 1.0)]
+    if anchor:
+        groups.append((anchor, anchor_weight))
+    tensors = []
+    for sets, weight in groups:
+        raw = np.concatenate([d["observations"] for d in sets])
+        y = np.concatenate([d["labels"] for d in sets])
+        tensors.append((torch.as_tensor(base.normalize(raw)), torch.as_tensor(y), weight,
+                        raw if sets is teach else None))
+    torch.manual_seed(seed)
+    generator = np.random.default_rng(seed)
+
+    def batch(x, y, raw, k):
+        if raw is None:
+            return x[k], y[k]
+        # The planner's current does not depend on the goal: its samples teach every
+        # altitude to go, not only the first days' (ALTITUDE_TO_GO_SPAN).
+        o = raw[k].copy()
+        o[:, ALTITUDE_TO_GO] = generator.uniform(*ALTITUDE_TO_GO_SPAN, len(k))
+        return torch.as_tensor(base.normalize(o)), y[k]
+    params = list(policy.mlp_extractor.policy_net.parameters()) + \
+        list(policy.action_net.parameters())
+    optimiser = torch.optim.Adam(params, lr=learning_rate)
+
+    def mean_action(x):
+        return policy.action_net(policy.mlp_extractor.forward_actor(x)).squeeze(-1)
+
+    def losses():
+        with torch.no_grad():
+            return [float(torch.mean((torch.clamp(mean_action(t[0]), -1, 1) - t[1]) ** 2))
+                    for t in tensors]
+
+    history = [losses()]
+    log(f"fit: samples {[len(t[1]) for t in tensors]}, initial mse {history[0]}")
+    steps = max(len(t[1]) for t in tensors) // batch_size
+    for epoch in range(epochs):
+        for _ in range(max(steps, 1)):
+            optimiser.zero_grad()
+            loss = 0.0
+            for x, y, weight, raw in tensors:
+                xb, yb = batch(x, y, raw, generator.integers(0, len(y), batch_size))
+                loss = loss + weight * torch.mean((mean_action(xb) - yb) ** 2)
+            loss.backward()
+            optimiser.step()
+        history.append(losses())
+        log(f"fit: epoch {epoch + 1}/{epochs}, mse {history[-1]}")
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    base.model.save(out_dir / "model.zip")
+    shutil.copy(base_run / "vecnormalize.pkl", out_dir / "vecnormalize.pkl")
+    config = json.loads((base_run / "config.json").read_text())
+    record = {"base_run": str(base_run), "epochs": epochs, "learning_rate": learning_rate,
+              "batch_size": batch_size, "anchor_weight": anchor_weight, "seed": seed,
+              "samples": {"teacher": int(sum(len(d["labels"]) for d in teach)),
+                          "anchor": int(sum(len(d["labels"]) for d in anchor))},
+              "mse_history": history}
+    config["imitation"] = config.get("imitation", []) + [record]
+    (out_dir / "config.json").write_text(json.dumps(config, indent=1))
+    return record
+
+
+DRAW_SIZE = 16
+"""Designs per draw: a draw's candidates hold about 20 equatorial strong-current designs,
+so more come from further draws (seeds SEED + 1000 k)."""
+
+
+def _designs(n: int, seed: int, keep, prefix: str) -> list[dict]:
+    from campaigns.designs import draw_designs
+
+    designs = []
+    for k in range(math.ceil(n / DRAW_SIZE)):
+        designs += draw_designs(min(DRAW_SIZE, n - len(designs)), seed + 1000 * k, keep)
+    for k, d in enumerate(designs):
+        d["name"] = f"{prefix} {k + 1:02d}"
+    return designs
+
+
+def teacher_designs(n: int) -> list[dict]:
+    """n equatorial strong-current designs, drawn as the validation ones from TEACHER_SEED
+    onwards."""
+    from campaigns.designs import is_equatorial_strong_current
+
+    return _designs(n, TEACHER_SEED, is_equatorial_strong_current, "teacher")
+
+
+def anchor_designs(n: int) -> list[dict]:
+    """n designs of every other kind, from ANCHOR_SEED onwards."""
+    from campaigns.designs import is_equatorial_strong_current
+
+    return _designs(n, ANCHOR_SEED, lambda d: not is_equatorial_strong_current(d), "anchor")
+
+
+def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design: int,
+                 days: float, round_index: int = 0, student: str | None = None,
+                 beta: float = 1.0) -> list[dict]:
+    """The recorded flights of one DAgger round: each design's starts are drawn afresh per
+    round (start indices round * starts_per_design onwards)."""
+    first = round_index * starts_per_design
+    indices = list(range(first, first + starts_per_design))
+    tasks = [{"design": d, "kind": "teacher", "teacher": PLANNER_SPEC, "student": student,
+              "beta": beta, "starts": indices, "days": days, "pilot_seed": k}
+             for k, d in enumerate(teacher_designs(n_teacher))]
+    tasks += [{"design": d, "kind": "anchor",
+               "teacher": base_flight(base_run, ANCHOR_CHIS[k % len(ANCHOR_CHIS)]),
+               "student": student, "beta": beta, "starts": indices, "days": days,
+               "pilot_seed": 1000 + k}
+              for k, d in enumerate(anchor_designs(n_anchor))]
+    return tasks
+
+
+def save_round(path, results: list[dict]):
+    """The round's samples as one .npz (observations, labels, kind and design per
+    sample) and its flights' record as JSON beside it."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(
+        path, observations=np.concatenate([r["observations"] for r in results]),
+        labels=np.concatenate([r["labels"] for r in results]),
+        kind=np.concatenate([[r["kind"]] * len(r["labels"]) for r in results]),
+        design=np.concatenate([[r["name"]] * len(r["labels"]) for r in results]))
+    flights = [{k: r[k] for k in ("name", "kind", "work_per_day", "tumbled", "wall")} |
+               {"samples": len(r["labels"]), "summary": r["summary"]} for r in results]
+    path.with_suffix(".json").write_text(json.dumps(flights, indent=1, default=float))
+
+
+def load_rounds(paths) -> list[dict]:
+    """Datasets (one per kind and round) from saved rounds."""
+    out = []
+    for p in paths:
+        z = np.load(p)
+        for kind in ("teacher", "anchor"):
+            m = z["kind"] == kind
+            out.append({"kind": kind, "observations": z["observations"][m],
+                        "labels": z["labels"][m]})
+    return out
+
+
+__all__ = ["ANCHOR_SEED", "PLANNER_SPEC", "Pilot", "START_SEED", "TEACHER_SEED",
+           "base_flight", "fit_student", "flight_tasks", "load_rounds", "record_flight",
+           "save_round"]

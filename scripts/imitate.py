@@ -1,0 +1,125 @@
+#!/usr/bin/env python
+"""Teach the periodic planner's currents to a generalist (DAgger with a distillation
+anchor, :mod:`agents.imitation`).
+
+    python scripts/imitate.py                                 # round 0, then DAgger rounds
+    python scripts/imitate.py --rounds 1 --teacher-designs 8 --days 1 --executor inline
+
+Each round flies the teacher designs (the planner labels; 6 s a simulated day a system)
+and the anchor designs (the base generalist labels itself), records every control
+period's observation and label, and fits the student from the base on all rounds so far.
+Round 0 flies the teachers; later rounds fly the student of the round before, the
+teachers labelling the states it visits. Writes ``runs/imitation/NAME/`` (``--out``):
+``round_K.npz`` and ``round_K.json`` (the samples and the flights), ``student_K/`` (a run
+folder that campaigns fly as ``equator:45:shield:45:runs/imitation/NAME/student_K``) and
+``imitation.json`` (the rounds' record).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from agents.imitation import fit_student, flight_tasks, load_rounds, record_flight, save_round
+from edt_gym.io import write_json
+
+
+def run_tasks(tasks, executor: str):
+    if executor == "inline":
+        for task in tasks:
+            yield record_flight(task)
+        return
+    import ray
+
+    from campaigns.engine import start_ray
+
+    started = start_ray()
+    try:
+        remote = ray.remote(record_flight).options(num_cpus=1)
+        pending = [remote.remote(t) for t in tasks]
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(done[0])
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--base", default="results/agents/generalist23",
+                   help="the generalist run folder the student starts from and that labels "
+                        "the anchor designs")
+    p.add_argument("--rounds", type=int, default=2, help="DAgger rounds (round 0 included)")
+    p.add_argument("--teacher-designs", type=int, default=48)
+    p.add_argument("--anchor-designs", type=int, default=24)
+    p.add_argument("--starts", type=int, default=2, help="starts per design and round")
+    p.add_argument("--days", type=float, default=3.0, help="days flown per start")
+    p.add_argument("--beta", type=float, default=0.0,
+                   help="after round 0, the share of control periods the teacher flies")
+    p.add_argument("--epochs", type=int, default=20)
+    p.add_argument("--learning-rate", type=float, default=1e-4)
+    p.add_argument("--anchor-weight", type=float, default=0.3)
+    p.add_argument("--executor", choices=("ray", "inline"), default="ray")
+    p.add_argument("--name", default="imitation")
+    p.add_argument("--out", default=None, help="default runs/imitation/NAME")
+    args = p.parse_args(argv)
+    for name in ("rounds", "teacher_designs", "starts"):
+        if getattr(args, name) < 1:
+            p.error(f"--{name.replace('_', '-')} = {getattr(args, name)}; valid: >= 1")
+    if args.anchor_designs < 0:
+        p.error(f"--anchor-designs = {args.anchor_designs}; valid: >= 0")
+    if not 0.0 < args.days <= 365.0:
+        p.error(f"--days = {args.days}; valid: (0, 365]")
+    if not 0.0 <= args.beta <= 1.0:
+        p.error(f"--beta = {args.beta}; valid: [0, 1]")
+    if not 0.0 <= args.anchor_weight < 1.0:
+        p.error(f"--anchor-weight = {args.anchor_weight}; valid: [0, 1)")
+    out = Path(args.out or Path("runs/imitation") / args.name)
+    out.mkdir(parents=True, exist_ok=True)
+    # Compile the planner's NLP once here, not in every worker at once.
+    from baselines.optimal.planner import PlanNLP
+
+    PlanNLP()
+    record = {"arguments": vars(args), "rounds": []}
+    student = None
+    for r in range(args.rounds):
+        t0 = time.perf_counter()
+        tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base,
+                             args.starts, args.days, r, student,
+                             1.0 if student is None else args.beta)
+        results = []
+        for k, res in enumerate(run_tasks(tasks, args.executor)):
+            results.append(res)
+            print(f"round {r}: {k + 1}/{len(tasks)} {res['name']} ({res['kind']}): "
+                  f"{len(res['labels'])} samples, {np.median(res['work_per_day']) / 1e6:.3f} "
+                  f"MJ/d, tumbled {sum(res['tumbled'])}, {res['wall']:.0f} s", flush=True)
+        save_round(out / f"round_{r}.npz", results)
+        flights = time.perf_counter() - t0
+        datasets = load_rounds([out / f"round_{k}.npz" for k in range(r + 1)])
+        fit = fit_student(args.base, datasets, out / f"student_{r}", args.epochs,
+                          args.learning_rate, anchor_weight=args.anchor_weight, seed=r)
+        student = str(out / f"student_{r}")
+        work = {kind: float(np.median([w for x in results if x["kind"] == kind
+                                       for w in x["work_per_day"]] or [np.nan]))
+                for kind in ("teacher", "anchor")}
+        record["rounds"].append({
+            "round": r, "flown_by": "teachers" if r == 0 else f"student_{r - 1}",
+            "flights_wall_s": flights, "fit_wall_s": time.perf_counter() - t0 - flights,
+            "median_work_per_day_J": work,
+            "tumbles": {kind: int(sum(sum(x["tumbled"]) for x in results
+                                      if x["kind"] == kind)) for kind in ("teacher", "anchor")},
+            "fit": {k: v for k, v in fit.items() if k != "mse_history"},
+            "mse_first_last": [fit["mse_history"][0], fit["mse_history"][-1]]})
+        write_json(out / "imitation.json", record)
+        print(f"round {r} done: {flights:.0f} s flights; student {student}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
