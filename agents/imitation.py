@@ -89,6 +89,8 @@ class Pilot:
         self.name = f"pilot ({getattr(teacher, 'name', 'teacher')})"
         self.observations: list[np.ndarray] = []
         self.labels: list[np.ndarray] = []
+        self.teacher_fractions: list[np.ndarray] = []
+        """The teacher's drag fractions (EMF frame) on the same observations."""
         self.flown_teacher = 0
         self.flown_student = 0
 
@@ -112,6 +114,7 @@ class Pilot:
         d, label = self._teacher_fractions(obs)
         self.observations.append(obs.copy())
         self.labels.append(label.astype(np.float32))
+        self.teacher_fractions.append(d.astype(np.float32))
         out = d
         if self.beta < 1.0:
             a, _ = self.student.predict(obs, None, None, True)
@@ -167,20 +170,24 @@ def record_flight(task: dict) -> dict:
     obs = np.concatenate(pilot.observations) if pilot.observations else \
         np.zeros((0, Pilot.n_obs), np.float32)
     labels = np.concatenate(pilot.labels) if pilot.labels else np.zeros(0, np.float32)
+    fractions = np.concatenate(pilot.teacher_fractions) if pilot.teacher_fractions else \
+        np.zeros(0, np.float32)
     return {"name": task["design"]["name"], "kind": task["kind"], "observations": obs,
-            "labels": labels, "work_per_day": work,
+            "labels": labels, "teacher_fractions": fractions, "work_per_day": work,
             "tumbled": [bool(result.summary(j)["tumbled"]) for j in range(sim.n)],
             "summary": flown.summary(), "wall": time.perf_counter() - start_wall}
 
 
 def fit_student(base_run, datasets: list[dict], out_dir, epochs: int = 20,
                 learning_rate: float = 1e-4, batch_size: int = 4096,
-                anchor_weight: float = 0.5, seed: int = 0, log=print) -> dict:
+                anchor_weight: float = 0.5, seed: int = 0, variant: str | None = None,
+                log=print) -> dict:
     """Fine-tune the base run's actor on the recorded labels by least squares (the
     Gaussian mean against the label); the anchor designs' samples weigh anchor_weight of
     the loss, the teacher designs' the rest. Writes out_dir as a run folder (the base's
     config with an "imitation" record, the model and the base's normalisation); returns
-    the fit's record."""
+    the fit's record. variant: the config's variant name (default the base's); its seed
+    is the fit's."""
     import torch
 
     from agents.policy import TrainedAgent
@@ -249,6 +256,9 @@ def fit_student(base_run, datasets: list[dict], out_dir, epochs: int = 20,
                           "anchor": int(sum(len(d["labels"]) for d in anchor))},
               "mse_history": history}
     config["imitation"] = config.get("imitation", []) + [record]
+    config["seed"] = seed
+    if variant:
+        config["variant"] = variant
     (out_dir / "config.json").write_text(json.dumps(config, indent=1))
     return record
 

@@ -10,14 +10,17 @@ and the anchor designs (the base generalist labels itself), records every contro
 period's observation and label, and fits the student from the base on all rounds so far.
 Round 0 flies the teachers; later rounds fly the student of the round before, the
 teachers labelling the states it visits. Writes ``runs/imitation/NAME/`` (``--out``):
-``round_K.npz`` and ``round_K.json`` (the samples and the flights), ``student_K/`` (a run
-folder that campaigns fly as ``equator:45:shield:45:runs/imitation/NAME/student_K``) and
-``imitation.json`` (the rounds' record).
+``round_K.npz`` and ``round_K.json`` (the samples and the flights), ``ppo-NAMErK-seedS/``
+(round K's student fitted with seed S: a run folder that campaigns fly as
+``equator:45:shield:45:runs/imitation/NAME/ppo-NAMErK-seedS``, and that the validation rule
+groups by round) and ``imitation.json`` (the rounds' record). A later round flies seed 0's
+student. ``--fit-only`` fits again from the rounds already flown (for more seeds).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -65,11 +68,15 @@ def main(argv=None) -> int:
     p.add_argument("--epochs", type=int, default=20)
     p.add_argument("--learning-rate", type=float, default=1e-4)
     p.add_argument("--anchor-weight", type=float, default=0.3)
+    p.add_argument("--fit-seeds", type=int, default=1,
+                   help="students fitted per round (seeds 0 onwards; same data)")
+    p.add_argument("--fit-only", action="store_true",
+                   help="fly nothing: fit from the round files already in the output folder")
     p.add_argument("--executor", choices=("ray", "inline"), default="ray")
     p.add_argument("--name", default="imitation")
     p.add_argument("--out", default=None, help="default runs/imitation/NAME")
     args = p.parse_args(argv)
-    for name in ("rounds", "teacher_designs", "starts"):
+    for name in ("rounds", "teacher_designs", "starts", "fit_seeds"):
         if getattr(args, name) < 1:
             p.error(f"--{name.replace('_', '-')} = {getattr(args, name)}; valid: >= 1")
     if args.anchor_designs < 0:
@@ -82,42 +89,64 @@ def main(argv=None) -> int:
         p.error(f"--anchor-weight = {args.anchor_weight}; valid: [0, 1)")
     out = Path(args.out or Path("runs/imitation") / args.name)
     out.mkdir(parents=True, exist_ok=True)
-    # Compile the planner's NLP once here, not in every worker at once.
-    from baselines.optimal.planner import PlanNLP
+    if args.fit_only:
+        missing = [f"round_{r}.npz" for r in range(args.rounds)
+                   if not (out / f"round_{r}.npz").exists()]
+        if missing:
+            p.error(f"--fit-only: {', '.join(missing)} not in {out}")
+    else:
+        # Compile the planner's NLP once here, not in every worker at once.
+        from baselines.optimal.planner import PlanNLP
 
-    PlanNLP()
-    record = {"arguments": vars(args), "rounds": []}
+        PlanNLP()
+    record_path = out / "imitation.json"
+    record = json.loads(record_path.read_text()) if args.fit_only and record_path.exists() \
+        else {"arguments": vars(args), "rounds": []}
     student = None
     for r in range(args.rounds):
         t0 = time.perf_counter()
-        tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base,
-                             args.starts, args.days, r, student,
-                             1.0 if student is None else args.beta)
-        results = []
-        for k, res in enumerate(run_tasks(tasks, args.executor)):
-            results.append(res)
-            print(f"round {r}: {k + 1}/{len(tasks)} {res['name']} ({res['kind']}): "
-                  f"{len(res['labels'])} samples, {np.median(res['work_per_day']) / 1e6:.3f} "
-                  f"MJ/d, tumbled {sum(res['tumbled'])}, {res['wall']:.0f} s", flush=True)
-        save_round(out / f"round_{r}.npz", results)
-        flights = time.perf_counter() - t0
+        entry = {"round": r, "flown_by": "teachers" if r == 0 else student}
+        if not args.fit_only:
+            tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base,
+                                 args.starts, args.days, r, student,
+                                 1.0 if student is None else args.beta)
+            results = []
+            for k, res in enumerate(run_tasks(tasks, args.executor)):
+                results.append(res)
+                print(f"round {r}: {k + 1}/{len(tasks)} {res['name']} ({res['kind']}): "
+                      f"{len(res['labels'])} samples, "
+                      f"{-np.median(res['work_per_day']) / 1e6:.3f} MJ/d of drag work, "
+                      f"tumbled {sum(res['tumbled'])}, {res['wall']:.0f} s", flush=True)
+            save_round(out / f"round_{r}.npz", results)
+            entry |= {"flights_wall_s": time.perf_counter() - t0,
+                      "median_drag_work_per_day_J": {
+                          kind: float(-np.median([w for x in results if x["kind"] == kind
+                                                  for w in x["work_per_day"]] or [np.nan]))
+                          for kind in ("teacher", "anchor")},
+                      "tumbles": {kind: int(sum(sum(x["tumbled"]) for x in results
+                                                if x["kind"] == kind))
+                                  for kind in ("teacher", "anchor")}}
         datasets = load_rounds([out / f"round_{k}.npz" for k in range(r + 1)])
-        fit = fit_student(args.base, datasets, out / f"student_{r}", args.epochs,
-                          args.learning_rate, anchor_weight=args.anchor_weight, seed=r)
-        student = str(out / f"student_{r}")
-        work = {kind: float(np.median([w for x in results if x["kind"] == kind
-                                       for w in x["work_per_day"]] or [np.nan]))
-                for kind in ("teacher", "anchor")}
-        record["rounds"].append({
-            "round": r, "flown_by": "teachers" if r == 0 else f"student_{r - 1}",
-            "flights_wall_s": flights, "fit_wall_s": time.perf_counter() - t0 - flights,
-            "median_work_per_day_J": work,
-            "tumbles": {kind: int(sum(sum(x["tumbled"]) for x in results
-                                      if x["kind"] == kind)) for kind in ("teacher", "anchor")},
-            "fit": {k: v for k, v in fit.items() if k != "mse_history"},
-            "mse_first_last": [fit["mse_history"][0], fit["mse_history"][-1]]})
-        write_json(out / "imitation.json", record)
-        print(f"round {r} done: {flights:.0f} s flights; student {student}", flush=True)
+        entry["fits"] = []
+        for seed in range(args.fit_seeds):
+            folder = out / f"ppo-{args.name}r{r}-seed{seed}"
+            t1 = time.perf_counter()
+            fit = fit_student(args.base, datasets, folder, args.epochs, args.learning_rate,
+                              anchor_weight=args.anchor_weight, seed=seed,
+                              variant=f"{args.name}r{r}")
+            entry["fits"].append({"student": str(folder), "wall_s": time.perf_counter() - t1,
+                                  "mse_first_last": [fit["mse_history"][0],
+                                                     fit["mse_history"][-1]],
+                                  "samples": fit["samples"]})
+        student = entry["fits"][0]["student"]
+        if args.fit_only:
+            kept = [e for e in record["rounds"] if e["round"] == r]
+            entry = (kept[0] if kept else {}) | {"fits": entry["fits"]}
+            record["rounds"] = [e for e in record["rounds"] if e["round"] != r] + [entry]
+        else:
+            record["rounds"].append(entry)
+        write_json(record_path, record)
+        print(f"round {r} done; students {[f['student'] for f in entry['fits']]}", flush=True)
     return 0
 
 
