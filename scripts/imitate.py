@@ -72,6 +72,8 @@ def main(argv=None) -> int:
                    help="students fitted per round (seeds 0 onwards; same data)")
     p.add_argument("--fit-only", action="store_true",
                    help="fly nothing: fit from the round files already in the output folder")
+    p.add_argument("--from-round", type=int, default=0,
+                   help="with --fit-only, fit rounds from this one (earlier students kept)")
     p.add_argument("--executor", choices=("ray", "inline"), default="ray")
     p.add_argument("--name", default="imitation")
     p.add_argument("--out", default=None, help="default runs/imitation/NAME")
@@ -102,8 +104,12 @@ def main(argv=None) -> int:
     record_path = out / "imitation.json"
     record = json.loads(record_path.read_text()) if args.fit_only and record_path.exists() \
         else {"arguments": vars(args), "rounds": []}
+    if args.from_round and not args.fit_only:
+        p.error("--from-round needs --fit-only")
+    if not 0 <= args.from_round < args.rounds:
+        p.error(f"--from-round = {args.from_round}; valid: 0 to --rounds - 1")
     student = None
-    for r in range(args.rounds):
+    for r in range(args.from_round, args.rounds):
         t0 = time.perf_counter()
         entry = {"round": r, "flown_by": "teachers" if r == 0 else student}
         if not args.fit_only:
