@@ -52,7 +52,7 @@ def run_tasks(tasks, executor: str):
             ray.shutdown()
 
 
-def main(argv=None) -> int:
+def parse(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--base", default="results/agents/generalist23",
@@ -65,15 +65,18 @@ def main(argv=None) -> int:
     p.add_argument("--days", type=float, default=3.0, help="days flown per start")
     p.add_argument("--beta", type=float, default=0.0,
                    help="after round 0, the share of control periods the teacher flies")
-    p.add_argument("--epochs", type=int, default=20)
-    p.add_argument("--learning-rate", type=float, default=1e-4)
+    p.add_argument("--epochs", type=int, default=40)
+    p.add_argument("--learning-rate", type=float, default=1e-3)
     p.add_argument("--anchor-weight", type=float, default=0.3)
     p.add_argument("--fit-seeds", type=int, default=1,
                    help="students fitted per round (seeds 0 onwards; same data)")
     p.add_argument("--fit-only", action="store_true",
                    help="fly nothing: fit from the round files already in the output folder")
     p.add_argument("--from-round", type=int, default=0,
-                   help="with --fit-only, fit rounds from this one (earlier students kept)")
+                   help="begin at this round (the earlier rounds' files kept); flown by "
+                        "--student")
+    p.add_argument("--student", default=None,
+                   help="with --from-round > 0 and flights, the student that flies it")
     p.add_argument("--executor", choices=("ray", "inline"), default="ray")
     p.add_argument("--name", default="imitation")
     p.add_argument("--out", default=None, help="default runs/imitation/NAME")
@@ -89,68 +92,87 @@ def main(argv=None) -> int:
         p.error(f"--beta = {args.beta}; valid: [0, 1]")
     if not 0.0 <= args.anchor_weight < 1.0:
         p.error(f"--anchor-weight = {args.anchor_weight}; valid: [0, 1)")
-    out = Path(args.out or Path("runs/imitation") / args.name)
-    out.mkdir(parents=True, exist_ok=True)
-    if args.fit_only:
-        missing = [f"round_{r}.npz" for r in range(args.rounds)
-                   if not (out / f"round_{r}.npz").exists()]
-        if missing:
-            p.error(f"--fit-only: {', '.join(missing)} not in {out}")
-    else:
+    if not 0 <= args.from_round < args.rounds:
+        p.error(f"--from-round = {args.from_round}; valid: 0 to --rounds - 1")
+    if args.from_round and not args.fit_only and not args.student:
+        p.error("--from-round > 0 flies a student: give --student")
+    args.out = Path(args.out or Path("runs/imitation") / args.name)
+    needed = range(args.rounds if args.fit_only else args.from_round)
+    missing = [f"round_{r}.npz" for r in needed if not (args.out / f"round_{r}.npz").exists()]
+    if missing:
+        p.error(f"{', '.join(missing)} not in {args.out} (--fit-only and --from-round fit "
+                "from the rounds already flown)")
+    return args
+
+
+def fly_round(args, r: int, student) -> dict:
+    """Round r's flights, saved; their record."""
+    t0 = time.perf_counter()
+    tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base, args.starts,
+                         args.days, r, student, 1.0 if student is None else args.beta)
+    results = []
+    for k, res in enumerate(run_tasks(tasks, args.executor)):
+        results.append(res)
+        print(f"round {r}: {k + 1}/{len(tasks)} {res['name']} ({res['kind']}): "
+              f"{len(res['labels'])} samples, {-np.median(res['work_per_day']) / 1e6:.3f} "
+              f"MJ/d of drag work, tumbled {sum(res['tumbled'])}, {res['wall']:.0f} s",
+              flush=True)
+    save_round(args.out / f"round_{r}.npz", results)
+
+    def of(kind):
+        return [x for x in results if x["kind"] == kind]
+
+    return {"flights_wall_s": time.perf_counter() - t0,
+            "median_drag_work_per_day_J": {
+                kind: float(-np.median([w for x in of(kind) for w in x["work_per_day"]]
+                                       or [np.nan])) for kind in ("teacher", "anchor")},
+            "tumbles": {kind: int(sum(sum(x["tumbled"]) for x in of(kind)))
+                        for kind in ("teacher", "anchor")}}
+
+
+def fit_round(args, r: int) -> list[dict]:
+    """Round r's students, fitted on rounds 0-r; their records."""
+    datasets = load_rounds([args.out / f"round_{k}.npz" for k in range(r + 1)])
+    fits = []
+    for seed in range(args.fit_seeds):
+        folder = args.out / f"ppo-{args.name}r{r}-seed{seed}"
+        t1 = time.perf_counter()
+        fit = fit_student(args.base, datasets, folder, args.epochs, args.learning_rate,
+                          anchor_weight=args.anchor_weight, seed=seed,
+                          variant=f"{args.name}r{r}")
+        fits.append({"student": str(folder), "wall_s": time.perf_counter() - t1,
+                     "mse_first_last": [fit["mse_history"][0], fit["mse_history"][-1]],
+                     "samples": fit["samples"]})
+    return fits
+
+
+def main(argv=None) -> int:
+    args = parse(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    if not args.fit_only:
         # Compile the planner's NLP once here, not in every worker at once.
         from baselines.optimal.planner import PlanNLP
 
         PlanNLP()
-    record_path = out / "imitation.json"
-    record = json.loads(record_path.read_text()) if args.fit_only and record_path.exists() \
-        else {"arguments": vars(args), "rounds": []}
-    if args.from_round and not args.fit_only:
-        p.error("--from-round needs --fit-only")
-    if not 0 <= args.from_round < args.rounds:
-        p.error(f"--from-round = {args.from_round}; valid: 0 to --rounds - 1")
-    student = None
+    record_path = args.out / "imitation.json"
+    resumed = args.fit_only or args.from_round > 0
+    record = json.loads(record_path.read_text()) if resumed and record_path.exists() \
+        else {"rounds": []}
+    earlier = record.get("arguments", [])
+    record["arguments"] = (earlier if isinstance(earlier, list) else [earlier]) + \
+        [{k: str(v) if isinstance(v, Path) else v for k, v in vars(args).items()}]
+    student = args.student
     for r in range(args.from_round, args.rounds):
-        t0 = time.perf_counter()
-        entry = {"round": r, "flown_by": "teachers" if r == 0 else student}
-        if not args.fit_only:
-            tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base,
-                                 args.starts, args.days, r, student,
-                                 1.0 if student is None else args.beta)
-            results = []
-            for k, res in enumerate(run_tasks(tasks, args.executor)):
-                results.append(res)
-                print(f"round {r}: {k + 1}/{len(tasks)} {res['name']} ({res['kind']}): "
-                      f"{len(res['labels'])} samples, "
-                      f"{-np.median(res['work_per_day']) / 1e6:.3f} MJ/d of drag work, "
-                      f"tumbled {sum(res['tumbled'])}, {res['wall']:.0f} s", flush=True)
-            save_round(out / f"round_{r}.npz", results)
-            entry |= {"flights_wall_s": time.perf_counter() - t0,
-                      "median_drag_work_per_day_J": {
-                          kind: float(-np.median([w for x in results if x["kind"] == kind
-                                                  for w in x["work_per_day"]] or [np.nan]))
-                          for kind in ("teacher", "anchor")},
-                      "tumbles": {kind: int(sum(sum(x["tumbled"]) for x in results
-                                                if x["kind"] == kind))
-                                  for kind in ("teacher", "anchor")}}
-        datasets = load_rounds([out / f"round_{k}.npz" for k in range(r + 1)])
-        entry["fits"] = []
-        for seed in range(args.fit_seeds):
-            folder = out / f"ppo-{args.name}r{r}-seed{seed}"
-            t1 = time.perf_counter()
-            fit = fit_student(args.base, datasets, folder, args.epochs, args.learning_rate,
-                              anchor_weight=args.anchor_weight, seed=seed,
-                              variant=f"{args.name}r{r}")
-            entry["fits"].append({"student": str(folder), "wall_s": time.perf_counter() - t1,
-                                  "mse_first_last": [fit["mse_history"][0],
-                                                     fit["mse_history"][-1]],
-                                  "samples": fit["samples"]})
-        student = entry["fits"][0]["student"]
-        if args.fit_only:
+        if args.fit_only:  # the round's flights as recorded, its fits new
             kept = [e for e in record["rounds"] if e["round"] == r]
-            entry = (kept[0] if kept else {}) | {"fits": entry["fits"]}
-            record["rounds"] = [e for e in record["rounds"] if e["round"] != r] + [entry]
+            entry = kept[0] if kept else {"round": r}
         else:
-            record["rounds"].append(entry)
+            entry = {"round": r, "flown_by": "teachers" if r == 0 else student} | \
+                fly_round(args, r, student)
+        entry["fits"] = fit_round(args, r)
+        student = entry["fits"][0]["student"]
+        record["rounds"] = sorted([e for e in record["rounds"] if e["round"] != r] + [entry],
+                                  key=lambda e: e["round"])
         write_json(record_path, record)
         print(f"round {r} done; students {[f['student'] for f in entry['fits']]}", flush=True)
     return 0
