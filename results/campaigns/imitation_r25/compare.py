@@ -1,0 +1,64 @@
+"""Writes heldout.md: round 25's first student on the 12 held-out designs from seed 0's 32
+starts (365 d), flown as the shipped generalist flies (`equator:45:shield:CHI:RUN`: chi 45
+on 04, 05, 08 and 10, round 4's limit elsewhere), paired against strategy 2 at the design's
+best stable chi and the rigid tether (`designs32`), generalist23's same flight (round 22's
+`heldout_s0_g23wq45_*`) and, on 10, round 24's planner (its 16 starts).
+
+Ratios as in `tilt_r20/compare.py` (mean paired ratio of days over the starts both reached,
+95 % bootstrap). From the repository root:
+
+    python results/campaigns/imitation_r25/compare.py
+"""
+
+import importlib.util
+from pathlib import Path
+
+from campaigns.analysis import best_stable_chi
+from campaigns.engine import read_runs
+
+HERE = Path(__file__).parent
+CAMPAIGNS = HERE.parent
+_spec = importlib.util.spec_from_file_location("tilt_r20_compare",
+                                               CAMPAIGNS / "tilt_r20" / "compare.py")
+tilt_r20 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(tilt_r20)
+round10 = tilt_r20.round10
+
+BASELINES = CAMPAIGNS / "designs32" / "sources" / "designs32_baselines"
+GENERALIST23 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
+    "heldout_s0_g23wq45_*")))
+PLANNER = CAMPAIGNS / "planner_r24" / "heldout_s0_planner_10"
+
+
+def references(rows, runs):
+    case = runs[0]["case"]
+    best = best_stable_chi(rows, case)["best"]
+    rigid = "rigid" if any(r["policy"] == "rigid" and r["case"] == case for r in rows) \
+        else "not flown"
+    g23 = next((r["policy"] for r in rows if r["case"] == case and
+                "generalist23" in r["policy"]), "not flown")
+    planner = next((r["policy"] for r in rows if r["case"] == case and
+                    r["policy"].startswith("planner")), "not flown")
+    return best, rigid, g23, planner
+
+
+def main():
+    columns = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
+               "ratio to generalist23's flight", "ratio to the planner (16 starts)")
+    out = ["# Round 25's first student on the 12 held-out designs (seed 0, K = 32, 365 d, "
+           "paired)", "",
+           "| flight | case | tumbles | median d | p95 peak [deg] | " + " | ".join(columns) +
+           " |", "|" + "---|" * (5 + len(columns))]
+    folders = sorted(HERE.glob("heldout/heldout_s0_*"))
+    flown = [r for f in folders for r in read_runs(f / "runs.parquet")]
+    rows = round10.rows_of(BASELINES, *GENERALIST23, PLANNER) + flown
+    label = flown[0]["policy"].rsplit("/", 1)[-1] if flown else "student"
+    for case in sorted({r["case"] for r in flown}, key=lambda c: (len(c), c)):
+        runs = [r for r in flown if r["case"] == case]
+        out.append(round10.line(rows, runs, references(rows, runs), label))
+    (HERE / "heldout.md").write_text("\n".join(out) + "\n")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
