@@ -1,8 +1,13 @@
-"""Writes heldout.md: round 25's first student on the 12 held-out designs from seed 0's 32
-starts (365 d), flown as the shipped generalist flies (`equator:45:shield:CHI:RUN`: chi 45
-on 04, 05, 08 and 10, round 4's limit elsewhere), paired against strategy 2 at the design's
-best stable chi and the rigid tether (`designs32`), generalist23's same flight (round 22's
-`heldout_s0_g23wq45_*`) and, on 10, round 24's planner (its 16 starts).
+"""Writes heldout.md: round 25's first student on the 12 held-out designs from seed 0's and
+seed 1's 32 starts (365 d), flown as the shipped generalist flies
+(`equator:45:shield:CHI:RUN`: chi 45 on 04, 05, 08 and 10, round 4's limit elsewhere),
+paired:
+
+- seed 0's starts: against strategy 2 at the design's best stable chi and the rigid tether
+  (`designs32`), generalist23's same flight (round 22's `heldout_s0_g23wq45_*`) and, on 10,
+  round 24's planner (its 16 starts);
+- seed 1's starts: against generalist23's same flight (round 22's `heldout_s1_g23wq45_*`;
+  no baseline was flown from them).
 
 Ratios as in `tilt_r20/compare.py` (mean paired ratio of days over the starts both reached,
 95 % bootstrap). From the repository root:
@@ -27,6 +32,8 @@ round10 = tilt_r20.round10
 BASELINES = CAMPAIGNS / "designs32" / "sources" / "designs32_baselines"
 GENERALIST23 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
     "heldout_s0_g23wq45_*")))
+GENERALIST23_SEED1 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
+    "heldout_s1_g23wq45_*")))
 PLANNER = CAMPAIGNS / "planner_r24" / "heldout_s0_planner_10"
 
 
@@ -42,20 +49,41 @@ def references(rows, runs):
     return best, rigid, g23, planner
 
 
+def flown_runs(seed: int) -> list[dict]:
+    """The student's runs from a seed's starts (only the folders whose flights finished)."""
+    folders = sorted(HERE.glob(f"heldout/heldout_s{seed}_*"))
+    return [r for f in folders if (f / "runs.parquet").exists()
+            for r in read_runs(f / "runs.parquet")]
+
+
+def seed_lines(flown, references_of, *reference_folders) -> list[str]:
+    rows = round10.rows_of(*reference_folders) + flown
+    label = flown[0]["policy"].rsplit("/", 1)[-1] if flown else "student"
+    out = []
+    for case in sorted({r["case"] for r in flown}, key=lambda c: (len(c), c)):
+        runs = [r for r in flown if r["case"] == case]
+        out.append(round10.line(rows, runs, references_of(rows, runs), label))
+    return out
+
+
+def generalist23_only(rows, runs):
+    case = runs[0]["case"]
+    return (next((r["policy"] for r in rows if r["case"] == case and
+                  "generalist23" in r["policy"]), "not flown"),)
+
+
 def main():
     columns = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
                "ratio to generalist23's flight", "ratio to the planner (16 starts)")
-    out = ["# Round 25's first student on the 12 held-out designs (seed 0, K = 32, 365 d, "
-           "paired)", "",
+    out = ["# Round 25's first student on the 12 held-out designs (K = 32, 365 d, paired)",
+           "", "## Seed 0's starts", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | " + " | ".join(columns) +
            " |", "|" + "---|" * (5 + len(columns))]
-    folders = sorted(HERE.glob("heldout/heldout_s0_*"))
-    flown = [r for f in folders for r in read_runs(f / "runs.parquet")]
-    rows = round10.rows_of(BASELINES, *GENERALIST23, PLANNER) + flown
-    label = flown[0]["policy"].rsplit("/", 1)[-1] if flown else "student"
-    for case in sorted({r["case"] for r in flown}, key=lambda c: (len(c), c)):
-        runs = [r for r in flown if r["case"] == case]
-        out.append(round10.line(rows, runs, references(rows, runs), label))
+    out += seed_lines(flown_runs(0), references, BASELINES, *GENERALIST23, PLANNER)
+    out += ["", "## Seed 1's starts", "",
+            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to generalist23's "
+            "flight |", "|---|---|---|---|---|---|"]
+    out += seed_lines(flown_runs(1), generalist23_only, *GENERALIST23_SEED1)
     (HERE / "heldout.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
