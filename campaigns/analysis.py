@@ -145,7 +145,10 @@ def _fastest_stable(members: dict) -> tuple:
 def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     """The family's fastest member (median deorbit days) with no tumble over the case's
     starts; its current's off fraction says whether the switch binds (> 5 %). With none,
-    the members that never tumbled but did not arrive in most starts (``untumbled``)."""
+    the members that never tumbled but did not arrive in most starts (``untumbled``).
+    ``bracketed`` says whether a wider chi than the best was flown: where the best is the
+    sweep's widest, a wider one may be faster still, and the sweep has not found the
+    boundary."""
     members = {}
     for r in rows:
         if r["case"] == case and r["family"] == family:
@@ -156,9 +159,12 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
         return {"case": case, "best": None, "stable": [], "untumbled": untumbled}
     days, spec, s = fastest
     off = 1.0 - s["on_fraction_median"]
-    return {"case": case, "best": spec, "chi_deg": members[spec][0]["parameter"],
-            "median_days": days, "off_fraction": off, "switch_binds": off > 0.05,
-            "stable": stable}
+    chi = members[spec][0]["parameter"]
+    flown = [m[0]["parameter"] for m in members.values() if m[0]["parameter"] is not None]
+    widest = max(flown, default=chi)
+    return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,
+            "off_fraction": off, "switch_binds": off > 0.05, "stable": stable,
+            "widest_chi_deg": widest, "bracketed": chi is not None and chi < widest}
 
 
 FALLBACK_LIMIT_DEG = 20.0

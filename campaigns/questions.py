@@ -116,7 +116,8 @@ def answers_markdown(answers: dict, labels: dict) -> str:
             off = d.get("off_fraction")
             for g in d["generalists"]:
                 lines.append(
-                    f"| {d['case']} | {_f(d.get('chi_deg'), 'g')} | "
+                    f"| {d['case']} | {_f(d.get('chi_deg'), 'g')}"
+                    f"{'' if d.get('bracketed', True) else ' (the widest swept)'} | "
                     f"{_f(None if off is None else 100 * off, '.0f')} % | "
                     f"{_f(d.get('median_days'), '.1f')}, {_f(d.get('best_p95_peak'), '.1f')} | "
                     f"{_f(d.get('rigid_median_days'), '.1f')} | "

@@ -322,6 +322,9 @@ def test_analysis_against_hand_computed_cases():
     assert seeds["iqm_ratio"] == pytest.approx(0.85) and seeds["tumbles"] == 0
     best = best_stable_chi(rows, "c")
     assert best["best"] == "s2" and best["chi_deg"] == 18.0 and best["switch_binds"]
+    assert best["bracketed"] and best["widest_chi_deg"] == 25.0  # 25 tumbled: a boundary
+    narrow = [r for r in rows if r["policy"] != "s2fast"]
+    assert not best_stable_chi(narrow, "c")["bracketed"]  # 18 is the widest flown
     dom = dominance(summarize(rows))["c"]
     # s2 (100 d, 50 deg) is dominated by a0 and a1; s2fast (90 d, 60 deg) by both too.
     assert dom["all_dominated"] and set(dom["points"][0]["dominated_by"]) == {"a0", "a1"}
