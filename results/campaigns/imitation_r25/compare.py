@@ -4,10 +4,16 @@ seed 1's 32 starts (365 d), flown as the shipped generalist flies
 paired:
 
 - seed 0's starts: against strategy 2 at the design's best stable chi and the rigid tether
-  (`designs32`), generalist23's same flight (round 22's `heldout_s0_g23wq45_*`) and, on 10,
-  round 24's planner (its 16 starts);
+  (`designs32`: its sweep of chi 5-25 and, on 01 and 07, `designs32_s2wide`'s chi 30-70,
+  flown in round 25 because 25 was the widest chi swept and the fastest stable there),
+  generalist23's same flight (round 22's `heldout_s0_g23wq45_*`) and, on 10, round 24's
+  planner (its 16 starts);
 - seed 1's starts: against generalist23's same flight (round 22's `heldout_s1_g23wq45_*`;
-  no baseline was flown from them).
+  no baseline was flown from them);
+- held-out 01 behind chi 40 (`heldout_chi40/`), the limit rule (strategy 2's best stable
+  chi, `campaigns.analysis.flight_limit`) on the corrected sweep, flown after the rule's
+  flights and not part of the shipping rule: against the same references and the student's
+  own flight behind 25 from the same starts.
 
 Ratios as in `tilt_r20/compare.py` (mean paired ratio of days over the starts both reached,
 95 % bootstrap). From the repository root:
@@ -29,7 +35,8 @@ tilt_r20 = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(tilt_r20)
 round10 = tilt_r20.round10
 
-BASELINES = CAMPAIGNS / "designs32" / "sources" / "designs32_baselines"
+BASELINES = (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
+             CAMPAIGNS / "designs32" / "sources" / "designs32_s2wide")
 GENERALIST23 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
     "heldout_s0_g23wq45_*")))
 GENERALIST23_SEED1 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
@@ -49,20 +56,32 @@ def references(rows, runs):
     return best, rigid, g23, planner
 
 
-def flown_runs(seed: int) -> list[dict]:
-    """The student's runs from a seed's starts (only the folders whose flights finished)."""
-    folders = sorted(HERE.glob(f"heldout/heldout_s{seed}_*"))
-    return [r for f in folders if (f / "runs.parquet").exists()
+def best_chi_cell(rows, runs) -> str:
+    """Strategy 2's best stable chi on the case and whether its switch binds there."""
+    best = best_stable_chi(rows, runs[0]["case"])
+    if best["best"] is None:
+        return "none stable"
+    binds = "binds" if best["switch_binds"] else "does not bind"
+    return f"{best['chi_deg']:.0f} (off {100 * best['off_fraction']:.0f} %: {binds})"
+
+
+def flown_runs(seed: int, folder: str = "heldout") -> list[dict]:
+    """The student's runs from a seed's starts (only the folders whose flights finished: a
+    campaign writes summary.json at its end, runs.parquet after every task)."""
+    folders = sorted(HERE.glob(f"{folder}/heldout_s{seed}_*"))
+    return [r for f in folders if (f / "summary.json").exists()
             for r in read_runs(f / "runs.parquet")]
 
 
-def seed_lines(flown, references_of, *reference_folders) -> list[str]:
+def seed_lines(flown, references_of, *reference_folders, extra=None) -> list[str]:
+    """A row per case of the flown runs; extra(rows, runs), if given, adds a last cell."""
     rows = round10.rows_of(*reference_folders) + flown
     label = flown[0]["policy"].rsplit("/", 1)[-1] if flown else "student"
     out = []
     for case in sorted({r["case"] for r in flown}, key=lambda c: (len(c), c)):
         runs = [r for r in flown if r["case"] == case]
-        out.append(round10.line(rows, runs, references_of(rows, runs), label))
+        line = round10.line(rows, runs, references_of(rows, runs), label)
+        out.append(line if extra is None else f"{line} {extra(rows, runs)} |")
     return out
 
 
@@ -72,18 +91,50 @@ def generalist23_only(rows, runs):
                   "generalist23" in r["policy"]), "not flown"),)
 
 
+def behind_25(rows, runs):
+    """The references of the chi-40 flight: strategy 2's best, the rigid tether, and the
+    student's own flight behind 25 (the rule's) from the same starts."""
+    case = runs[0]["case"]
+    own = next((r["policy"] for r in rows if r["case"] == case and
+                r["policy"].startswith("equator:45:shield:25:")), "not flown")
+    if runs[0]["seed"] != 0:
+        return (own,)
+    best, rigid, _, _ = references(rows, runs)
+    return best, rigid, own
+
+
+def chi40_lines(seed: int) -> list[str]:
+    flown = flown_runs(seed, "heldout_chi40")
+    if not flown:
+        return []
+    rows = round10.rows_of(*(BASELINES if seed == 0 else ())) + flown_runs(seed) + flown
+    label = flown[0]["policy"].rsplit("/", 1)[-1]
+    return [round10.line(rows, flown, behind_25(rows, flown), f"{label} behind 40")]
+
+
 def main():
     columns = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
                "ratio to generalist23's flight", "ratio to the planner (16 starts)")
     out = ["# Round 25's first student on the 12 held-out designs (K = 32, 365 d, paired)",
            "", "## Seed 0's starts", "",
            "| flight | case | tumbles | median d | p95 peak [deg] | " + " | ".join(columns) +
-           " |", "|" + "---|" * (5 + len(columns))]
-    out += seed_lines(flown_runs(0), references, BASELINES, *GENERALIST23, PLANNER)
+           " | strategy 2's best stable chi |", "|" + "---|" * (6 + len(columns))]
+    out += seed_lines(flown_runs(0), references, *BASELINES, *GENERALIST23, PLANNER,
+                      extra=best_chi_cell)
     out += ["", "## Seed 1's starts", "",
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to generalist23's "
             "flight |", "|---|---|---|---|---|---|"]
     out += seed_lines(flown_runs(1), generalist23_only, *GENERALIST23_SEED1)
+    out += ["", "## Held-out 01 behind chi 40 (the limit rule on the corrected sweep; after "
+            "the rule's flights)", "",
+            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at "
+            "best chi | ratio to the rigid tether | ratio to its flight behind 25 |",
+            "|---|---|---|---|---|---|---|---|"]
+    out += chi40_lines(0)
+    out += ["", "Seed 1's starts:", "",
+            "| flight | case | tumbles | median d | p95 peak [deg] | ratio to its flight "
+            "behind 25 |", "|---|---|---|---|---|---|"]
+    out += chi40_lines(1)
     (HERE / "heldout.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
