@@ -177,7 +177,10 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     (the chi in [low, high], an agent's training range): its fastest stable chi
     (``best_stable_chi``); where no chi arrives in most starts but some never tumble, the
     widest of those; ``fallback`` where it tumbles at every chi. Returns {"case",
-    "chi_deg", "why"}."""
+    "chi_deg", "why", "open"}: ``open`` where the fastest stable chi is the widest swept
+    and below ``high``, so that a wider chi inside the range may be faster still (on
+    held-out 01, chi 25 was so, and chi 40 is 2.5 % faster); the limit is then the sweep's
+    widest, and the sweep should go wider."""
     inside = [r for r in rows if r["case"] == case and r["family"] == "strategy 2"
               and r["parameter"] is not None and low <= r["parameter"] <= high]
     if not inside:
@@ -186,11 +189,17 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     best = best_stable_chi(inside, case)
     chi_of = {r["policy"]: float(r["parameter"]) for r in inside}
     if best["best"] is not None:
-        return {"case": case, "chi_deg": best["chi_deg"], "why": "fastest stable"}
+        if not best["bracketed"] and best["chi_deg"] < high:
+            return {"case": case, "chi_deg": best["chi_deg"], "open": True,
+                    "why": f"fastest stable but the widest swept; a wider chi up to "
+                           f"{high:g} may be faster, sweep wider"}
+        return {"case": case, "chi_deg": best["chi_deg"], "why": "fastest stable",
+                "open": False}
     if best["untumbled"]:
         return {"case": case, "chi_deg": max(chi_of[p] for p in best["untumbled"]),
-                "why": "widest never tumbling (none arrives in most starts)"}
-    return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi"}
+                "why": "widest never tumbling (none arrives in most starts)", "open": False}
+    return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi",
+            "open": False}
 
 
 def seed_groups(rows) -> dict:

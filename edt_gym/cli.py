@@ -359,7 +359,8 @@ def _add_limits(sub):
                        "chi: the limit to fly an agent trained over switch limits behind "
                        "(campaigns.analysis.flight_limit): strategy 2's fastest stable chi; "
                        "where none arrives but some never tumble, the widest of those; "
-                       "else the fallback. Prints the shield specs to fly.")
+                       "else the fallback. Prints the shield specs to fly, and says where "
+                       "the fastest stable chi is the widest swept (sweep wider there).")
     p.add_argument("folders", nargs="+", type=Path, help="campaign folders")
     p.add_argument("--range", nargs=2, type=float, default=(8.0, 30.0), metavar=("LOW", "HIGH"),
                    help="the agent's training range of limits [deg] (8 30)")

@@ -449,7 +449,9 @@ def test_the_flight_limit_follows_strategy_2s_sweep():
     """Per design: strategy 2's fastest stable chi (design 01: 20 is faster than 12, 25
     tumbles once); where nothing arrives, the widest never-tumbling chi (design 02: 12,
     since 16 tumbles); the fallback where every chi tumbles (design 03); chi outside the
-    training range is not considered (design 01 with range 8-15: 12), and a design
+    training range is not considered (design 01 with range 8-15: 12, which is then the
+    widest inside the range and so left open), a fastest stable chi that is the widest
+    swept is marked open unless it is the range's top (design 04: 20), and a design
     without strategy 2 inside the range is refused."""
     from campaigns.analysis import flight_limit
 
@@ -464,9 +466,17 @@ def test_the_flight_limit_follows_strategy_2s_sweep():
                  _row("s2:16", "strategy 2", "design 02", k, math.nan, 80.0, parameter=16.0,
                       tumbled=k == 0),
                  _row("s2:12", "strategy 2", "design 03", k, math.nan, 90.0, parameter=12.0,
-                      tumbled=True)]
-    assert flight_limit(rows, "design 01")["chi_deg"] == 20.0
-    assert flight_limit(rows, "design 01", 8.0, 15.0)["chi_deg"] == 12.0
+                      tumbled=True),
+                 _row("s2:12", "strategy 2", "design 04", k, 100.0, 20.0, parameter=12.0),
+                 _row("s2:20", "strategy 2", "design 04", k, 90.0, 30.0, parameter=20.0)]
+    bracketed = flight_limit(rows, "design 01")
+    assert bracketed["chi_deg"] == 20.0 and not bracketed["open"]
+    inside = flight_limit(rows, "design 01", 8.0, 15.0)
+    assert inside["chi_deg"] == 12.0 and inside["open"]
+    widest_swept = flight_limit(rows, "design 04", 8.0, 45.0)
+    assert widest_swept["chi_deg"] == 20.0 and widest_swept["open"]
+    assert "sweep wider" in widest_swept["why"] and "up to 45" in widest_swept["why"]
+    assert not flight_limit(rows, "design 04", 8.0, 20.0)["open"]  # the range's top
     widest = flight_limit(rows, "design 02")
     assert widest["chi_deg"] == 12.0 and widest["why"].startswith("widest")
     assert flight_limit(rows, "design 03", fallback=18.0)["chi_deg"] == 18.0
@@ -571,7 +581,9 @@ def test_edt_gym_limits_reads_the_committed_held_out_sweep(capsys):
     """`edt-gym limits` over strategy 2's committed held-out sweep (32 starts of chi 5-25)
     names, within the range 8-30, the limits of the design table's best stable chi, the
     widest never-tumbling chi where nothing arrives (06: 25, 08: 8) and the fallback 20
-    where every chi tumbles (04, 05)."""
+    where every chi tumbles (04, 05). There 01's and 07's fastest stable chi (25) is the
+    widest swept, and it says so; with round 25's wider sweep (chi 30-70) and the range
+    8-45, 01's limit is 40 and 07's stays 25, neither open."""
     from edt_gym.cli import REPO, main
 
     folder = REPO / "results/campaigns/designs32/sources/designs32_baselines"
@@ -584,3 +596,13 @@ def test_edt_gym_limits_reads_the_committed_held_out_sweep(capsys):
                    "design 10": "8", "design 11": "12", "design 12": "12"}
     assert main(["limits", str(folder), "--range", "30", "40"]) == 2
     assert "no strategy 2 run with chi in [30, 40]" in capsys.readouterr().err
+    assert main(["limits", str(folder)]) == 0
+    open_ = {line.split(": ", 1)[0] for line in capsys.readouterr().out.splitlines()
+             if "sweep wider" in line}
+    assert open_ == {"design 01", "design 07"}
+    wide = REPO / "results/campaigns/designs32/sources/designs32_s2wide"
+    assert main(["limits", str(folder), str(wide), "--range", "8", "45"]) == 0
+    lines = {line.split(": ", 1)[0]: line for line in capsys.readouterr().out.splitlines()}
+    assert lines["design 01"].endswith("shield:40:RUN")
+    assert lines["design 07"].endswith("shield:25:RUN")
+    assert "sweep wider" not in lines["design 01"] + lines["design 07"]
