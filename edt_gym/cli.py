@@ -4,6 +4,8 @@
     edt-gym report FOLDER ...         one report over campaigns of the same starts
     edt-gym train --algo ppo          one training run (a resumable run folder)
     edt-gym sweep ppo:hinge40 ...     training sweeps on Ray Tune (algo x variant x seed)
+    edt-gym widen FOLDER ...          a strategy 2 sweep widened until its best chi is bracketed
+    edt-gym limits FOLDER ...         the switch limit per design from strategy 2's sweep
     edt-gym reproduce                 the paper's Tables 3 and 4
     edt-gym benchmark [SECTION ...]   speed figures (medians after compilation)
 
@@ -387,6 +389,51 @@ def _run_limits(args) -> int:
     return 0
 
 
+def _add_widen(sub):
+    p = sub.add_parser("widen", help="widen a chi sweep until its fastest stable chi is bracketed",
+                       description="Of finished campaign folders with strategy 2 (or 1) over "
+                       "several chi, from the same starts: on every case whose fastest stable "
+                       "chi is the widest swept, fly the next wider chi (widest + --step, at "
+                       "most --high) from the same starts, and again, until a wider chi than "
+                       "the fastest stable has been flown (it tumbled or was slower) or --high "
+                       "is reached (campaigns.widen). Each added chi is a campaign folder in "
+                       "--out; widen.json lists per case the chi flown and the fastest stable. "
+                       "Feed the folders with the sources to edt-gym limits or report.")
+    p.add_argument("folders", nargs="+", type=Path, help="campaign folders (one start set)")
+    p.add_argument("--step", type=float, default=5.0, help="[deg] between added chi (5)")
+    p.add_argument("--high", type=float, default=70.0, help="[deg] the widest chi to fly (70)")
+    p.add_argument("--family", choices=("strategy2", "strategy1"), default="strategy2")
+    p.add_argument("--out", type=Path, default=Path("runs") / "widen",
+                   help="folder of the added campaigns (runs/widen)")
+    p.add_argument("--address", default=None, help="a Ray cluster's address")
+    p.add_argument("--executor", choices=("ray", "inline"), default="inline",
+                   help="inline (the default): in this process; ray: each added chi's "
+                        "starts in batches on Ray")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_run_widen)
+
+
+def _run_widen(args) -> int:
+    from campaigns.policies import DIRECT
+    from campaigns.widen import widen_sweep
+
+    report = widen_sweep(args.folders, args.out, args.step, args.high,
+                         DIRECT[args.family][0], args.executor, args.address,
+                         not args.quiet)
+    for c in report["cases"]:
+        flown = ", ".join(f"{x:g}" for x in c["chi_flown"])
+        if c["best"] is None:
+            verdict = "no stable chi (not widened)"
+        else:
+            verdict = (f"fastest stable chi {c['chi_deg']:g} "
+                       f"({c['median_days']:.1f} d, off {100 * c['off_fraction']:.1f} %), "
+                       + ("bracketed" if c["bracketed"] else f"at the top ({args.high:g})"))
+        added = f"; added {len(c['added'])}" if c["added"] else ""
+        print(f"{c['case']}: chi {flown}: {verdict}{added}")
+    print(f"wrote {args.out / 'widen.json'}")
+    return 0
+
+
 # ---------------------------------------------------------------- reproduce
 
 
@@ -444,8 +491,8 @@ def parser() -> argparse.ArgumentParser:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = ap.add_subparsers(dest="command", required=True)
-    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_select, _add_limits,
-                _add_reproduce, _add_benchmark):
+    for add in (_add_evaluate, _add_report, _add_train, _add_sweep, _add_select, _add_widen,
+                _add_limits, _add_reproduce, _add_benchmark):
         add(sub)
     return ap
 

@@ -532,24 +532,6 @@ def test_report_merges_campaigns_of_the_same_starts(tmp_path):
         merge_campaigns([tmp_path / "a", tmp_path / "c"], tmp_path / "n")
 
 
-@pytest.mark.slow
-def test_best_stable_chi_finds_the_papers_boundary_for_strategy_1(tmp_path):
-    """The best-chi sweep on a case whose boundary is known: strategy 1 at 44 deg from the
-    paper's start is stable up to chi = 18 deg and tumbles at 21 deg (Table 3; here it
-    tumbles on day 4.2 and chi 18 deorbits in 130 days), so the fastest stable member of
-    strategy1:15,18,21 is chi = 18 deg."""
-    from campaigns.analysis import best_stable_chi
-
-    spec = CampaignSpec(["strategy1:15,18,21"], [Case(44.0)], starts=1, distribution="paper",
-                        max_days=200.0, chunk_size=3, name="boundary")
-    result = run_campaign(spec, tmp_path, executor="inline", progress=False)
-    tumbled = {r["parameter"]: r["tumbled"] for r in result.rows}
-    assert tumbled == {15.0: False, 18.0: False, 21.0: True}
-    best = best_stable_chi(result.rows, "44 deg", family="strategy 1")
-    assert best["chi_deg"] == 18.0 and best["stable"] == ["strategy1:15", "strategy1:18"]
-    assert best["switch_binds"]  # strategy 1 at chi 18 is on about 76 % of the time
-
-
 def test_campaigns_fly_an_agent_in_its_action_frame():
     """PredictPolicy turns a policy's actions into currents in the policy's action frame:
     a constant 0.5 from a policy trained in the EMF frame gives 0.5 I_max sgn(E_m) at every

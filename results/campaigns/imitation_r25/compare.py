@@ -35,8 +35,12 @@ tilt_r20 = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(tilt_r20)
 round10 = tilt_r20.round10
 
-BASELINES = (CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
-             CAMPAIGNS / "designs32" / "sources" / "designs32_s2wide")
+SWEEPS = CAMPAIGNS / "designs32" / "sources"
+BASELINES = (SWEEPS / "designs32_baselines", SWEEPS / "designs32_s2wide")
+FINE = {"design 07": SWEEPS / "designs32_s2fine07", "design 10": SWEEPS / "designs32_s2fine10"}
+"""Strategy 2 at every degree beside the best chi where the switch binds (07: 22-28, 10:
+6-11), flown after the held-out flights as a check of the reference's robustness; the
+held-out table keeps the reference the rule was written against (BASELINES)."""
 GENERALIST23 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
     "heldout_s0_g23wq45_*")))
 GENERALIST23_SEED1 = tuple(sorted((CAMPAIGNS / "validation_r22" / "heldout").glob(
@@ -112,6 +116,34 @@ def chi40_lines(seed: int) -> list[str]:
     return [round10.line(rows, flown, behind_25(rows, flown), f"{label} behind 40")]
 
 
+def fine_lines() -> list[str]:
+    """Per design with a finer sweep: the student's paired ratio to strategy 2 at each chi
+    near the best (the finer sweep's and the baseline's), seed 0's starts."""
+    flown = flown_runs(0)
+    out = []
+    for case, folder in FINE.items():
+        if not (folder / "summary.json").exists():
+            continue
+        sweep = round10.rows_of(*BASELINES, folder)
+        rows = sweep + flown
+        runs = [r for r in flown if r["case"] == case]
+        chis = sorted({r["parameter"] for r in round10.rows_of(folder)} |
+                      {float(best_stable_chi(round10.rows_of(*BASELINES), case)["chi_deg"])})
+        best = best_stable_chi(sweep, case)
+        for chi in chis:
+            spec = f"strategy2:{chi:g}"
+            mine = [r for r in sweep if r["case"] == case and r["policy"] == spec]
+            s = round10.policy_summary(mine)
+            days = s["days_osculating_median"]
+            mark = " (fastest stable)" if spec == best["best"] else ""
+            out.append(f"| {case} | {chi:g}{mark} | {s['tumbles']} / {s['runs']} | "
+                       f"{'-' if days is None else f'{days:.1f}'} | "
+                       f"{100 * (1 - s['on_fraction_median']):.0f} % | "
+                       f"{s['peak_libration_p95']:.1f} | "
+                       f"{round10.cell(rows, runs[0]['policy'], spec, case)} |")
+    return out
+
+
 def main():
     columns = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
                "ratio to generalist23's flight", "ratio to the planner (16 starts)")
@@ -135,6 +167,11 @@ def main():
             "| flight | case | tumbles | median d | p95 peak [deg] | ratio to its flight "
             "behind 25 |", "|---|---|---|---|---|---|"]
     out += chi40_lines(1)
+    out += ["", "## Strategy 2 on a finer grid beside its best chi (after the held-out "
+            "flights, a check of the reference)", "",
+            "| case | strategy 2's chi | tumbles | median d | off-time | p95 peak [deg] | "
+            "the student's ratio to it |", "|---|---|---|---|---|---|---|"]
+    out += fine_lines()
     (HERE / "heldout.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
