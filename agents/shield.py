@@ -9,6 +9,8 @@ switch keeps those systems flying (at chi 5 on the validation design 02, peaks o
 38-41 deg over 20 days). The shield is that switch and nothing else: the same compiled
 decision function (``edt_gym.actions.energy_switch``), with the agent's current as the
 candidate; ``EDTDeorbit-v1``'s ``switch_chi_deg`` applies the same function in training.
+With ``roll_chi_deg`` the roll has a limit of its own (``split_energy_switch``; at flight
+only): on near-polar orbits the roll makes the EMF and the pitch only costs.
 
 With an energy cap (``energy_cap_deg``, the energy of a pure pitch libration of that
 amplitude; ``switch_energy_cap_deg`` in training) the switch also withholds every current
@@ -35,6 +37,7 @@ from edt_gym.actions import (
     drag_fractions,
     energy_switch,
     inclination_energy_cap,
+    split_energy_switch,
 )
 from edt_gym.core.libration import pitch_amplitude_energy
 from edt_gym.params import check_range
@@ -51,7 +54,8 @@ class SwitchShield:
 
     def __init__(self, agent, chi_deg: float, name: str | None = None,
                  energy_cap_deg: float = 0.0, cap_high_authority: bool = False,
-                 low_authority_cap_deg: float = 0.0, low_inclination_cap_deg: float = 0.0):
+                 low_authority_cap_deg: float = 0.0, low_inclination_cap_deg: float = 0.0,
+                 roll_chi_deg: float = 0.0):
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
@@ -81,6 +85,10 @@ class SwitchShield:
             raise ValueError("shield low_inclination_cap_deg > 0 is the high-authority cap's "
                              "level near the equator: it needs cap_high_authority = True")
         self._low_inclination_cap = pitch_amplitude_energy(self.low_inclination_cap_deg)
+        self.roll_chi_deg = check_range("shield roll_chi_deg", roll_chi_deg, 0.0, 90.0,
+                                        high_open=True)
+        """[deg] a limit of the roll's own (0: none): the switch is then
+        ``edt_gym.actions.split_energy_switch``, chi_deg the pitch's limit."""
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""
@@ -130,7 +138,13 @@ class SwitchShield:
         candidates = a[:, 0].astype(np.float64)
         if self.action_frame == "emf":
             candidates = candidates * np.sign(batch[:, obs_layout.INDEX["emf"]])
-        allowed = energy_switch(candidates, batch, chis, self._energy_caps(batch))
+        if self.roll_chi_deg:
+            allowed = split_energy_switch(candidates, batch, chis,
+                                          np.full(batch.shape[0],
+                                                  math.radians(self.roll_chi_deg)),
+                                          self._energy_caps(batch))
+        else:
+            allowed = energy_switch(candidates, batch, chis, self._energy_caps(batch))
         self.decisions += int(np.count_nonzero(candidates))
         self.switched_off += int(np.count_nonzero(~allowed))
         a[~allowed, 0] = 0.0
@@ -152,6 +166,8 @@ class SwitchShield:
         summary |= {"shield_chi_deg": self.chi_deg,
                    "withheld_fraction": self.switched_off / self.decisions if self.decisions
                    else 0.0}
+        if self.roll_chi_deg:
+            summary["shield_roll_chi_deg"] = self.roll_chi_deg
         if self.energy_cap_deg:
             summary["shield_energy_cap_deg"] = self.energy_cap_deg
         if self.cap_high_authority:

@@ -35,6 +35,11 @@ in any worker, and the families they belong to (for fronts and sweeps).
   (``edt_gym.actions.inclination_energy_cap``; the env's
   ``switch_energy_cap_low_inclination_deg``, here at flight only), in the family
   '... (equator cap DEG)'.
+- ``roll:DEG:SHIELDED``: a shielded agent (any spec above that flies behind the shield) or
+  strategy 2 (``roll:DEG:strategy2:CHI``) with the switch split by angle: the pitch within
+  the shield's chi, the roll within DEG, each angle beyond its limit passing only the
+  currents that take energy out of it (``edt_gym.actions.split_energy_switch``), in the
+  family '... (roll limit DEG)'.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -104,17 +109,22 @@ def split_cap(spec: str) -> tuple[str, str] | None:
     return _split_wrapper(spec, "cap")
 
 
+def split_roll(spec: str) -> tuple[str, str] | None:
+    """(DEG text, SHIELDED spec) of a ``roll:DEG:SHIELDED`` spec; None for any other."""
+    return _split_wrapper(spec, "roll")
+
+
 def split_equator(spec: str) -> tuple[str, str] | None:
     """(DEG text, SHIELDED spec) of an ``equator:DEG:SHIELDED`` spec; None for any other."""
     return _split_wrapper(spec, "equator")
 
 
 def unwrap(spec: str) -> tuple[str, str]:
-    """(the ``cap:DEG:`` and ``equator:DEG:`` prefixes of a spec, the spec they wrap): ('',
-    spec) for a spec without them."""
+    """(the ``roll:DEG:``, ``cap:DEG:`` and ``equator:DEG:`` prefixes of a spec, the spec
+    they wrap): ('', spec) for a spec without them."""
     prefix, inner = "", str(spec)
     while True:
-        for head in ("cap", "equator"):
+        for head in ("roll", "cap", "equator"):
             wrapped = _split_wrapper(inner, head)
             if wrapped:
                 prefix, inner = f"{prefix}{head}:{wrapped[0]}:", wrapped[1]
@@ -153,10 +163,9 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "rigid tether", None, "rigid tether")
     if head in ("tilt", "planner"):
         return _describe_switched_law(head, rest, s, spec)
-    if head == "cap":
-        return _describe_cap(s, spec)
-    if head == "equator":
-        return _describe_equator(s, spec)
+    if head in ("cap", "equator", "roll"):
+        return {"cap": _describe_cap, "equator": _describe_equator,
+                "roll": _describe_roll}[head](s, spec)
     if head == "shield":
         chi_text, agent = split_shield(s)
         if not agent:
@@ -250,6 +259,23 @@ def _describe_equator(s: str, spec: str) -> PolicySpec:
         if " near the equator" in inner.label else inner.label[:-1]
     return PolicySpec(s, f"{inner.family} (equator cap {deg:g})", inner.parameter,
                       f"{label}; {deg:g} near the equator at flight)")
+
+
+def _describe_roll(s: str, spec: str) -> PolicySpec:
+    """A ``roll:DEG:SHIELDED`` spec: the shielded agent's or strategy 2's switch split by
+    angle, the roll's limit DEG."""
+    deg_text, inner_spec = split_roll(s)
+    deg = check_range("roll limit", _number(deg_text, spec), 0.0, 90.0, low_open=True,
+                      high_open=True)
+    head = inner_spec.partition(":")[0] if inner_spec else ""
+    inner = describe(inner_spec) if head not in ("", "roll", *LAWS) or \
+        head == "strategy2" else None
+    if inner is None or not (head == "strategy2" or "(shield)" in inner.family):
+        raise ValueError(f"policy {spec!r}: the roll limit splits a switch; write "
+                         "roll:DEG:strategy2:CHI or roll:DEG:SHIELDED (shield:CHI:AGENT, "
+                         "or it behind cap: or equator:)")
+    return PolicySpec(s, f"{inner.family} (roll limit {deg:g})", inner.parameter,
+                      f"{inner.label}, roll limit {deg:g}")
 
 
 def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
@@ -354,6 +380,19 @@ def build(spec: str, max_current: float = 0.1):
         inner = build(inner_spec, max_current)
         return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
                             True, inner.low_authority_cap_deg, float(deg_text))
+    if head == "roll":
+        from agents.shield import SwitchShield
+
+        deg_text, inner_spec = split_roll(s)
+        if inner_spec.startswith("strategy2:"):
+            from baselines.direct import FullCandidate
+
+            return SwitchShield(FullCandidate("emf"), desc.parameter, desc.label,
+                                roll_chi_deg=float(deg_text))
+        inner = build(inner_spec, max_current)
+        return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
+                            inner.cap_high_authority, inner.low_authority_cap_deg,
+                            inner.low_inclination_cap_deg, float(deg_text))
     if head == "shield":
         from agents.shield import SwitchShield
 

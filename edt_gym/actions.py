@@ -16,7 +16,8 @@ defined, for the environments and for the campaigns that fly trained agents.
 ``energy_switch`` is the paper's energy switch (MODEL.md section 8, the physical test) on
 any candidate current: the env's ``switch_chi_deg`` and the campaigns' shield
 (``agents.shield.SwitchShield``) both apply it, to the same observation, so that an agent
-trained behind the switch flies behind the same decisions.
+trained behind the switch flies behind the same decisions. ``split_energy_switch`` is its
+variant with a limit per angle (the shield's ``roll_chi_deg``).
 """
 
 from __future__ import annotations
@@ -197,6 +198,14 @@ def action_currents(actions, max_currents, emf, frame: str, obs=None) -> np.ndar
 
 
 @nb.njit(cache=True)
+def _pumps_at_cap(c, theta, phi, theta_rate, phi_rate, b_theta, b_phi, cap):
+    """Whether the energy cap (0: none) withholds current c: its torque would add energy
+    to a libration at or above the cap."""
+    return cap > 0.0 and c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and \
+        libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= cap
+
+
+@nb.njit(cache=True)
 def energy_switch(candidates, obs, chis, energy_caps):
     """(N,) bool: which candidate currents (N,) (any unit; only the sign matters) the
     energy switch with limits chis (N,) [rad] (each episode's) lets through, given the
@@ -229,8 +238,39 @@ def energy_switch(candidates, obs, chis, energy_caps):
         allowed[j] = direct_current(
             KIND_CONSTANT_SWITCHED, c, chis[j], TEST_PHYSICAL, theta, phi, theta_rate,
             phi_rate, np.float64(o[7]) * EMF_SCALE, b_theta, b_phi) != 0.0
-        if allowed[j] and energy_caps[j] > 0.0 and \
-                c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and \
-                libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= energy_caps[j]:
+        if allowed[j] and _pumps_at_cap(c, theta, phi, theta_rate, phi_rate, b_theta, b_phi,
+                                        energy_caps[j]):
+            allowed[j] = False
+    return allowed
+
+
+@nb.njit(cache=True)
+def split_energy_switch(candidates, obs, pitch_chis, roll_chis, energy_caps):
+    """(N,) bool: ``energy_switch`` with a limit per angle. Each angle beyond its limit
+    (|theta| > pitch_chis, |phi| > roll_chis [rad], each row's) lets through only the
+    currents whose Lorentz torque takes energy out of that angle (c b_theta theta_dot < 0,
+    c b_phi phi_dot < 0); within both limits every current passes. The paper's switch
+    tests the two angles' sum: on near-polar orbits a drag current held while it pumps
+    the pitch (the roll's EMF sets its sign) makes the pitch join the roll past chi 25
+    on held-out 07, and the work a day falls, while the roll, which makes the EMF there,
+    could grow further. A row whose roll limit is 0 is ``energy_switch``'s; energy_caps
+    as there."""
+    allowed = energy_switch(candidates, obs, pitch_chis, energy_caps)
+    for j in range(candidates.shape[0]):
+        c = candidates[j]
+        if c == 0.0 or pitch_chis[j] <= 0.0 or roll_chis[j] <= 0.0:
+            continue  # energy_switch's decision stands
+        o = obs[j]
+        theta = np.float64(o[0]) * ANGLE_SCALE
+        phi = np.float64(o[1]) * ANGLE_SCALE
+        theta_rate = np.float64(o[2])
+        phi_rate = np.float64(o[3])
+        b_theta = np.float64(o[8]) * FIELD_SCALE
+        b_phi = np.float64(o[9]) * FIELD_SCALE
+        pitch_ok = abs(theta) <= pitch_chis[j] or c * b_theta * theta_rate < 0.0
+        roll_ok = abs(phi) <= roll_chis[j] or c * b_phi * phi_rate < 0.0
+        allowed[j] = pitch_ok and roll_ok
+        if allowed[j] and _pumps_at_cap(c, theta, phi, theta_rate, phi_rate, b_theta, b_phi,
+                                        energy_caps[j]):
             allowed[j] = False
     return allowed
