@@ -23,6 +23,13 @@ is at least 2 and whose orbit lies within 30 deg of the equatorial plane, named 
 07-09"), adds the regime where the switch binds hardest and the Lorentz torque is a pitch
 torque: the six validation designs have one such design (03), the held-out set two (05, 10).
 It was added in validation round 18 (``results/campaigns/validation_r18/PROTOCOL.md``).
+
+A fourth, the polar validation designs (``validation_polar_designs.json``,
+``draw_polar_validation_designs()``: 4 of the candidates of seed 2042 whose orbit lies
+within 20 deg of polar and whose C_u I_max is 0.08-0.6, named "validation 10-13"), is
+the class where the roll makes the EMF and the switch split by angle is flown (round 26,
+``results/campaigns/roll_r26/PROTOCOL.md``); the six validation designs have none of it,
+the held-out set one (07).
 """
 
 from __future__ import annotations
@@ -47,6 +54,11 @@ EQUATORIAL_COUNT = 3
 EQUATORIAL_FILE = Path(__file__).resolve().parent / "validation_equatorial_designs.json"
 EQUATORIAL_MIN_AUTHORITY = 2.0
 EQUATORIAL_MAX_TILT_DEG = 30.0
+POLAR_SEED = 2042
+POLAR_COUNT = 4
+POLAR_FILE = Path(__file__).resolve().parent / "validation_polar_designs.json"
+POLAR_MAX_TILT_DEG = 20.0
+POLAR_AUTHORITY = (0.08, 0.6)
 MIN_ESTIMATED_DAYS = 20.0
 MAX_ESTIMATED_DAYS = 160.0
 CANDIDATES = 4000
@@ -189,6 +201,30 @@ def equatorial_validation_designs() -> list[dict]:
     return json.loads(EQUATORIAL_FILE.read_text())["designs"]
 
 
+def is_polar_moderate_current(design: dict) -> bool:
+    """An orbit within POLAR_MAX_TILT_DEG of polar and C_u I_max within POLAR_AUTHORITY:
+    where the roll's EMF deorbits, the paper's switch binds, and the roll limit was
+    explored without a tumble (round 26)."""
+    low, high = POLAR_AUTHORITY
+    return abs(design["inclination_deg"] - 90.0) <= POLAR_MAX_TILT_DEG and \
+        low <= design["control_authority"] <= high
+
+
+def draw_polar_validation_designs() -> list[dict]:
+    """The polar validation designs: drawn as the others, from their own seed, among the
+    near-polar moderate-current candidates, and named "validation 10" onwards."""
+    designs = draw_designs(POLAR_COUNT, POLAR_SEED, is_polar_moderate_current)
+    first = VALIDATION_COUNT + EQUATORIAL_COUNT + 1
+    for k, d in enumerate(designs):
+        d["name"] = f"validation {first + k:02d}"
+    return designs
+
+
+def polar_validation_designs() -> list[dict]:
+    """The committed polar validation designs."""
+    return json.loads(POLAR_FILE.read_text())["designs"]
+
+
 def paper_validation_name(inclination_deg: float) -> str:
     """The name of the paper's system at an inclination flown as a validation case (from
     round 14, ``results/campaigns/validation_r14/PROTOCOL.md``): the rule chooses on the
@@ -197,7 +233,8 @@ def paper_validation_name(inclination_deg: float) -> str:
 
 
 DESIGN_SETS = {"heldout": heldout_designs, "validation": validation_designs,
-               "validation-equatorial": equatorial_validation_designs}
+               "validation-equatorial": equatorial_validation_designs,
+               "validation-polar": polar_validation_designs}
 """The design sets by name: the held-out set, flown by a chosen seed, and the validation
 sets, on which the seed is chosen."""
 
@@ -224,6 +261,18 @@ def write_equatorial_validation_designs(path: Path = EQUATORIAL_FILE) -> Path:
                                       "seed or flight configuration is chosen on them, never "
                                       "on the held-out designs",
                              "designs": draw_equatorial_validation_designs()})
+
+
+def write_polar_validation_designs(path: Path = POLAR_FILE) -> Path:
+    """Write the polar validation set (done once, before any flight on it)."""
+    from edt_gym.io import write_json
+
+    return write_json(path, {"about": "polar validation designs of the generalist's flight "
+                                      "(campaigns.designs.draw_polar_validation_designs(): "
+                                      f"draw_designs({POLAR_COUNT}, {POLAR_SEED}, "
+                                      "is_polar_moderate_current)); the roll limit's rule is "
+                                      "validated on them, never on the held-out designs",
+                             "designs": draw_polar_validation_designs()})
 
 
 def write_heldout_designs(path: Path = HELDOUT_FILE) -> Path:

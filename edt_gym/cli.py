@@ -94,13 +94,15 @@ reference, at 44 and 65 deg, K = 16 random starts.""")
                    help="fly the held-out designs (campaigns/heldout_designs.json) instead "
                         "of the paper's system at --inclinations: all of them, or those "
                         "numbered (--designs 02 07)")
-    p.add_argument("--design-set", choices=("heldout", "validation", "validation-equatorial"),
+    p.add_argument("--design-set", choices=("heldout", "validation", "validation-equatorial",
+                                             "validation-polar"),
                    default="heldout",
                    help="which designs --designs flies: the held-out set (the default), "
                         "the validation set a generalist's seed is chosen on "
                         "(campaigns/validation_designs.json) or the equatorial validation "
                         "set beside it (campaigns/validation_equatorial_designs.json, "
-                        "validation 07-09)")
+                        "validation 07-09) or the polar one "
+                        "(campaigns/validation_polar_designs.json, validation 10-13)")
     p.add_argument("--paper-validation", action="store_true",
                    help="name the paper's system at --inclinations as validation cases "
                         "('validation paper 44 deg'), which edt-gym select chooses on "
