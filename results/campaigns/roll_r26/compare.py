@@ -31,10 +31,13 @@ HORIZON = 200.0
 """[d] the validation campaigns' max_days: a median that does not arrive counts as it."""
 
 
-def runs_of(*folders) -> list[dict]:
+def runs_of(*folders, finished_only: bool = True) -> list[dict]:
+    """The runs of the folders; with finished_only, only of those whose campaign finished
+    (a campaign writes summary.json at its end; designs32's baseline sweep was committed
+    without one)."""
     rows = []
     for f in folders:
-        if (Path(f) / "summary.json").exists():
+        if not finished_only or (Path(f) / "summary.json").exists():
             rows += read_runs(Path(f) / "runs.parquet")
     return rows
 
@@ -152,7 +155,8 @@ def heldout() -> list[str]:
             continue
         shipped = runs_of(ROUND25 / f"heldout_s{seed}_d25r0s0_07")
         sweep = runs_of(SWEEPS / "designs32_baselines", SWEEPS / "designs32_s2wide",
-                        SWEEPS / "designs32_s2fine07") if seed == 0 else []
+                        SWEEPS / "designs32_s2fine07", finished_only=False) \
+            if seed == 0 else []
         rows = [r for r in sweep + shipped if r["case"] == "design 07"] + flown
         g25 = shipped[0]["policy"] if shipped else None
         best = best_stable_chi(rows, "design 07")["best"] if sweep else None
