@@ -84,8 +84,22 @@ def strategy2_cell(rows, case) -> str:
     return f"{best['chi_deg']:g} (off {100 * best['off_fraction']:.0f} %)"
 
 
+EXPLORATIONS = {
+    "explore": "Explorations (seed 2040's designs, K = 8, seed 5, 200 d; the rule's tuning)",
+    "explore2": "Explorations after the held-out flight (seed 2043's near-polar designs with "
+                "a heavy sub-satellite, K = 8, seed 5, 200 d; no held-out design flown)",
+    "explore3": "Explorations after the held-out flight (seed 2044's, drawn as seed 2043's)"}
+
+
 def explorations() -> list[str]:
-    rows = runs_of(HERE / "explorations" / "explore")
+    out = []
+    for folder, title in EXPLORATIONS.items():
+        out += exploration(HERE / "explorations" / folder, title)
+    return out
+
+
+def exploration(folder, title) -> list[str]:
+    rows = runs_of(folder)
     if not rows:
         return []
 
@@ -96,10 +110,10 @@ def explorations() -> list[str]:
     def refs(rows, case):
         return (best_stable_chi(rows, case)["best"],)
 
-    out = ["## Explorations (seed 2040's designs, K = 8, seed 5, 200 d; tuning)", ""]
+    out = [f"## {title}", ""]
     out += [f"- {c}: strategy 2's fastest stable chi {strategy2_cell(rows, c)}"
             for c in sorted({r["case"] for r in rows})]
-    return out + [""] + table(rows, flights, refs, ("ratio to strategy 2 at best chi",))
+    return out + [""] + table(rows, flights, refs, ("ratio to strategy 2 at best chi",)) + [""]
 
 
 def geometric_mean_days(rows, policies_of) -> tuple[float, int, int]:
