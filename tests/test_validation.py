@@ -73,6 +73,39 @@ def test_equatorial_validation_designs_are_their_draw_strong_current_and_near_th
         draw_designs(3, 2028, keep=lambda d: d["control_authority"] > 1e6)
 
 
+def test_polar_validation_designs_are_their_draw_near_polar_and_of_moderate_current():
+    """The committed file is draw_polar_validation_designs() (4 of seed 2042's candidates
+    within 20 deg of polar with C_u I_max 0.08-0.6), named validation 10-13, inside the
+    training ranges, none of them a design of another set; of the held-out designs only 07
+    is in the class (round 26's protocol)."""
+    from agents.config import load_hyperparams
+    from campaigns.designs import (
+        DESIGN_SETS,
+        draw_polar_validation_designs,
+        equatorial_validation_designs,
+        heldout_designs,
+        is_polar_moderate_current,
+        polar_validation_designs,
+        validation_designs,
+    )
+
+    committed = polar_validation_designs()
+    assert committed == json.loads(json.dumps(draw_polar_validation_designs()))
+    assert [d["name"] for d in committed] == [f"validation {k}" for k in (10, 11, 12, 13)]
+    assert DESIGN_SETS["validation-polar"]() == committed
+    others = heldout_designs() + validation_designs() + equatorial_validation_designs()
+    assert not {d["main_mass"] for d in others} & {d["main_mass"] for d in committed}
+    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
+    for d in committed:
+        assert abs(d["inclination_deg"] - 90.0) <= 20.0, d["name"]
+        assert 0.08 <= d["control_authority"] <= 0.6, d["name"]
+        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
+                    "initial_altitude", "inclination_deg", "f107"):
+            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
+    assert [d["name"] for d in heldout_designs() if is_polar_moderate_current(d)] == \
+        ["design 07"]
+
+
 def _row(policy, case, start, days, tumbled=False, status="ok"):
     return {"policy": policy, "case": case, "start": start, "status": status,
             "days_goal_osculating": days, "tumbled": tumbled}
