@@ -198,11 +198,30 @@ def action_currents(actions, max_currents, emf, frame: str, obs=None) -> np.ndar
 
 
 @nb.njit(cache=True)
-def _pumps_at_cap(c, theta, phi, theta_rate, phi_rate, b_theta, b_phi, cap):
-    """Whether the energy cap (0: none) withholds current c: its torque would add energy
-    to a libration at or above the cap."""
-    return cap > 0.0 and c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and \
-        libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= cap
+def _switch_passes(c, o, chi, roll_chi, cap):
+    """One row of the switch: whether candidate c passes on observation o with the limit
+    chi [rad] (the pitch's, where roll_chi > 0 gives the roll a limit of its own) and the
+    energy cap (0: none). See energy_switch and split_energy_switch."""
+    if c == 0.0 or chi <= 0.0:
+        return True
+    # obs entries are float32: promoted exactly, as observation.physical does.
+    theta = np.float64(o[0]) * ANGLE_SCALE
+    phi = np.float64(o[1]) * ANGLE_SCALE
+    theta_rate = np.float64(o[2])
+    phi_rate = np.float64(o[3])
+    b_theta = np.float64(o[8]) * FIELD_SCALE
+    b_phi = np.float64(o[9]) * FIELD_SCALE
+    if roll_chi > 0.0:
+        passes = (abs(theta) <= chi or c * b_theta * theta_rate < 0.0) and \
+            (abs(phi) <= roll_chi or c * b_phi * phi_rate < 0.0)
+    else:
+        passes = direct_current(
+            KIND_CONSTANT_SWITCHED, c, chi, TEST_PHYSICAL, theta, phi, theta_rate,
+            phi_rate, np.float64(o[7]) * EMF_SCALE, b_theta, b_phi) != 0.0
+    # The cap: no torque that adds energy to a libration at or above it.
+    return passes and not (
+        cap > 0.0 and c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and
+        libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= cap)
 
 
 @nb.njit(cache=True)
@@ -222,25 +241,9 @@ def energy_switch(candidates, obs, chis, energy_caps):
     the top within an orbit that way. With the cap, the current can raise h only while it is
     below the cap, and above it the libration gains energy only from the orbit
     (eccentricity, J2), not from the current."""
-    allowed = np.ones(candidates.shape[0], dtype=np.bool_)
+    allowed = np.empty(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
-        c = candidates[j]
-        if c == 0.0 or chis[j] <= 0.0:
-            continue
-        o = obs[j]
-        # obs entries are float32: promoted exactly, as observation.physical does.
-        theta = np.float64(o[0]) * ANGLE_SCALE
-        phi = np.float64(o[1]) * ANGLE_SCALE
-        theta_rate = np.float64(o[2])
-        phi_rate = np.float64(o[3])
-        b_theta = np.float64(o[8]) * FIELD_SCALE
-        b_phi = np.float64(o[9]) * FIELD_SCALE
-        allowed[j] = direct_current(
-            KIND_CONSTANT_SWITCHED, c, chis[j], TEST_PHYSICAL, theta, phi, theta_rate,
-            phi_rate, np.float64(o[7]) * EMF_SCALE, b_theta, b_phi) != 0.0
-        if allowed[j] and _pumps_at_cap(c, theta, phi, theta_rate, phi_rate, b_theta, b_phi,
-                                        energy_caps[j]):
-            allowed[j] = False
+        allowed[j] = _switch_passes(candidates[j], obs[j], chis[j], 0.0, energy_caps[j])
     return allowed
 
 
@@ -255,22 +258,8 @@ def split_energy_switch(candidates, obs, pitch_chis, roll_chis, energy_caps):
     on held-out 07, and the work a day falls, while the roll, which makes the EMF there,
     could grow further. A row whose roll limit is 0 is ``energy_switch``'s; energy_caps
     as there."""
-    allowed = energy_switch(candidates, obs, pitch_chis, energy_caps)
+    allowed = np.empty(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
-        c = candidates[j]
-        if c == 0.0 or pitch_chis[j] <= 0.0 or roll_chis[j] <= 0.0:
-            continue  # energy_switch's decision stands
-        o = obs[j]
-        theta = np.float64(o[0]) * ANGLE_SCALE
-        phi = np.float64(o[1]) * ANGLE_SCALE
-        theta_rate = np.float64(o[2])
-        phi_rate = np.float64(o[3])
-        b_theta = np.float64(o[8]) * FIELD_SCALE
-        b_phi = np.float64(o[9]) * FIELD_SCALE
-        pitch_ok = abs(theta) <= pitch_chis[j] or c * b_theta * theta_rate < 0.0
-        roll_ok = abs(phi) <= roll_chis[j] or c * b_phi * phi_rate < 0.0
-        allowed[j] = pitch_ok and roll_ok
-        if allowed[j] and _pumps_at_cap(c, theta, phi, theta_rate, phi_rate, b_theta, b_phi,
-                                        energy_caps[j]):
-            allowed[j] = False
+        allowed[j] = _switch_passes(candidates[j], obs[j], pitch_chis[j], roll_chis[j],
+                                    energy_caps[j])
     return allowed
