@@ -15,11 +15,21 @@ from agents.validation import select_on_validation, validation_scores
 from campaigns.engine import write_parquet
 
 
+def _assert_inside_training_ranges(designs):
+    """Every design inside the generalist's training ranges (ppo.yml's EDTDeorbit-v1)."""
+    from agents.config import load_hyperparams
+
+    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
+    for d in designs:
+        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
+                    "initial_altitude", "inclination_deg", "f107"):
+            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
+
+
 def test_validation_designs_are_their_draw_inside_the_training_ranges_and_apart():
     """The committed file is draw_validation_designs() (draw_designs(6, 2027), renamed),
     every design inside the generalist's training ranges, none of them a held-out design,
     and some where the switch must bind (C_u I_max > 2)."""
-    from agents.config import load_hyperparams
     from campaigns.designs import (
         DESIGN_SETS,
         draw_validation_designs,
@@ -33,11 +43,7 @@ def test_validation_designs_are_their_draw_inside_the_training_ranges_and_apart(
     assert DESIGN_SETS["validation"]() == committed
     held = {d["main_mass"] for d in heldout_designs()}
     assert not held & {d["main_mass"] for d in committed}
-    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
-    for d in committed:
-        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
-                    "initial_altitude", "inclination_deg", "f107"):
-            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
+    _assert_inside_training_ranges(committed)
     assert sum(d["control_authority"] > 2 for d in committed) >= 2
 
 
@@ -46,7 +52,6 @@ def test_equatorial_validation_designs_are_their_draw_strong_current_and_near_th
     candidates with C_u I_max >= 2 within 30 deg of the equatorial plane, farthest apart),
     named validation 07-09, inside the training ranges, and none of them a held-out or a
     validation design; a filter that too few candidates pass is refused."""
-    from agents.config import load_hyperparams
     from campaigns.designs import (
         DESIGN_SETS,
         draw_designs,
@@ -63,12 +68,9 @@ def test_equatorial_validation_designs_are_their_draw_strong_current_and_near_th
     assert DESIGN_SETS["validation-equatorial"]() == committed
     others = {d["main_mass"] for d in heldout_designs() + validation_designs()}
     assert not others & {d["main_mass"] for d in committed}
-    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
+    _assert_inside_training_ranges(committed)
     for d in committed:
         assert d["control_authority"] >= 2.0 and d["inclination_deg"] <= 30.0, d["name"]
-        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
-                    "initial_altitude", "inclination_deg", "f107"):
-            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
     with pytest.raises(ValueError, match="candidates qualify"):
         draw_designs(3, 2028, keep=lambda d: d["control_authority"] > 1e6)
 
@@ -78,7 +80,6 @@ def test_polar_validation_designs_are_their_draw_near_polar_and_of_moderate_curr
     within 20 deg of polar with C_u I_max 0.08-0.6), named validation 10-13, inside the
     training ranges, none of them a design of another set; of the held-out designs only 07
     is in the class (round 26's protocol)."""
-    from agents.config import load_hyperparams
     from campaigns.designs import (
         DESIGN_SETS,
         draw_polar_validation_designs,
@@ -95,13 +96,10 @@ def test_polar_validation_designs_are_their_draw_near_polar_and_of_moderate_curr
     assert DESIGN_SETS["validation-polar"]() == committed
     others = heldout_designs() + validation_designs() + equatorial_validation_designs()
     assert not {d["main_mass"] for d in others} & {d["main_mass"] for d in committed}
-    ranges = load_hyperparams("ppo", env_id="EDTDeorbit-v1")[0]["env_kwargs"]
+    _assert_inside_training_ranges(committed)
     for d in committed:
         assert abs(d["inclination_deg"] - 90.0) <= 20.0, d["name"]
         assert 0.08 <= d["control_authority"] <= 0.6, d["name"]
-        for key in ("main_mass", "sub_mass", "tether_length", "max_current",
-                    "initial_altitude", "inclination_deg", "f107"):
-            assert ranges[key][0] <= d[key] <= ranges[key][1], (d["name"], key)
     assert [d["name"] for d in heldout_designs() if is_polar_moderate_current(d)] == \
         ["design 07"]
 
