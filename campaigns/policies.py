@@ -13,6 +13,10 @@ in any worker, and the families they belong to (for fronts and sweeps).
 - ``planner`` or ``planner:DEG``: the receding-horizon periodic planner with its
   repeating orbit within DEG (default 40) behind the energy switch at chi 45 with its cap
   at 45, as the tilt hold (``baselines.optimal.planner``);
+- ``oracle``, ``oracle:PEAK`` or ``oracle:PEAK:TARGET``: strategy 2 with its chi chosen every
+  12 minutes by a perfect-model look-ahead one orbit ahead, within PEAK and holding the
+  libration's energy at a roll of TARGET (defaults 36 and 30; ``baselines.lookahead``);
+  a reference that sees the future, not a controller;
 - the path of a training run folder (or model .zip), ``PATH@best`` for its best
   evaluation model: a trained agent (``agents.policy.TrainedAgent``);
 - ``shield:CHI:AGENT``: that agent behind the paper's energy switch with limit chi
@@ -55,7 +59,7 @@ from pathlib import Path
 from edt_gym.params import check_range
 
 DIRECT = {"strategy1": ("strategy 1", "constant"), "strategy2": ("strategy 2", "signed")}
-LAWS = (*DIRECT, "strategy3", "rigid", "tilt", "planner")
+LAWS = (*DIRECT, "strategy3", "rigid", "tilt", "planner", "oracle")
 """The heads of specs that name a law, not a trained agent (the shield and the equator cap
 wrap agents only)."""
 
@@ -163,6 +167,8 @@ def describe(spec: str) -> PolicySpec:
         return PolicySpec(s, "rigid tether", None, "rigid tether")
     if head in ("tilt", "planner"):
         return _describe_switched_law(head, rest, s, spec)
+    if head == "oracle":
+        return _describe_oracle(rest, s, spec)
     if head in ("cap", "equator", "roll"):
         return {"cap": _describe_cap, "equator": _describe_equator,
                 "roll": _describe_roll}[head](s, spec)
@@ -219,6 +225,26 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
                           f"periodic planner, bound {bound:g} (chi {SWITCH_CHI_DEG:g}, cap "
                           f"{SWITCH_ENERGY_CAP_DEG:g})")
     raise ValueError(f"policy {spec!r}: not a switched law")
+
+
+def _oracle_angles(rest: str, spec: str) -> tuple[float, float]:
+    """(peak, target) [deg] of an ``oracle[:PEAK[:TARGET]]`` spec."""
+    from baselines.lookahead import DEFAULT_PEAK_DEG, DEFAULT_TARGET_DEG
+
+    parts = rest.split(":") if rest else []
+    if len(parts) > 2:
+        raise ValueError(f"policy {spec!r}: write oracle, oracle:PEAK or oracle:PEAK:TARGET")
+    peak = check_range("oracle peak", _number(parts[0], spec), 0.0, 90.0, low_open=True,
+                       high_open=True) if parts else DEFAULT_PEAK_DEG
+    target = check_range("oracle target", _number(parts[1], spec), 0.0, peak,
+                         low_open=True) if len(parts) > 1 else min(DEFAULT_TARGET_DEG, peak)
+    return peak, target
+
+
+def _describe_oracle(rest: str, s: str, spec: str) -> PolicySpec:
+    peak, target = _oracle_angles(rest, spec)
+    return PolicySpec(s, "look-ahead oracle", peak,
+                      f"look-ahead oracle, peak {peak:g}, target {target:g}")
 
 
 def _describe_cap(s: str, spec: str) -> PolicySpec:
@@ -353,6 +379,10 @@ def build(spec: str, max_current: float = 0.1):
 
         return SwitchShield(TiltHold(desc.parameter), SWITCH_CHI_DEG, desc.label,
                             SWITCH_ENERGY_CAP_DEG)
+    if head == "oracle":
+        from baselines.lookahead import LookaheadOracle
+
+        return LookaheadOracle(*_oracle_angles(rest, s))
     if head == "planner":
         from agents.shield import SwitchShield
         from baselines.optimal.planner import PeriodicPlanner
