@@ -15,6 +15,11 @@ flies that chi for the segment. (With only the peak bound, the most work over on
 pumps the libration to the bound within days, and from there every candidate breaks it:
 held-out 07's deorbits took 1.6 times strategy 2's.)
 
+Two options widen the search. ``constants`` adds candidates that hold a fraction of I_max
+(of either sign: the reverse current too) for the segment. ``continuation_chi_deg`` flies
+each candidate for the segment only and strategy 2 at that chi for the rest of the
+horizon (a rollout of strategy 2: the choice is judged by what it leaves the base law).
+
 It is an oracle, not a controller a tether could carry: it sees the future exactly (the
 field, the density, its own chaotic libration). What it answers is whether a current law
 of strategy 2's form, with the limit changed as the state goes, can deorbit sooner at a
@@ -86,7 +91,8 @@ class LookaheadOracle:
 
     def __init__(self, peak_deg: float = DEFAULT_PEAK_DEG,
                  target_deg: float = DEFAULT_TARGET_DEG, chis_deg=DEFAULT_CHIS_DEG,
-                 segment: int = DEFAULT_SEGMENT, horizon_orbits: float = 1.0):
+                 segment: int = DEFAULT_SEGMENT, horizon_orbits: float = 1.0,
+                 constants=(), continuation_chi_deg: float | None = None):
         if not 0.0 < float(peak_deg) < 90.0:
             raise ValueError(f"peak_deg = {peak_deg!r} must be in (0, 90)")
         if not 0.0 < float(target_deg) <= float(peak_deg):
@@ -99,8 +105,17 @@ class LookaheadOracle:
             raise ValueError(f"segment = {segment!r} must be an integer >= 1 (periods)")
         if not 0.0 < float(horizon_orbits) <= 10.0:
             raise ValueError(f"horizon_orbits = {horizon_orbits!r} must be in (0, 10]")
+        constants = tuple(float(c) for c in constants)
+        if not all(-1.0 <= c <= 1.0 for c in constants):
+            raise ValueError(f"constants = {constants!r}: fractions of I_max in [-1, 1]")
+        if continuation_chi_deg is not None and not 0.0 < float(continuation_chi_deg) < 90.0:
+            raise ValueError(f"continuation_chi_deg = {continuation_chi_deg!r} must be in "
+                             "(0, 90) or None")
         self.peak_deg = float(peak_deg)
         self.chis_deg = chis
+        self.constants = constants
+        self.continuation_chi_deg = None if continuation_chi_deg is None else \
+            float(continuation_chi_deg)
         self.segment = segment
         self.horizon_orbits = float(horizon_orbits)
         self.target_deg = float(target_deg)
@@ -111,7 +126,7 @@ class LookaheadOracle:
         """Build the look-ahead batch: each of the flight's systems once per candidate."""
         from edt_gym.simulator import Simulator
 
-        m = len(self.chis_deg)
+        m = self.n_candidates
 
         def each(seq):
             return [x for x in seq for _ in range(m)]
@@ -121,9 +136,12 @@ class LookaheadOracle:
                                environment=each(sim.environments),
                                settings=sim.settings,
                                goal_altitude=each(sim.goal_altitudes))
-        self._rows = np.concatenate([np.array([strategy2_row(c, imax) for c in self.chis_deg])
-                                     for imax in sim.max_current])
-        self._chis = np.full(sim.n, math.radians(self.chis_deg[len(self.chis_deg) // 2]))
+        self._rows = np.concatenate([self._candidate_rows(imax) for imax in sim.max_current])
+        if self.continuation_chi_deg is not None:
+            self._continuation = np.concatenate(
+                [np.tile(strategy2_row(self.continuation_chi_deg, imax), (m, 1))
+                 for imax in sim.max_current])
+        self._pick = np.full(sim.n, len(self.chis_deg) // 2)
         self._period = 0
         self.choices = np.zeros((sim.n, m), dtype=np.int64)
         self.fallbacks = np.zeros(sim.n, dtype=np.int64)
@@ -131,8 +149,26 @@ class LookaheadOracle:
         orbit = 2.0 * math.pi / float(np.min(sim.readout()[:, L.O_OMEGA_ORBIT]))
         self.horizon = max(1, int(math.ceil(self.horizon_orbits * orbit / period)))
 
+    @property
+    def n_candidates(self) -> int:
+        return len(self.chis_deg) + len(self.constants)
+
+    def labels(self) -> list[str]:
+        """The candidates' names, in their order."""
+        return [f"chi {c:g}" for c in self.chis_deg] + \
+            [f"I/I_max {c:+g}" for c in self.constants]
+
+    def _candidate_rows(self, max_current: float) -> np.ndarray:
+        rows = [strategy2_row(c, max_current) for c in self.chis_deg]
+        for c in self.constants:
+            row = np.zeros(L.N_CONTROL)
+            row[L.C_KIND] = L.KIND_CONSTANT
+            row[L.C_CURRENT] = c * max_current
+            rows.append(row)
+        return np.array(rows)
+
     def _decide(self, sim):
-        m = len(self.chis_deg)
+        m = self.n_candidates
         now = np.array([libration_energy(o[L.O_THETA], o[L.O_PHI], o[L.O_THETA_DOT],
                                          o[L.O_PHI_DOT], o[L.O_OMEGA_ORBIT])
                         for o in sim.readout()])
@@ -143,7 +179,13 @@ class LookaheadOracle:
         snap.run[:, L.R_WORK] = 0.0
         snap.ctrl[:] = self._rows
         self._look.restore(snap)
-        self._look.advance(self.horizon)
+        if self.continuation_chi_deg is None:
+            self._look.advance(self.horizon)
+        else:
+            # The candidate for the segment, then the base law: a rollout of it.
+            self._look.advance(min(self.segment, self.horizon))
+            self._look.set_control(self._continuation)
+            self._look.advance(max(0, self.horizon - self.segment))
         run = np.array(self._look.run_record)
         out = self._look.readout()
         # Not the simulator's Lorentz work, which is F_L . v_rel: on near-polar orbits
@@ -163,7 +205,7 @@ class LookaheadOracle:
         running = sim.running
         self.choices[np.flatnonzero(running), pick[running]] += 1
         self.fallbacks += running & ~any_kept
-        self._chis = np.radians(np.array(self.chis_deg))[pick]
+        self._pick = pick
 
     def __call__(self, sim) -> np.ndarray:
         if self._look is None:
@@ -171,13 +213,23 @@ class LookaheadOracle:
         if self._period % self.segment == 0:
             self._decide(sim)
         self._period += 1
-        return strategy2_currents(sim.readout(), self._chis)
+        out = sim.readout()
+        k = len(self.chis_deg)
+        chis = np.radians(np.array(self.chis_deg))[np.minimum(self._pick, k - 1)]
+        currents = strategy2_currents(out, chis)
+        if self.constants:
+            held = np.array(self.constants)[np.maximum(self._pick - k, 0)] * \
+                out[:, L.O_MAX_CURRENT]
+            currents = np.where(self._pick >= k, held, currents)
+        return currents
 
     def summary(self) -> dict:
         """The share of decisions per candidate chi and of fallbacks, over the batch."""
         total = max(1, int(self.choices.sum()))
-        return {"chis_deg": list(self.chis_deg),
+        return {"candidates": self.labels(), "chis_deg": list(self.chis_deg),
+                "constants": list(self.constants),
+                "continuation_chi_deg": self.continuation_chi_deg,
                 "chosen_share": [float(c) for c in self.choices.sum(axis=0) / total],
                 "fallback_share": float(self.fallbacks.sum() / total),
-                "peak_deg": self.peak_deg, "target_deg": self.target_deg, "segment": self.segment,
-                "horizon_periods": self.horizon}
+                "peak_deg": self.peak_deg, "target_deg": self.target_deg,
+                "segment": self.segment, "horizon_periods": self.horizon}

@@ -5,7 +5,8 @@ and, at every control period, adds up the Lorentz work the flight did on the orb
 rigid tether's at full current at the same states, and the bound
 (``baselines.work_bound``: full current and the best tether direction within each
 libration bound). Writes JSON with, per design, the medians over the starts of the
-bound and of the rigid tether over the flight's work. From the repository root:
+bound and of the rigid tether over the flight's work, and the days flown (until both
+goals, the osculating and the mean, are reached). From the repository root:
 
     python scripts/work_bound.py --designs 07 10 01 -k 8 --out runs/work_bound.json
 
@@ -87,7 +88,7 @@ def main(argv=None):
         report["designs"].append({
             "name": design["name"], "policy": spec, "starts": args.k,
             "tumbled": int(tumbled.sum()),
-            "days_median": float(np.median(ledger.seconds[ok]) / 86400.0),
+            "days_flown_median": float(np.median(ledger.seconds[ok]) / 86400.0),
             "rigid_over_flown_median": float(np.median(ledger.rigid[ok] / ledger.flown[ok])),
             "bound_over_flown_median": {f"{b:g}": float(np.median(ratios[:, i]))
                                         for i, b in enumerate(args.bounds)},
@@ -102,7 +103,7 @@ def main(argv=None):
     text = json.dumps(report, indent=1, allow_nan=False)
     args.out.write_text(text + "\n")
     print(f"wrote {args.out}")
-    return 0 if all(math.isfinite(d["days_median"]) for d in report["designs"]) else 1
+    return 0 if all(math.isfinite(d["days_flown_median"]) for d in report["designs"]) else 1
 
 
 if __name__ == "__main__":

@@ -103,3 +103,21 @@ def test_a_flights_ledger_is_the_simulators_work_and_stays_under_its_own_peaks_b
         WorkLedger(sim, (0.0,))
     with pytest.raises(ValueError, match="max_days"):
         fly(sim, strategy_2(chi_deg=25.0), ledger, max_days=-1.0)
+
+
+def test_the_script_writes_strict_json_for_a_held_out_design(tmp_path):
+    import json
+    import runpy
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "work_bound.py"
+    main = runpy.run_path(str(script))["main"]
+    out = tmp_path / "bound.json"
+    assert main(["--designs", "07", "-k", "2", "--max-days", "0.05", "--bounds", "20", "90",
+                 "--out", str(out)]) == 0
+    report = json.loads(out.read_text())
+    (design,) = report["designs"]
+    assert design["name"] == "design 07" and design["policy"] == "strategy2:24"
+    low, high = design["bound_over_flown_median"]["20"], design["bound_over_flown_median"]["90"]
+    assert 0 < low <= high
+    assert abs(design["sampling_check_median"] - 1) < 0.05

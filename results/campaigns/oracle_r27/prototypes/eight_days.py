@@ -4,8 +4,9 @@ from seed 0's first K starts of a held-out design, with the orbit's energy remov
 
     python results/campaigns/oracle_r27/prototypes/eight_days.py 07 8 8 36 30
 
-Arguments: DESIGN K DAYS PEAK TARGET [CHIS [HORIZON_ORBITS]]; PEAK 0 flies strategy 2 at
-chi TARGET instead. Prints to the terminal only.
+Arguments: DESIGN K DAYS PEAK TARGET [CHIS [HORIZON_ORBITS [CONSTANTS [CONTINUATION]]]];
+PEAK 0 flies strategy 2 at chi TARGET instead; CONSTANTS are fractions of I_max held for a
+segment ("-" for none), CONTINUATION the base chi of a rollout. Prints to the terminal only.
 """
 
 import json
@@ -28,6 +29,9 @@ def main(argv):
     peak, target = float(argv[3]), float(argv[4])
     chis = [float(c) for c in argv[5].split(",")] if len(argv) > 5 else DEFAULT_CHIS_DEG
     horizon = float(argv[6]) if len(argv) > 6 else 1.0
+    constants = [float(c) for c in argv[7].split(",")] if len(argv) > 7 and argv[7] != "-" \
+        else []
+    continuation = float(argv[8]) if len(argv) > 8 else None
     case = design_case(select_designs(heldout_designs(), [design])[0])
     starts = draw_starts("random", 0, range(k), case)
     sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
@@ -37,7 +41,8 @@ def main(argv):
     if peak == 0:
         policy = build(f"strategy2:{target:g}", case.max_current)
     else:
-        policy = LookaheadOracle(peak, target, chis, horizon_orbits=horizon)
+        policy = LookaheadOracle(peak, target, chis, horizon_orbits=horizon,
+                                 constants=constants, continuation_chi_deg=continuation)
         policy.attach(sim)
     ledger = WorkLedger(sim, (90.0,))
     wall = time.time()
