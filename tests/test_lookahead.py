@@ -89,3 +89,39 @@ def test_bad_arguments_and_specs_name_the_parameter():
     for bad in ("oracle:95", "oracle:30:35", "oracle:x", "oracle:30:20:10"):
         with pytest.raises(ValueError, match="oracle"):
             describe(bad)
+
+
+def test_constant_candidates_and_the_rollout_fly_as_written():
+    # A held constant of -0.5 I_max as the only candidate: the flight is that current.
+    sim = _simulator(1)
+    oracle = LookaheadOracle(peak_deg=80.0, target_deg=80.0, chis_deg=(20.0,),
+                             constants=(-0.5,), segment=3)
+    oracle.attach(sim)
+    oracle._decide(sim)
+    shares = oracle.summary()
+    assert shares["candidates"] == ["chi 20", "I/I_max -0.5"]
+    # A rollout of the candidate's own chi flies its look-ahead exactly as no rollout does
+    # (the segment, then the rest of the horizon); another candidate's it changes.
+    ends = []
+    for continuation in (None, 20.0, 5.0):
+        look = LookaheadOracle(peak_deg=80.0, target_deg=80.0, chis_deg=(20.0, 60.0),
+                               continuation_chi_deg=continuation)
+        s = _simulator(1)
+        look.attach(s)
+        look._decide(s)
+        ends.append(look._look.states.copy())
+    assert np.array_equal(ends[0][0], ends[1][0])
+    assert not np.allclose(ends[0][1], ends[1][1], rtol=1e-6)
+    assert not np.allclose(ends[0][0], ends[2][0], rtol=1e-6)
+    held = _simulator(1)
+    policy = LookaheadOracle(peak_deg=80.0, target_deg=80.0, chis_deg=(20.0,),
+                             constants=(-0.5,), segment=50)
+    policy.attach(held)
+    policy._pick = np.array([1])
+    policy._period = 1  # no new decision this period
+    currents = policy(held)
+    assert currents[0] == pytest.approx(-0.5 * held.max_current[0], rel=1e-15)
+    with pytest.raises(ValueError, match="constants"):
+        LookaheadOracle(constants=(1.5,))
+    with pytest.raises(ValueError, match="continuation_chi_deg"):
+        LookaheadOracle(continuation_chi_deg=95.0)
