@@ -73,7 +73,7 @@ def bound_table() -> list[str]:
     report = json.loads(path.read_text())
     bounds = report["bounds_deg"]
     out = ["| design | flight | K | rigid tether / flight | " +
-           " | ".join(f"bound within {b:g} deg / flight" for b in bounds) + " |",
+           " | ".join(f"within {b:g}" for b in bounds) + " |",
            "|---|---|---|---|" + "---|" * len(bounds)]
     for d in report["designs"]:
         out.append(f"| {d['name']} | {d['policy']} | {d['starts']} | "
@@ -88,8 +88,10 @@ def main():
              "Written by compare.py from the committed run tables.", "",
              "## Full deorbits (seed 0's starts, 365 d)", "", *flight_table(), "",
              "## The kinematic bound (`scripts/work_bound.py`)", "",
-             "Lorentz work on the orbit (inertial velocity) a libration bound allows at full "
-             "current, over the flight's, at the same states; medians over the starts.", "",
+             "Lorentz work on the orbit (inertial velocity) that full current with the best "
+             "tether direction within each libration bound [deg] allows, over the flight's "
+             "(strategy 2 at the design's fastest stable chi, full deorbits from seed 0's "
+             "first K starts), at the same states; medians over the starts.", "",
              *bound_table(), ""]
     (HERE / "results.md").write_text("\n".join(lines))
     print("\n".join(lines))
