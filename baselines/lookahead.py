@@ -13,7 +13,7 @@ the libration's energy h no higher than now, or than that of a pure roll of
 candidate keeps both, it picks the one that ends with the least libration energy. Then it
 flies that chi for the segment. (With only the peak bound, the most work over one orbit
 pumps the libration to the bound within days, and from there every candidate breaks it:
-held-out 07's deorbits took 1.6 times strategy 2's.)
+held-out 07's deorbits took 1.6-1.8 times strategy 2's.)
 
 Two options widen the search. ``constants`` adds candidates that hold a fraction of I_max
 (of either sign: the reverse current too) for the segment. ``continuation_chi_deg`` flies
