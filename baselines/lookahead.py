@@ -36,6 +36,7 @@ import numpy as np
 
 from edt_gym.core import layout as L
 from edt_gym.core.libration import libration_energy
+from edt_gym.core.propagate import direct_current
 
 DEFAULT_CHIS_DEG = (5.0, 16.0, 24.0, 32.0, 40.0)
 DEFAULT_PEAK_DEG = 36.0
@@ -54,17 +55,16 @@ def strategy2_row(chi_deg: float, max_current: float) -> np.ndarray:
     return row
 
 
-def strategy2_currents(readout: np.ndarray, chis: np.ndarray) -> np.ndarray:
-    """(N,) strategy 2's currents at limits chis (N,) [rad] from a readout (N, N_OUT), as
-    the compiled loop sets them at a period's start: I_max sgn(E_m) while both angles are
-    within chi, and beyond it only where the Lorentz torque takes energy out of the
-    libration (b_theta theta_dot + b_phi phi_dot, with the candidate's sign, below 0)."""
+def row_currents(readout: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """(N,) the currents that control rows (N, N_CONTROL) set at a period's start from a
+    readout (N, N_OUT): the compiled loop's own function (``direct_current``), so that the
+    flight is the look-ahead's copy."""
     o = readout
-    candidate = o[:, L.O_MAX_CURRENT] * np.sign(o[:, L.O_EMF])
-    inside = (np.abs(o[:, L.O_THETA]) <= chis) & (np.abs(o[:, L.O_PHI]) <= chis)
-    pumping = candidate * (o[:, L.O_B_THETA] * o[:, L.O_THETA_DOT]
-                           + o[:, L.O_B_PHI] * o[:, L.O_PHI_DOT])
-    return np.where(inside | (pumping < 0.0), candidate, 0.0)
+    return np.array([direct_current(r[L.C_KIND], r[L.C_CURRENT], r[L.C_CHI],
+                                    r[L.C_SWITCH_TEST], x[L.O_THETA], x[L.O_PHI],
+                                    x[L.O_THETA_DOT], x[L.O_PHI_DOT], x[L.O_EMF],
+                                    x[L.O_B_THETA], x[L.O_B_PHI])
+                     for r, x in zip(rows, o)])
 
 
 def _repeated(snapshot, m: int):
@@ -213,15 +213,8 @@ class LookaheadOracle:
         if self._period % self.segment == 0:
             self._decide(sim)
         self._period += 1
-        out = sim.readout()
-        k = len(self.chis_deg)
-        chis = np.radians(np.array(self.chis_deg))[np.minimum(self._pick, k - 1)]
-        currents = strategy2_currents(out, chis)
-        if self.constants:
-            held = np.array(self.constants)[np.maximum(self._pick - k, 0)] * \
-                out[:, L.O_MAX_CURRENT]
-            currents = np.where(self._pick >= k, held, currents)
-        return currents
+        m = self.n_candidates
+        return row_currents(sim.readout(), self._rows[np.arange(sim.n) * m + self._pick])
 
     def summary(self) -> dict:
         """The share of decisions per candidate chi and of fallbacks, over the batch."""
