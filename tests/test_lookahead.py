@@ -125,3 +125,21 @@ def test_constant_candidates_and_the_rollout_fly_as_written():
         LookaheadOracle(constants=(1.5,))
     with pytest.raises(ValueError, match="continuation_chi_deg"):
         LookaheadOracle(continuation_chi_deg=95.0)
+
+
+def test_a_campaign_flies_the_oracle_beside_strategy_2(tmp_path):
+    """The harness attaches the oracle to its simulator and records its choices."""
+    import json
+
+    from campaigns import CampaignSpec, Case, run_campaign
+
+    spec = CampaignSpec(["oracle:40:30", "strategy2:24"], [Case(97.0)], starts=2,
+                        max_days=0.1, name="oracle")
+    result = run_campaign(spec, tmp_path, executor="inline", progress=False, figures=False)
+    assert not result.failed
+    oracle = [r for r in result.rows if r["family"] == "look-ahead oracle"]
+    assert len(oracle) == 2
+    summary = json.loads(oracle[0]["policy_summary"])
+    assert summary["candidates"] == [f"chi {c:g}" for c in (5, 16, 24, 32, 40)]
+    assert math.isclose(sum(summary["chosen_share"]), 1.0)
+    assert summary["peak_deg"] == 40.0 and summary["target_deg"] == 30.0
