@@ -12,7 +12,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
   EDTDeorbit-v1's observation;
 - ``planner`` or ``planner:DEG``: the receding-horizon periodic planner with its
   repeating orbit within DEG (default 40) behind the energy switch at chi 45 with its cap
-  at 45, as the tilt hold (``baselines.optimal.planner``);
+  at 45, as the tilt hold (``baselines.optimal.planner``); ``planner:DEG:TARGET``: the same
+  planner whose plan ends, instead of repeating, with the libration's energy at most the
+  start's or a TARGET-deg roll's (family 'planner (end energy)');
 - ``oracle``, ``oracle:PEAK`` or ``oracle:PEAK:TARGET``: strategy 2 with its chi chosen every
   12 minutes by a perfect-model look-ahead one orbit ahead, within PEAK and holding the
   libration's energy at a roll of TARGET (defaults 36 and 30; ``baselines.lookahead``);
@@ -216,15 +218,31 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
         return PolicySpec(s, "tilt hold", law.tilt_deg,
                           f"{law.name} (chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})")
     if head == "planner":
-        from baselines.optimal.planner import DEFAULT_BOUND_DEG
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
-        bound = check_range("planner bound", _number(rest, spec), 0.0, 80.0, low_open=True) \
-            if rest else DEFAULT_BOUND_DEG
-        return PolicySpec(s, "periodic planner", bound,
-                          f"periodic planner, bound {bound:g} (chi {SWITCH_CHI_DEG:g}, cap "
-                          f"{SWITCH_ENERGY_CAP_DEG:g})")
+        bound, target = _planner_angles(rest, spec)
+        switch = f"(chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})"
+        if target is None:
+            return PolicySpec(s, "periodic planner", bound,
+                              f"periodic planner, bound {bound:g} {switch}")
+        return PolicySpec(s, "planner (end energy)", bound,
+                          f"planner, bound {bound:g}, end energy at a {target:g} deg roll "
+                          f"{switch}")
     raise ValueError(f"policy {spec!r}: not a switched law")
+
+
+def _planner_angles(rest: str, spec: str) -> tuple[float, float | None]:
+    """(bound, energy target or None) [deg] of a ``planner[:DEG[:TARGET]]`` spec."""
+    from baselines.optimal.planner import DEFAULT_BOUND_DEG
+
+    parts = rest.split(":") if rest else []
+    if len(parts) > 2:
+        raise ValueError(f"policy {spec!r}: write planner, planner:DEG or planner:DEG:TARGET")
+    bound = check_range("planner bound", _number(parts[0], spec), 0.0, 80.0,
+                        low_open=True) if parts else DEFAULT_BOUND_DEG
+    target = check_range("planner energy target", _number(parts[1], spec), 0.0, 80.0,
+                         low_open=True) if len(parts) > 1 else None
+    return bound, target
 
 
 def _oracle_angles(rest: str, spec: str) -> tuple[float, float]:
@@ -388,8 +406,9 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.optimal.planner import PeriodicPlanner
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
-        return SwitchShield(PeriodicPlanner(desc.parameter), SWITCH_CHI_DEG, desc.label,
-                            SWITCH_ENERGY_CAP_DEG)
+        bound, target = _planner_angles(rest, s)
+        return SwitchShield(PeriodicPlanner(bound, energy_target_deg=target), SWITCH_CHI_DEG,
+                            desc.label, SWITCH_ENERGY_CAP_DEG)
     if head == "cap":
         from agents.shield import SwitchShield
 

@@ -61,6 +61,35 @@ def test_plan_reintegrates_repeats_and_keeps_its_bounds(nlp, constant_field_plan
     assert 0.0 < plan.work <= 1.0 + 1e-9  # it drags, and never beyond the rigid tether
 
 
+def test_an_energy_terminal_plan_reintegrates_and_ends_within_its_cap(constant_field_plan):
+    """The plan that ends with the libration's energy at most a cap instead of repeating
+    (round 29): DOP853 through its currents, on the closed-form field along the normal."""
+    from edt_gym.core.libration import libration_energy
+
+    repeat, bound, lead = constant_field_plan
+    energy_nlp = PlanNLP(SEGMENTS, terminal="energy")
+    system = system_with_authority(AUTHORITY)
+    ctx = orbit_context(system, UNTILTED, 0.0, ALTITUDE, 0.0)
+    model = model_constants(0.0, control_coefficient(system, UNTILTED.moment),
+                            system.max_current)
+    x0 = repeat.states[0]
+    cap = 0.5 * libration_energy(*x0, 1.0)  # below the start's: the plan must damp
+    plan = energy_nlp.solve(x0, ctx, model, bound, lead, energy_cap=cap)
+    assert plan.success, plan.status
+    ends, work = reintegrate(plan, AUTHORITY, orbits=2, states=True)
+    np.testing.assert_allclose(ends, plan.states[1:], atol=2e-4)
+    assert work == pytest.approx(plan.work, abs=2e-4)
+    assert libration_energy(*ends[-1], 1.0) <= cap + 1e-3
+    # The lead orbit within the lead bound, the second orbit's segment ends within the bound.
+    assert np.all(np.abs(plan.states[1:SEGMENTS + 1, :2]) <= lead + 1e-6)
+    assert np.all(np.abs(plan.states[SEGMENTS + 1:, :2]) <= bound + 1e-6)
+    assert 0.0 < plan.work <= 1.0 + 1e-9
+    with pytest.raises(ValueError, match="energy_cap"):
+        energy_nlp.solve(x0, ctx, model, bound, lead)
+    with pytest.raises(ValueError, match="terminal"):
+        PlanNLP(SEGMENTS, terminal="free")
+
+
 def test_from_the_steady_tilt_the_plan_does_at_least_its_work(nlp):
     """The steady tilt at the bound (theta = -bound held by the drag current f =
     3 sin(bound) cos(bound) / T, from theta'' = -3 sin cos - T f) is a feasible
@@ -184,6 +213,8 @@ def test_predict_needs_attach_and_gives_emf_frame_fractions():
     ({"resolve_fraction": 0.1}, "resolve_fraction"),
     ({"gains": (1.0,)}, "gains"), ({"time_limit": 0.0}, "time_limit"),
     ({"fallback": "strategy2"}, "fallback"), ({"dipole": "paper"}, "dipole"),
+    ({"energy_target_deg": 0.0}, "energy_target_deg"),
+    ({"energy_target_deg": 85.0}, "energy_target_deg"),
 ])
 def test_bad_arguments_are_refused_by_name(kwargs, name):
     with pytest.raises(ValueError, match=name):
@@ -235,3 +266,16 @@ def test_planner_pickles_as_its_settings():
     assert (copy.bound_deg, copy.resolve_segments, copy.gains) == (30.0, 8, planner.gains)
     # A copy starts afresh: no solver, no plans, no counts.
     assert copy.summary()["n_solves"] == 0 and copy.summary()["compiled"] is None
+
+
+def test_the_end_energy_spec_builds_that_planner_behind_the_switch():
+    from campaigns.policies import build, describe
+
+    assert describe("planner:35:30").family == "planner (end energy)"
+    assert describe("planner:35").family == "periodic planner"
+    shield = build("planner:35:30")
+    assert (shield.agent.bound_deg, shield.agent.energy_target_deg) == (35.0, 30.0)
+    assert build("planner").agent.energy_target_deg is None
+    for bad in ("planner:35:0", "planner:35:30:1"):
+        with pytest.raises(ValueError, match="planner"):
+            describe(bad)

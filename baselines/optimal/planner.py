@@ -57,6 +57,9 @@ from edt_gym.params import check_range
 log = logging.getLogger(__name__)
 
 DEFAULT_BOUND_DEG = 40.0
+TERMINALS = ("repeat", "energy")
+"""How a plan ends: the libration repeating over the second orbit (round 24), or with its
+energy at most a cap (round 29)."""
 DEFAULT_SEGMENTS = 32
 DEFAULT_RESOLVE_FRACTION = 0.125
 LEAD_ROOM = 0.02
@@ -114,15 +117,18 @@ class PlanNLP:
     unless ``compiled`` is False or no C compiler is found) once per process and shape."""
 
     def __init__(self, segments_per_orbit: int = DEFAULT_SEGMENTS, time_limit: float = 1.0,
-                 max_iter: int = 500, compiled: bool = True):
+                 max_iter: int = 500, compiled: bool = True, terminal: str = "repeat"):
         import casadi as ca
 
+        if terminal not in TERMINALS:
+            raise ValueError(f"terminal = {terminal!r}; valid: {', '.join(TERMINALS)}")
+        self.terminal = terminal
         self.m = int(segments_per_orbit)
         self.n = 2 * self.m
         self.h = TWO_PI / self.m
         self.time_limit = float(time_limit)
         limit_blas_threads(1)
-        key = (self.m, self.time_limit, int(max_iter), bool(compiled))
+        key = (self.m, self.time_limit, int(max_iter), bool(compiled), terminal)
         if key not in _SHARED:
             _SHARED[key] = self._build(ca, int(max_iter), bool(compiled))
         self._solver, self._warm_solver, self.compiled = _SHARED[key]
@@ -130,14 +136,26 @@ class PlanNLP:
     def _build(self, ca, max_iter, compiled):
         m, n = self.m, self.n
         steps = parametric_work_step(self.h).map(n, "serial")
-        p = ca.MX.sym("p", 4 + N_CTX + N_MODEL)
+        energy = self.terminal == "energy"
+        p = ca.MX.sym("p", 4 + N_CTX + N_MODEL + (1 if energy else 0))
         xs = ca.MX.sym("x", 4, n)   # the state at each segment's end
         fs = ca.MX.sym("f", 1, n)   # the current over I_max on each segment
         starts = ca.horzcat(p[:4], xs[:, :n - 1])
         clock = ca.DM(np.arange(n) * self.h).T
         ends, work = steps(starts, fs, clock, ca.repmat(p[4:4 + N_CTX], 1, n),
-                           ca.repmat(p[4 + N_CTX:], 1, n))
-        g = ca.vertcat(ca.vec(xs - ends), xs[:, m - 1] - xs[:, n - 1])
+                           ca.repmat(p[4 + N_CTX:4 + N_CTX + N_MODEL], 1, n))
+        if energy:
+            # The libration's energy at the horizon's end at most the cap (the last entry
+            # of p): under a near-polar orbit the field changes from orbit to orbit as the
+            # Earth turns, and a repeating libration may not exist there.
+            end = xs[:, n - 1]
+            c2 = ca.cos(end[1]) ** 2
+            h_end = 0.5 * (end[2] ** 2 * c2 + end[3] ** 2) - \
+                0.5 * c2 * (1.0 + 3.0 * ca.cos(end[0]) ** 2) + 2.0
+            terminal = h_end - p[4 + N_CTX + N_MODEL]
+        else:
+            terminal = xs[:, m - 1] - xs[:, n - 1]
+        g = ca.vertcat(ca.vec(xs - ends), terminal)
         nlp = {"x": ca.vertcat(ca.vec(xs), ca.vec(fs)), "p": p,
                "f": -ca.sum2(work) / (2.0 * TWO_PI), "g": g}
         ipopt = {**IPOPT_OPTIONS, "max_iter": max_iter, "max_cpu_time": self.time_limit}
@@ -145,7 +163,8 @@ class PlanNLP:
         warm = {"ipopt": {**ipopt, **WARM_OPTIONS}, "print_time": False}
         if compiled:
             try:
-                source = ca.nlpsol("plan_source", "ipopt", nlp, opts)
+                source = ca.nlpsol("plan_source" if not energy else "eplan_source", "ipopt",
+                                   nlp, opts)
                 library = str(codegen.compiled_library(source))
                 return (ca.nlpsol("plan", "ipopt", library, opts),
                         ca.nlpsol("plan_warm", "ipopt", library, warm), True)
@@ -168,7 +187,7 @@ class PlanNLP:
 
     def solve(self, x0, context, model, bound: float, lead_bound: float,
               warm: Plan | None = None, shift: int = 0,
-              guess: np.ndarray | None = None) -> Plan:
+              guess: np.ndarray | None = None, energy_cap: float | None = None) -> Plan:
         """Plan from the non-dimensional state x0 on the frozen orbit ``context``
         (:func:`baselines.optimal.model.horizon_context` at w_E = 1) with the model
         constants ``model`` (:func:`baselines.optimal.periodic.model_constants`); from
@@ -181,6 +200,12 @@ class PlanNLP:
         lbx, ubx = self.bounds(bound, lead_bound)
         p = np.concatenate((x0, np.asarray(context, dtype=float), np.asarray(model, float)))
         args = {"p": p, "lbx": lbx, "ubx": ubx, "lbg": 0.0, "ubg": 0.0}
+        if self.terminal == "energy":
+            if energy_cap is None or not math.isfinite(energy_cap):
+                raise ValueError("an energy-terminal plan needs a finite energy_cap")
+            args["p"] = np.append(p, float(energy_cap))
+            args["lbg"] = np.append(np.zeros(4 * n), -np.inf)
+            args["ubg"] = np.zeros(4 * n + 1)
         solver = self._solver
         if warm is not None and warm.lam_x is not None:
             solver = self._warm_solver
@@ -232,7 +257,10 @@ class PeriodicPlanner:
     a whole number of segments. gains: the tracking law's (k_H, k_Hdot). time_limit: IPOPT's
     CPU-time limit per solve [s]. fallback: the direct strategy flown by a system with no
     plan left (default strategy 2 at chi 18). dipole: None (the simulation's field
-    model's degree-1 dipole at the epoch) or a :class:`Dipole`.
+    model's degree-1 dipole at the epoch) or a :class:`Dipole`. energy_target_deg: None
+    (the second orbit repeats, round 24's plan) or a roll [deg] in (0, 80]: instead of the
+    repeat, the libration's energy at the horizon's end is at most the start's or that of
+    a pure roll of this amplitude (2 sin^2), whichever is higher (round 29).
     """
 
     action_frame = "emf"
@@ -242,8 +270,11 @@ class PeriodicPlanner:
                  segments_per_orbit: int = DEFAULT_SEGMENTS,
                  resolve_fraction: float = DEFAULT_RESOLVE_FRACTION, gains=DEFAULT_GAINS,
                  time_limit: float = 1.0, fallback: DirectStrategy | None = None,
-                 dipole: Dipole | None = None, compiled: bool = True):
+                 dipole: Dipole | None = None, compiled: bool = True,
+                 energy_target_deg: float | None = None):
         self.bound_deg = check_range("bound_deg", bound_deg, 0.0, 80.0, low_open=True)
+        self.energy_target_deg = None if energy_target_deg is None else check_range(
+            "energy_target_deg", energy_target_deg, 0.0, 80.0, low_open=True)
         _check_integer("segments_per_orbit", segments_per_orbit, 8)
         self.segments_per_orbit = int(segments_per_orbit)
         self.resolve_fraction = check_range("resolve_fraction", resolve_fraction, 0.0, 1.0,
@@ -269,7 +300,10 @@ class PeriodicPlanner:
 
     @property
     def name(self) -> str:
-        return f"periodic planner (bound {self.bound_deg:g} deg)"
+        if self.energy_target_deg is None:
+            return f"periodic planner (bound {self.bound_deg:g} deg)"
+        return (f"planner (bound {self.bound_deg:g} deg, end energy at a "
+                f"{self.energy_target_deg:g} deg roll)")
 
     def __getstate__(self):
         # Settings travel (e.g. to a Ray worker); the solver and the plans do not.
@@ -277,6 +311,7 @@ class PeriodicPlanner:
 
     def __setstate__(self, state):
         self.__dict__.update(state)
+        self.__dict__.setdefault("energy_target_deg", None)  # pickled before round 29
         self._nlp = None
         self._unbind()
 
@@ -300,7 +335,9 @@ class PeriodicPlanner:
     def _bind(self, sim):
         if self._nlp is None:
             self._nlp = PlanNLP(self.segments_per_orbit, self.time_limit,
-                                compiled=self.compiled)
+                                compiled=self.compiled,
+                                terminal="repeat" if self.energy_target_deg is None
+                                else "energy")
         dipoles: dict = {}
         self._dipoles = []
         for env in sim.environments:
@@ -334,9 +371,15 @@ class PeriodicPlanner:
         lead = lead_bound(x0, bound)
         context = horizon_context(sim, self._dipoles[i], 1.0, i)
         self._solves[i] += 1
+        cap = None
+        if self.energy_target_deg is not None:
+            cap = max(libration_energy(float(x0[0]), float(x0[1]), float(x0[2]),
+                                       float(x0[3]), 1.0),
+                      2.0 * math.sin(math.radians(self.energy_target_deg)) ** 2)
         try:
             plan = nlp.solve(x0, context, self._model[i], bound, lead,
-                             old if old is not None and steps < nlp.m else None, steps)
+                             old if old is not None and steps < nlp.m else None, steps,
+                             energy_cap=cap)
             ok = plan.success
         except Exception as exc:  # noqa: BLE001 - any solver error keeps the old plan
             plan, ok = None, False
@@ -411,7 +454,8 @@ class PeriodicPlanner:
     def summary(self) -> dict:
         """Solver counters over the run (a campaign row's policy_summary)."""
         walls, iters = self._walls, self._iterations
-        return {"bound_deg": self.bound_deg, "segments_per_orbit": self.segments_per_orbit,
+        return {"bound_deg": self.bound_deg, "energy_target_deg": self.energy_target_deg,
+                "segments_per_orbit": self.segments_per_orbit,
                 "resolve_fraction": self.resolve_fraction, "gains": list(self.gains),
                 "compiled": None if self._nlp is None else self._nlp.compiled,
                 "n_solves": int(self._solves.sum()),
@@ -422,8 +466,8 @@ class PeriodicPlanner:
                 "solve_iterations_median": float(np.median(iters)) if iters else None}
 
 
-_SETTINGS = ("bound_deg", "segments_per_orbit", "resolve_fraction", "resolve_segments",
-             "gains", "time_limit", "fallback", "dipole", "compiled")
+_SETTINGS = ("bound_deg", "energy_target_deg", "segments_per_orbit", "resolve_fraction",
+             "resolve_segments", "gains", "time_limit", "fallback", "dipole", "compiled")
 
 
 __all__ = ["DEFAULT_BOUND_DEG", "LEAD_ROOM", "PeriodicPlanner", "Plan", "PlanNLP",
