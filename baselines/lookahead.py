@@ -35,7 +35,7 @@ import math
 import numpy as np
 
 from edt_gym.core import layout as L
-from edt_gym.core.libration import libration_energy
+from edt_gym.core.libration import libration_energy, roll_amplitude_energy
 from edt_gym.core.propagate import direct_current
 
 DEFAULT_CHIS_DEG = (5.0, 16.0, 24.0, 32.0, 40.0)
@@ -119,7 +119,7 @@ class LookaheadOracle:
         self.segment = segment
         self.horizon_orbits = float(horizon_orbits)
         self.target_deg = float(target_deg)
-        self.energy_target = 2.0 * math.sin(math.radians(self.target_deg)) ** 2
+        self.energy_target = roll_amplitude_energy(self.target_deg)
         self._look = None
 
     def attach(self, sim):

@@ -20,7 +20,11 @@ import pytest
 import edt_gym  # noqa: F401
 from agents.shield import SwitchShield
 from edt_gym.actions import SEPARATRIX_ENERGY, authority_energy_cap, energy_switch
-from edt_gym.core.libration import libration_energy, pitch_amplitude_energy
+from edt_gym.core.libration import (
+    libration_energy,
+    pitch_amplitude_energy,
+    roll_amplitude_energy,
+)
 from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
 
 REPO = Path(__file__).resolve().parents[1]
@@ -47,6 +51,14 @@ def test_pitch_amplitude_energy_is_the_jacobi_integral_at_the_turning_point():
         assert pitch_amplitude_energy(deg) == pytest.approx(
             libration_energy(np.radians(deg), 0.0, 0.0, 0.0, 1.0), rel=1e-12)
     assert pitch_amplitude_energy(0.0) == 0.0
+
+
+def test_roll_amplitude_energy_is_the_jacobi_integral_at_the_turning_point():
+    """2 sin^2 A is h of a roll at rest at amplitude A, the pitch at zero."""
+    for deg in (5.0, 30.0, 45.0, 80.0):
+        assert roll_amplitude_energy(deg) == pytest.approx(
+            libration_energy(0.0, np.radians(deg), 0.0, 0.0, 1.0), rel=1e-12)
+    assert roll_amplitude_energy(0.0) == 0.0
 
 
 def test_the_cap_withholds_only_pumping_currents_at_or_above_it():

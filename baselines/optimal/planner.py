@@ -51,7 +51,7 @@ from baselines.optimal.strategy import (
     tracking_current,
 )
 from edt_gym import observation as obs_layout
-from edt_gym.core.libration import libration_energy
+from edt_gym.core.libration import libration_energy, roll_amplitude_energy
 from edt_gym.params import check_range
 
 log = logging.getLogger(__name__)
@@ -375,7 +375,7 @@ class PeriodicPlanner:
         if self.energy_target_deg is not None:
             cap = max(libration_energy(float(x0[0]), float(x0[1]), float(x0[2]),
                                        float(x0[3]), 1.0),
-                      2.0 * math.sin(math.radians(self.energy_target_deg)) ** 2)
+                      roll_amplitude_energy(self.energy_target_deg))
         try:
             plan = nlp.solve(x0, context, self._model[i], bound, lead,
                              old if old is not None and steps < nlp.m else None, steps,

@@ -21,3 +21,9 @@ def pitch_amplitude_energy(amplitude_deg: float) -> float:
     """h of a pure pitch libration of that amplitude [deg]: 1.5 sin^2. 1.5 at 90 deg, the
     separatrix over which the pitch tumbles."""
     return 1.5 * math.sin(math.radians(amplitude_deg)) ** 2
+
+
+def roll_amplitude_energy(amplitude_deg: float) -> float:
+    """h of a pure roll libration of that amplitude [deg], at rest at its turning point:
+    2 sin^2 (the roll's stiffness is 4 orbital rates squared against the pitch's 3)."""
+    return 2.0 * math.sin(math.radians(amplitude_deg)) ** 2
