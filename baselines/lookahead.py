@@ -34,6 +34,7 @@ import math
 
 import numpy as np
 
+from baselines.direct import DirectStrategy
 from edt_gym.core import layout as L
 from edt_gym.core.libration import libration_energy, roll_amplitude_energy
 from edt_gym.core.propagate import direct_current
@@ -46,13 +47,15 @@ DEFAULT_SEGMENT = 12
 
 
 def strategy2_row(chi_deg: float, max_current: float) -> np.ndarray:
-    """The compiled loop's control row of strategy 2 at chi [deg], literal test."""
-    row = np.zeros(L.N_CONTROL)
-    row[L.C_KIND] = L.KIND_SIGNED_SWITCHED
-    row[L.C_CURRENT] = max_current
-    row[L.C_CHI] = math.radians(chi_deg)
-    row[L.C_SWITCH_TEST] = L.TEST_LITERAL
-    return row
+    """The compiled loop's control row of strategy 2 at chi [deg] and I_0 = I_max, literal
+    test (``baselines.direct.DirectStrategy``'s)."""
+    return DirectStrategy("signed", max_current, chi_deg, "literal", max_current).control_row()
+
+
+def _libration_energies(readout: np.ndarray) -> np.ndarray:
+    """(N,) h (``edt_gym.core.libration.libration_energy``) of each row of a readout."""
+    return np.array([libration_energy(o[L.O_THETA], o[L.O_PHI], o[L.O_THETA_DOT],
+                                      o[L.O_PHI_DOT], o[L.O_OMEGA_ORBIT]) for o in readout])
 
 
 def row_currents(readout: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -159,19 +162,16 @@ class LookaheadOracle:
             [f"I/I_max {c:+g}" for c in self.constants]
 
     def _candidate_rows(self, max_current: float) -> np.ndarray:
-        rows = [strategy2_row(c, max_current) for c in self.chis_deg]
-        for c in self.constants:
-            row = np.zeros(L.N_CONTROL)
-            row[L.C_KIND] = L.KIND_CONSTANT
-            row[L.C_CURRENT] = c * max_current
-            rows.append(row)
-        return np.array(rows)
+        # A held fraction of I_max is the direct strategies' 'always-on' kind (its chi
+        # unused).
+        return np.array([strategy2_row(c, max_current) for c in self.chis_deg] +
+                        [DirectStrategy("always-on", c * max_current,
+                                        max_current=max_current).control_row()
+                         for c in self.constants])
 
     def _decide(self, sim):
         m = self.n_candidates
-        now = np.array([libration_energy(o[L.O_THETA], o[L.O_PHI], o[L.O_THETA_DOT],
-                                         o[L.O_PHI_DOT], o[L.O_OMEGA_ORBIT])
-                        for o in sim.readout()])
+        now = _libration_energies(sim.readout())
         limit = np.repeat(np.maximum(now, self.energy_target), m)
         snap = _repeated(sim.snapshot(), m)
         snap.run[:, L.R_MAX_THETA] = 0.0
@@ -193,9 +193,7 @@ class LookaheadOracle:
         work = -out[:, L.O_A_OSC]
         peak = np.maximum(run[:, L.R_MAX_THETA], run[:, L.R_MAX_PHI])
         tumbled = run[:, L.R_STATUS] == L.STATUS_TUMBLED
-        energy = np.array([libration_energy(o[L.O_THETA], o[L.O_PHI], o[L.O_THETA_DOT],
-                                            o[L.O_PHI_DOT], o[L.O_OMEGA_ORBIT])
-                           for o in out])
+        energy = _libration_energies(out)
         kept = ~tumbled & (peak <= math.radians(self.peak_deg)) & \
             (energy <= limit)
         score = np.where(kept, work, -np.inf).reshape(-1, m)
