@@ -231,13 +231,20 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
     raise ValueError(f"policy {spec!r}: not a switched law")
 
 
+def _optional_parts(rest: str, spec: str, forms: str, most: int = 2) -> list[str]:
+    """The ':'-separated parts after a spec's head, at most ``most`` of them (``forms``
+    names the valid spellings in the error)."""
+    parts = rest.split(":") if rest else []
+    if len(parts) > most:
+        raise ValueError(f"policy {spec!r}: write {forms}")
+    return parts
+
+
 def _planner_angles(rest: str, spec: str) -> tuple[float, float | None]:
     """(bound, energy target or None) [deg] of a ``planner[:DEG[:TARGET]]`` spec."""
     from baselines.optimal.planner import DEFAULT_BOUND_DEG
 
-    parts = rest.split(":") if rest else []
-    if len(parts) > 2:
-        raise ValueError(f"policy {spec!r}: write planner, planner:DEG or planner:DEG:TARGET")
+    parts = _optional_parts(rest, spec, "planner, planner:DEG or planner:DEG:TARGET")
     bound = check_range("planner bound", _number(parts[0], spec), 0.0, 80.0,
                         low_open=True) if parts else DEFAULT_BOUND_DEG
     target = check_range("planner energy target", _number(parts[1], spec), 0.0, 80.0,
@@ -249,9 +256,7 @@ def _oracle_angles(rest: str, spec: str) -> tuple[float, float]:
     """(peak, target) [deg] of an ``oracle[:PEAK[:TARGET]]`` spec."""
     from baselines.lookahead import DEFAULT_PEAK_DEG, DEFAULT_TARGET_DEG
 
-    parts = rest.split(":") if rest else []
-    if len(parts) > 2:
-        raise ValueError(f"policy {spec!r}: write oracle, oracle:PEAK or oracle:PEAK:TARGET")
+    parts = _optional_parts(rest, spec, "oracle, oracle:PEAK or oracle:PEAK:TARGET")
     peak = check_range("oracle peak", _number(parts[0], spec), 0.0, 90.0, low_open=True,
                        high_open=True) if parts else DEFAULT_PEAK_DEG
     target = check_range("oracle target", _number(parts[1], spec), 0.0, peak,
