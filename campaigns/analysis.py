@@ -44,6 +44,17 @@ def mean_paired_ratio(rows, policy, reference, case) -> tuple[float, float, floa
     return paired_bootstrap(ratios, np.ones_like(ratios), mean_ratio)
 
 
+def ratio_cell(rows, policy, reference, case) -> str:
+    """``mean_paired_ratio`` as a table cell: 'mean [low, high]', the mean alone where the
+    interval is undefined (one shared start), '-' without a shared start."""
+    ratio = mean_paired_ratio(rows, policy, reference, case)
+    if ratio is None:
+        return "-"
+    if ratio[1] != ratio[1]:
+        return f"{ratio[0]:.3f}"
+    return "{:.3f} [{:.3f}, {:.3f}]".format(*ratio)
+
+
 def across_seeds(rows, groups: dict, references: dict, taus=None) -> dict:
     """Per configuration, across its seeds: each seed's mean paired ratio of deorbit days
     against the case's reference, their interquartile mean with a stratified bootstrap 95 %

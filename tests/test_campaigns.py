@@ -350,6 +350,13 @@ def test_mean_paired_ratio_over_the_starts_both_finished():
     assert mean == pytest.approx(13.0 / 15.0)
     assert 0.8 <= low <= mean <= high <= 1.0 and low < high
     assert mean_paired_ratio(rows, "a", "rigid", "c") is None
+    # As a table cell: the interval where it is defined, the mean alone from one start.
+    from campaigns.analysis import ratio_cell
+
+    assert ratio_cell(rows, "a", "s2", "c") == f"{mean:.3f} [{low:.3f}, {high:.3f}]"
+    assert ratio_cell(rows, "a", "rigid", "c") == "-"
+    one = [r for r in rows if r["start"] == 2]
+    assert ratio_cell(one, "a", "s2", "c") == "1.000"
 
 
 def test_design_table_rows_from_hand_made_runs():

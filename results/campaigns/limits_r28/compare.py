@@ -9,7 +9,7 @@ The ratios are the mean over the starts both reached of the paired ratio of days
 
 from pathlib import Path
 
-from campaigns.analysis import mean_paired_ratio
+from campaigns.analysis import mean_paired_ratio, ratio_cell
 from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
@@ -18,11 +18,6 @@ CASE = "validation 01"
 SHIPPED = "equator:45:shield:25:results/agents/generalist25"
 RULE = "equator:45:shield:40:results/agents/generalist25"
 REFERENCES = ("strategy2:25", "strategy2:40")
-
-
-def _ratio(rows, policy, reference):
-    r = mean_paired_ratio(rows, policy, reference, CASE)
-    return "-" if r is None else "{:.3f} [{:.3f}, {:.3f}]".format(*r)
 
 
 def main():
@@ -35,11 +30,12 @@ def main():
         runs = [r for r in rows if r["policy"] == policy and r["case"] == CASE]
         s = policy_summary(runs)
         name = {SHIPPED: "shipped (behind 25)", RULE: "rule (behind 40)"}.get(policy, policy)
+        to_shipped, to_s2 = (
+            "-" if policy == reference else ratio_cell(rows, policy, reference, CASE)
+            for reference in (SHIPPED, "strategy2:40"))
         out.append(f"| {name} | {s['tumbles']} / {s['runs']} | "
                    f"{s['days_osculating_median']:.1f} | {s['peak_libration_p95']:.1f} | "
-                   f"{100 * s['on_fraction_median']:.0f} % | "
-                   f"{'-' if policy == SHIPPED else _ratio(rows, policy, SHIPPED)} | "
-                   f"{'-' if policy == 'strategy2:40' else _ratio(rows, policy, 'strategy2:40')} |")
+                   f"{100 * s['on_fraction_median']:.0f} % | {to_shipped} | {to_s2} |")
     rule_runs = [r for r in rows if r["policy"] == RULE and r["case"] == CASE]
     tumbles = sum(bool(r["tumbled"]) for r in rule_runs)
     ratio = mean_paired_ratio(rows, RULE, SHIPPED, CASE)

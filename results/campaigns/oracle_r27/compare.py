@@ -14,20 +14,11 @@ ratios are the mean over the starts both reached of the paired ratio of days, wi
 import json
 from pathlib import Path
 
-from campaigns.analysis import mean_paired_ratio
+from campaigns.analysis import ratio_cell
 from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
-
-
-def _ratio(rows, policy, reference, case):
-    ratio = mean_paired_ratio(rows, policy, reference, case)
-    if ratio is None:
-        return "-"
-    if ratio[1] != ratio[1]:
-        return f"{ratio[0]:.3f}"
-    return "{:.3f} [{:.3f}, {:.3f}]".format(*ratio)
 
 
 def _num(x, fmt=".1f"):
@@ -57,7 +48,7 @@ def flight_table() -> list[str]:
                                         zip(summaries[0]["chis_deg"], shares))
                     fallback = sum(x["fallback_share"] for x in summaries) / len(summaries)
                     choices += f"; fallback {fallback:.3f}"
-                ratio = "-" if policy == reference else _ratio(mine, policy, reference, case)
+                ratio = "-" if policy == reference else ratio_cell(mine, policy, reference, case)
                 out.append(f"| {folder.name} | {case} | {policy} | {s['runs']} | "
                            f"{s['tumbles']} | {_num(s['days_osculating_median'])} | "
                            f"{_num(s['peak_libration_p95'])} | "

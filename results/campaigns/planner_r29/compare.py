@@ -14,21 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from campaigns.analysis import mean_paired_ratio
+from campaigns.analysis import paired_ratios, ratio_cell
 from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 REFERENCE = "strategy2:24"
-
-
-def _pairs(rows, policy, case):
-    mine = {r["start"]: r["days_goal_osculating"] for r in rows
-            if r["policy"] == policy and r["case"] == case and not r["tumbled"]}
-    ref = {r["start"]: r["days_goal_osculating"] for r in rows
-           if r["policy"] == REFERENCE and r["case"] == case and not r["tumbled"]}
-    both = [k for k in mine if k in ref and np.isfinite(mine[k]) and np.isfinite(ref[k])]
-    return np.array([mine[k] / ref[k] for k in both])
 
 
 def main():
@@ -45,9 +36,8 @@ def main():
             s = policy_summary(runs)
             ratio, spread, solver = "-", "-", "-"
             if policy != REFERENCE:
-                r = mean_paired_ratio(rows, policy, REFERENCE, case)
-                ratio = "{:.3f} [{:.3f}, {:.3f}]".format(*r)
-                pairs = _pairs(rows, policy, case)
+                ratio = ratio_cell(rows, policy, REFERENCE, case)
+                pairs = paired_ratios(rows, policy, REFERENCE, case)
                 spread = f"{np.median(pairs):.3f}, {pairs.min():.3f}-{pairs.max():.3f}"
                 # A task's summary (its batch's counters) is on each of its rows.
                 shares = [(json.loads(x["policy_summary"]), x["task_size"]) for x in runs

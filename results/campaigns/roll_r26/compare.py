@@ -19,7 +19,7 @@ bootstrap interval (`campaigns.analysis.mean_paired_ratio`).
 import math
 from pathlib import Path
 
-from campaigns.analysis import best_stable_chi, mean_paired_ratio
+from campaigns.analysis import best_stable_chi, ratio_cell
 from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
@@ -52,12 +52,7 @@ def cell(rows, policy, reference, case) -> str:
     if reference is None or not any(r["policy"] == reference and r["case"] == case
                                     for r in rows):
         return "-"
-    ratio = mean_paired_ratio(rows, policy, reference, case)
-    if ratio is None:
-        return "-"
-    if ratio[1] != ratio[1]:
-        return f"{ratio[0]:.3f}"
-    return "{:.3f} [{:.3f}, {:.3f}]".format(*ratio)
+    return ratio_cell(rows, policy, reference, case)
 
 
 def line(rows, case, policy, references) -> str:
