@@ -140,8 +140,7 @@ def record_flight(task: dict) -> dict:
     from campaigns.designs import design_case
     from campaigns.execute import PredictPolicy, _single_threaded
     from campaigns.policies import build
-    from campaigns.starts import draw_starts
-    from edt_gym.simulator import Simulator
+    from campaigns.starts import draw_starts, simulator_of
 
     _single_threaded()
     start_wall = time.perf_counter()
@@ -158,10 +157,7 @@ def record_flight(task: dict) -> dict:
                          shield.cap_high_authority, shield.low_authority_cap_deg,
                          shield.low_inclination_cap_deg)
     starts = draw_starts("random", START_SEED, task["starts"], case)
-    sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
-                    libration=[s.libration for s in starts],
-                    environment=[s.environment for s in starts],
-                    goal_altitude=[s.goal_altitude for s in starts])
+    sim = simulator_of(starts)
     flown.attach(sim)
     control = PredictPolicy(flown, sim.n, sim, [s.drop for s in starts])
     result = sim.run_deorbit(control, max_days=float(task["days"]), progress=False)

@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 from campaigns.policies import build, describe
-from campaigns.starts import Case, draw_starts
+from campaigns.starts import Case, draw_starts, simulator_of
 from edt_gym.actions import action_currents
 from edt_gym.core.layout import O_EMF
 from edt_gym.observation import (
@@ -30,7 +30,6 @@ from edt_gym.observation import (
     static_features,
 )
 from edt_gym.params import Settings
-from edt_gym.simulator import Simulator
 
 METRICS = ("days_goal_osculating", "days_goal_mean", "tumbled", "days_tumble",
            "max_abs_theta_deg", "max_abs_phi_deg", "peak_libration_deg", "J", "J_libration",
@@ -81,11 +80,7 @@ def run_task(task: dict) -> list[dict]:
     _single_threaded()
     starts = draw_starts(task["distribution"], task["seed"], task["indices"], case)
     rigid = bool(getattr(policy, "requires_rigid_tether", False))
-    sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
-                    libration=[s.libration for s in starts],
-                    environment=[s.environment for s in starts],
-                    settings=Settings(rigid_tether=rigid),
-                    goal_altitude=[s.goal_altitude for s in starts])
+    sim = simulator_of(starts, Settings(rigid_tether=rigid))
     if hasattr(policy, "attach"):  # it reads the simulator beyond the observation
         policy.attach(sim)
     if hasattr(policy, "control_row"):

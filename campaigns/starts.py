@@ -119,3 +119,14 @@ def draw_starts(distribution: str, seed: int, indices, case: Case) -> list[Start
         starts.append(Start(int(k), d.system, d.orbit, d.libration, d.environment,
                             d.goal_altitude, d.drop, values))
     return starts
+
+
+def simulator_of(starts: list[Start], settings=None):
+    """One batched ``Simulator`` of the starts, in their order (each its own system, orbit,
+    libration, environment and goal)."""
+    from edt_gym.simulator import Simulator
+
+    return Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
+                     libration=[s.libration for s in starts],
+                     environment=[s.environment for s in starts], settings=settings,
+                     goal_altitude=[s.goal_altitude for s in starts])

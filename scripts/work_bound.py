@@ -51,9 +51,8 @@ def main(argv=None):
     from baselines.work_bound import WorkLedger, fly
     from campaigns.designs import design_case, heldout_designs, select_designs
     from campaigns.policies import build
-    from campaigns.starts import draw_starts
+    from campaigns.starts import draw_starts, simulator_of
     from edt_gym.core.layout import R_WORK
-    from edt_gym.simulator import Simulator
 
     if args.k < 1:
         raise SystemExit(f"-k = {args.k} must be >= 1")
@@ -73,10 +72,7 @@ def main(argv=None):
             spec = f"strategy2:{chi:g}"
         case = design_case(design)
         starts = draw_starts("random", 0, range(args.k), case)
-        sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
-                        libration=[s.libration for s in starts],
-                        environment=[s.environment for s in starts],
-                        goal_altitude=[s.goal_altitude for s in starts])
+        sim = simulator_of(starts)
         ledger = WorkLedger(sim, args.bounds)
         wall = time.perf_counter()
         fly(sim, build(spec, case.max_current), ledger, args.max_days,

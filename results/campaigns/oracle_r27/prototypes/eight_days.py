@@ -19,9 +19,8 @@ from baselines.lookahead import DEFAULT_CHIS_DEG, LookaheadOracle
 from baselines.work_bound import WorkLedger, fly
 from campaigns.designs import design_case, heldout_designs, select_designs
 from campaigns.policies import build
-from campaigns.starts import draw_starts
+from campaigns.starts import draw_starts, simulator_of
 from edt_gym.core import layout as L
-from edt_gym.simulator import Simulator
 
 
 def main(argv):
@@ -34,10 +33,7 @@ def main(argv):
     continuation = float(argv[8]) if len(argv) > 8 else None
     case = design_case(select_designs(heldout_designs(), [design])[0])
     starts = draw_starts("random", 0, range(k), case)
-    sim = Simulator(system=[s.system for s in starts], orbit=[s.orbit for s in starts],
-                    libration=[s.libration for s in starts],
-                    environment=[s.environment for s in starts],
-                    goal_altitude=[s.goal_altitude for s in starts])
+    sim = simulator_of(starts)
     if peak == 0:
         policy = build(f"strategy2:{target:g}", case.max_current)
     else:
