@@ -148,6 +148,8 @@ class PlanNLP:
             # The libration's energy at the horizon's end at most the cap (the last entry
             # of p): under a near-polar orbit the field changes from orbit to orbit as the
             # Earth turns, and a repeating libration may not exist there.
+            # h is edt_gym.core.libration.libration_energy at omega 1, written again in
+            # CasADi symbols: the numba function cannot take them.
             end = xs[:, n - 1]
             c2 = ca.cos(end[1]) ** 2
             h_end = 0.5 * (end[2] ** 2 * c2 + end[3] ** 2) - \
