@@ -30,7 +30,9 @@ import json
 import math
 import shutil
 import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -47,6 +49,44 @@ START_SEED = 2032
 PLANNER_SPEC = "planner"
 """The teacher's flight: the planner at its default bound behind chi 45 with the cap at 45,
 as round 24 flew it on held-out 10."""
+POLAR_TEACHER_SEED = 2050
+"""The draw of the polar teacher designs (round 30)."""
+POLAR_ANCHOR_SEED = 2051
+"""The draw of round 30's anchor designs."""
+POLAR_PLANNER_SPEC = "planner:35:30"
+"""The polar teacher's flight: the planner without the repeat (bound 35, the end's energy
+at most a 30 deg roll's) behind chi 45 with the cap at 45, as round 29 flew it on
+held-out 07."""
+
+
+class TeacherClass(NamedTuple):
+    """Where a planner teaches: the designs it labels (drawn from seed with keep), the
+    planner's spec, and the seed of the anchor designs (every design keep refuses)."""
+
+    seed: int
+    keep: Callable[[dict], bool]
+    spec: str
+    anchor_seed: int
+
+
+def _is_equatorial(design: dict) -> bool:
+    from campaigns.designs import is_equatorial_strong_current
+
+    return is_equatorial_strong_current(design)
+
+
+def _is_polar(design: dict) -> bool:
+    from campaigns.designs import is_polar_moderate_current
+
+    return is_polar_moderate_current(design)
+
+
+TEACHER_CLASSES = {
+    "equatorial": TeacherClass(TEACHER_SEED, _is_equatorial, PLANNER_SPEC, ANCHOR_SEED),
+    "polar": TeacherClass(POLAR_TEACHER_SEED, _is_polar, POLAR_PLANNER_SPEC,
+                          POLAR_ANCHOR_SEED)}
+"""round 25's equatorial strong-current designs taught by round 24's planner, and round
+30's near-polar moderate-current designs taught by round 29's."""
 ALTITUDE_TO_GO = obs_layout.INDEX["altitude_to_go"]
 ALTITUDE_TO_GO_SPAN = (0.0, 1.05)
 """The altitude to go (over the drop) that a teacher sample is given in a fit: a deorbit's
@@ -275,36 +315,42 @@ def _designs(n: int, seed: int, keep, prefix: str) -> list[dict]:
     return designs
 
 
-def teacher_designs(n: int) -> list[dict]:
-    """n equatorial strong-current designs, drawn as the validation ones from TEACHER_SEED
-    onwards."""
-    from campaigns.designs import is_equatorial_strong_current
-
-    return _designs(n, TEACHER_SEED, is_equatorial_strong_current, "teacher")
+def _teacher_class(kind: str) -> TeacherClass:
+    if kind not in TEACHER_CLASSES:
+        raise ValueError(f"teachers = {kind!r}; valid: {', '.join(TEACHER_CLASSES)}")
+    return TEACHER_CLASSES[kind]
 
 
-def anchor_designs(n: int) -> list[dict]:
-    """n designs of every other kind, from ANCHOR_SEED onwards."""
-    from campaigns.designs import is_equatorial_strong_current
+def teacher_designs(n: int, kind: str = "equatorial") -> list[dict]:
+    """n designs of the teacher class kind (TEACHER_CLASSES), drawn as the validation ones
+    from its seed onwards."""
+    teacher = _teacher_class(kind)
+    return _designs(n, teacher.seed, teacher.keep, "teacher")
 
-    return _designs(n, ANCHOR_SEED, lambda d: not is_equatorial_strong_current(d), "anchor")
+
+def anchor_designs(n: int, kind: str = "equatorial") -> list[dict]:
+    """n designs of every kind the teacher class kind does not teach, from its anchor
+    seed onwards."""
+    teacher = _teacher_class(kind)
+    return _designs(n, teacher.anchor_seed, lambda d: not teacher.keep(d), "anchor")
 
 
 def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design: int,
                  days: float, round_index: int = 0, student: str | None = None,
-                 beta: float = 1.0) -> list[dict]:
+                 beta: float = 1.0, kind: str = "equatorial") -> list[dict]:
     """The recorded flights of one DAgger round: each design's starts are drawn afresh per
     round (start indices round * starts_per_design onwards)."""
     first = round_index * starts_per_design
     indices = list(range(first, first + starts_per_design))
-    tasks = [{"design": d, "kind": "teacher", "teacher": PLANNER_SPEC, "student": student,
+    spec = _teacher_class(kind).spec
+    tasks = [{"design": d, "kind": "teacher", "teacher": spec, "student": student,
               "beta": beta, "starts": indices, "days": days, "pilot_seed": k}
-             for k, d in enumerate(teacher_designs(n_teacher))]
+             for k, d in enumerate(teacher_designs(n_teacher, kind))]
     tasks += [{"design": d, "kind": "anchor",
                "teacher": base_flight(base_run, ANCHOR_CHIS[k % len(ANCHOR_CHIS)]),
                "student": student, "beta": beta, "starts": indices, "days": days,
                "pilot_seed": 1000 + k}
-              for k, d in enumerate(anchor_designs(n_anchor))]
+              for k, d in enumerate(anchor_designs(n_anchor, kind))]
     return tasks
 
 
@@ -335,6 +381,7 @@ def load_rounds(paths) -> list[dict]:
     return out
 
 
-__all__ = ["ANCHOR_SEED", "PLANNER_SPEC", "Pilot", "START_SEED", "TEACHER_SEED",
-           "base_flight", "fit_student", "flight_tasks", "load_rounds", "record_flight",
-           "save_round"]
+__all__ = ["ANCHOR_SEED", "PLANNER_SPEC", "POLAR_ANCHOR_SEED", "POLAR_PLANNER_SPEC",
+           "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES", "TEACHER_SEED",
+           "TeacherClass", "anchor_designs", "base_flight", "fit_student", "flight_tasks",
+           "load_rounds", "record_flight", "save_round", "teacher_designs"]

@@ -4,6 +4,8 @@ anchor, :mod:`agents.imitation`).
 
     python scripts/imitate.py                                 # round 0, then DAgger rounds
     python scripts/imitate.py --rounds 1 --teacher-designs 8 --days 1 --executor inline
+    python scripts/imitate.py --teachers polar --base results/agents/generalist25 \
+        --rounds 1 --name dagger30                            # round 30
 
 Each round flies the teacher designs (the planner labels; 6 s a simulated day a system)
 and the anchor designs (the base generalist labels itself), records every control
@@ -27,7 +29,14 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.imitation import fit_student, flight_tasks, load_rounds, record_flight, save_round
+from agents.imitation import (
+    TEACHER_CLASSES,
+    fit_student,
+    flight_tasks,
+    load_rounds,
+    record_flight,
+    save_round,
+)
 from edt_gym.io import write_json
 
 
@@ -59,6 +68,11 @@ def parse(argv):
                    help="the generalist run folder the student starts from and that labels "
                         "the anchor designs")
     p.add_argument("--rounds", type=int, default=2, help="DAgger rounds (round 0 included)")
+    p.add_argument("--teachers", choices=tuple(TEACHER_CLASSES), default="equatorial",
+                   help="the designs a planner teaches: round 25's equatorial strong-current "
+                        "ones (round 24's planner) or round 30's near-polar moderate-current "
+                        "ones (round 29's planner:35:30); the anchor designs are every other "
+                        "kind")
     p.add_argument("--teacher-designs", type=int, default=48)
     p.add_argument("--anchor-designs", type=int, default=24)
     p.add_argument("--starts", type=int, default=2, help="starts per design and round")
@@ -109,7 +123,8 @@ def fly_round(args, r: int, student) -> dict:
     """Round r's flights, saved; their record."""
     t0 = time.perf_counter()
     tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base, args.starts,
-                         args.days, r, student, 1.0 if student is None else args.beta)
+                         args.days, r, student, 1.0 if student is None else args.beta,
+                         args.teachers)
     results = []
     for k, res in enumerate(run_tasks(tasks, args.executor)):
         results.append(res)

@@ -12,12 +12,16 @@ from agents.imitation import (
     ALTITUDE_TO_GO,
     ANCHOR_SEED,
     PLANNER_SPEC,
+    POLAR_ANCHOR_SEED,
+    POLAR_PLANNER_SPEC,
+    POLAR_TEACHER_SEED,
     START_SEED,
     TEACHER_SEED,
     Pilot,
     anchor_designs,
     base_flight,
     fit_student,
+    flight_tasks,
     record_flight,
     teacher_designs,
 )
@@ -25,9 +29,13 @@ from agents.policy import TrainedAgent
 from campaigns.designs import (
     EQUATORIAL_SEED,
     HELDOUT_SEED,
+    POLAR_SEED,
     VALIDATION_SEED,
     design_case,
+    heldout_designs,
     is_equatorial_strong_current,
+    is_polar_moderate_current,
+    polar_validation_designs,
 )
 from campaigns.execute import run_task
 from edt_gym.actions import drag_fractions, tilt_fraction
@@ -68,6 +76,32 @@ def test_designs_are_drawn_apart_from_the_heldout_and_validation_ones(teacher_de
     assert not any(is_equatorial_strong_current(d) for d in anchors)
     assert len({d["name"] for d in teachers}) == 20
     assert teachers[0] == teacher_design  # reproducible
+
+
+def test_polar_teachers_are_round_30s_class_and_fly_round_29s_planner():
+    """The polar class: its designs are near-polar moderate-current ones drawn from seeds
+    no held-out or validation set uses, none of them a held-out or validation design, its
+    anchors are every other kind, and its tasks fly planner:35:30 on the teachers and the
+    base behind the shield on the anchors."""
+    seeds = {POLAR_TEACHER_SEED + 1000 * k for k in range(3)} | \
+        {POLAR_ANCHOR_SEED + 1000 * k for k in range(2)}
+    assert not seeds & {HELDOUT_SEED, VALIDATION_SEED, EQUATORIAL_SEED, POLAR_SEED,
+                        TEACHER_SEED, ANCHOR_SEED}
+    teachers, anchors = teacher_designs(20, "polar"), anchor_designs(20, "polar")
+    assert all(is_polar_moderate_current(d) for d in teachers)
+    assert not any(is_polar_moderate_current(d) for d in anchors)
+    assert any(is_equatorial_strong_current(d) for d in anchors)  # round 25's kept too
+    known = [(d["inclination_deg"], d["main_mass"])
+             for d in heldout_designs() + polar_validation_designs()]
+    assert not {(d["inclination_deg"], d["main_mass"]) for d in teachers} & set(known)
+    tasks = flight_tasks(2, 2, BASE, 2, 3.0, kind="polar")
+    assert [t["teacher"] for t in tasks[:2]] == [POLAR_PLANNER_SPEC] * 2
+    assert [t["teacher"] for t in tasks[2:]] == [base_flight(BASE, 12.0),
+                                                  base_flight(BASE, 20.0)]
+    assert [t["design"] for t in tasks[:2]] == teachers[:2]
+    assert flight_tasks(1, 0, BASE, 1, 1.0)[0]["teacher"] == PLANNER_SPEC
+    with pytest.raises(ValueError, match="teachers = 'arctic'; valid: equatorial, polar"):
+        teacher_designs(1, "arctic")
 
 
 def test_pilot_flies_its_teacher_as_the_campaign_does(anchor_design):
