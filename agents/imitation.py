@@ -335,14 +335,34 @@ def anchor_designs(n: int, kind: str = "equatorial") -> list[dict]:
     return _designs(n, teacher.anchor_seed, lambda d: not teacher.keep(d), "anchor")
 
 
+KEPT_CHI = 45.0
+"""[deg] the switch limit a kept class's designs are flown behind: their planner's own."""
+
+
+def kept_designs(n: int, kind: str) -> list[dict]:
+    """The first n teacher designs of the class kind that an earlier round taught the base,
+    named "kept NN": the base flies them as anchors, so that the student keeps what that
+    round taught (round 31)."""
+    designs = teacher_designs(n, kind)
+    for k, d in enumerate(designs):
+        d["name"] = f"kept {k + 1:02d}"
+    return designs
+
+
 def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design: int,
                  days: float, round_index: int = 0, student: str | None = None,
-                 beta: float = 1.0, kind: str = "equatorial") -> list[dict]:
+                 beta: float = 1.0, kind: str = "equatorial", kept: tuple[str, ...] = (),
+                 n_kept: int = 0) -> list[dict]:
     """The recorded flights of one DAgger round: each design's starts are drawn afresh per
-    round (start indices round * starts_per_design onwards)."""
+    round (start indices round * starts_per_design onwards). kept: teacher classes an
+    earlier round taught the base; n_kept of each class's teacher designs are anchors,
+    flown by the base behind KEPT_CHI."""
     first = round_index * starts_per_design
     indices = list(range(first, first + starts_per_design))
     spec = _teacher_class(kind).spec
+    if kind in kept:
+        raise ValueError(f"kept = {kept!r} holds the taught class {kind!r}; valid: the "
+                         "other classes")
     tasks = [{"design": d, "kind": "teacher", "teacher": spec, "student": student,
               "beta": beta, "starts": indices, "days": days, "pilot_seed": k}
              for k, d in enumerate(teacher_designs(n_teacher, kind))]
@@ -351,6 +371,11 @@ def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design
                "student": student, "beta": beta, "starts": indices, "days": days,
                "pilot_seed": 1000 + k}
               for k, d in enumerate(anchor_designs(n_anchor, kind))]
+    for c, other in enumerate(kept):
+        tasks += [{"design": d, "kind": "anchor", "teacher": base_flight(base_run, KEPT_CHI),
+                   "student": student, "beta": beta, "starts": indices, "days": days,
+                   "pilot_seed": 2000 + 1000 * c + k}
+                  for k, d in enumerate(kept_designs(n_kept, other))]
     return tasks
 
 
@@ -383,5 +408,6 @@ def load_rounds(paths) -> list[dict]:
 
 __all__ = ["ANCHOR_SEED", "PLANNER_SPEC", "POLAR_ANCHOR_SEED", "POLAR_PLANNER_SPEC",
            "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES", "TEACHER_SEED",
-           "TeacherClass", "anchor_designs", "base_flight", "fit_student", "flight_tasks",
+           "KEPT_CHI", "TeacherClass", "anchor_designs", "base_flight", "fit_student",
+           "flight_tasks", "kept_designs",
            "load_rounds", "record_flight", "save_round", "teacher_designs"]

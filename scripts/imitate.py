@@ -6,6 +6,8 @@ anchor, :mod:`agents.imitation`).
     python scripts/imitate.py --rounds 1 --teacher-designs 8 --days 1 --executor inline
     python scripts/imitate.py --teachers polar --base results/agents/generalist25 \
         --rounds 1 --name dagger30                            # round 30
+    python scripts/imitate.py --teachers polar --keep equatorial --anchor-designs 48 \
+        --anchor-weight 0.5 --base results/agents/generalist25 --rounds 1 --name dagger31
 
 Each round flies the teacher designs (the planner labels; 6 s a simulated day a system)
 and the anchor designs (the base generalist labels itself), records every control
@@ -73,6 +75,13 @@ def parse(argv):
                         "ones (round 24's planner) or round 30's near-polar moderate-current "
                         "ones (round 29's planner:35:30); the anchor designs are every other "
                         "kind")
+    p.add_argument("--keep", nargs="*", choices=tuple(TEACHER_CLASSES), default=[],
+                   help="teacher classes an earlier round taught the base: their teacher "
+                        "designs are flown by the base behind chi 45 as anchors, so that the "
+                        "student keeps what they taught (round 31: --teachers polar --keep "
+                        "equatorial)")
+    p.add_argument("--kept-designs", type=int, default=48,
+                   help="designs of each --keep class")
     p.add_argument("--teacher-designs", type=int, default=48)
     p.add_argument("--anchor-designs", type=int, default=24)
     p.add_argument("--starts", type=int, default=2, help="starts per design and round")
@@ -98,6 +107,10 @@ def parse(argv):
     for name in ("rounds", "teacher_designs", "starts", "fit_seeds"):
         if getattr(args, name) < 1:
             p.error(f"--{name.replace('_', '-')} = {getattr(args, name)}; valid: >= 1")
+    if args.teachers in args.keep:
+        p.error(f"--keep {args.teachers} is the class --teachers teaches; valid: the others")
+    if args.keep and args.kept_designs < 1:
+        p.error(f"--kept-designs = {args.kept_designs}; valid: >= 1 with --keep")
     if args.anchor_designs < 0:
         p.error(f"--anchor-designs = {args.anchor_designs}; valid: >= 0")
     if not 0.0 < args.days <= 365.0:
@@ -124,7 +137,7 @@ def fly_round(args, r: int, student) -> dict:
     t0 = time.perf_counter()
     tasks = flight_tasks(args.teacher_designs, args.anchor_designs, args.base, args.starts,
                          args.days, r, student, 1.0 if student is None else args.beta,
-                         args.teachers)
+                         args.teachers, tuple(args.keep), args.kept_designs)
     results = []
     for k, res in enumerate(run_tasks(tasks, args.executor)):
         results.append(res)

@@ -22,6 +22,7 @@ from agents.imitation import (
     base_flight,
     fit_student,
     flight_tasks,
+    kept_designs,
     record_flight,
     teacher_designs,
 )
@@ -102,6 +103,23 @@ def test_polar_teachers_are_round_30s_class_and_fly_round_29s_planner():
     assert flight_tasks(1, 0, BASE, 1, 1.0)[0]["teacher"] == PLANNER_SPEC
     with pytest.raises(ValueError, match="teachers = 'arctic'; valid: equatorial, polar"):
         teacher_designs(1, "arctic")
+
+
+def test_kept_classes_are_round_25s_teacher_designs_flown_by_the_base():
+    """Round 31's kept anchors: the designs an earlier round taught (round 25's equatorial
+    teacher designs, the same draws), named apart, flown by the base behind chi 45 and
+    labelled by it; the class being taught cannot also be kept."""
+    kept = kept_designs(3, "equatorial")
+    assert [d["name"] for d in kept] == ["kept 01", "kept 02", "kept 03"]
+    assert [{k: v for k, v in d.items() if k != "name"} for d in kept] == \
+        [{k: v for k, v in d.items() if k != "name"} for d in teacher_designs(3)]
+    tasks = flight_tasks(1, 1, BASE, 2, 3.0, kind="polar", kept=("equatorial",), n_kept=3)
+    assert [t["kind"] for t in tasks] == ["teacher", "anchor", "anchor", "anchor", "anchor"]
+    assert [t["design"]["name"] for t in tasks[2:]] == ["kept 01", "kept 02", "kept 03"]
+    assert {t["teacher"] for t in tasks[2:]} == {base_flight(BASE, 45.0)}
+    assert len({t["pilot_seed"] for t in tasks}) == len(tasks)
+    with pytest.raises(ValueError, match="holds the taught class 'polar'"):
+        flight_tasks(1, 1, BASE, 1, 1.0, kind="polar", kept=("polar",), n_kept=1)
 
 
 def test_pilot_flies_its_teacher_as_the_campaign_does(anchor_design):

@@ -1,8 +1,12 @@
-"""Writes results.md: round 30's candidate (generalist25 taught planner:35:30 on near-polar
-designs) on the exploration, the rule's validation (PROTOCOL.md (a) and (b)) and the held-out
-designs, paired. From the repository root:
+"""Writes results.md: a candidate of round 30's line (generalist25 taught planner:35:30 on
+near-polar designs) on the exploration, the rule's validation (PROTOCOL.md (a) and (b)) and
+the held-out designs, paired. From the repository root:
 
-    python results/campaigns/imitation_r30/compare.py
+    python results/campaigns/imitation_r30/compare.py          # round 30
+    python results/campaigns/imitation_r30/compare.py 31       # round 31 (imitation_r31/)
+
+A round's folder holds its candidate's flights only (sources/val<R>_*, heldout/,
+explorations/explore); the references are the committed folders named below.
 
 - Exploration (seed 2052's near-polar designs, seed 1's starts 0-3, 3 days): the median
   Lorentz work a day [MJ] and the peak of each flight.
@@ -21,6 +25,7 @@ bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -30,9 +35,11 @@ from campaigns.analysis import best_stable_chi, ratio_cell
 from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
-HERE = Path(__file__).parent
-CAMPAIGNS = HERE.parent
+CAMPAIGNS = Path(__file__).parent.parent
+ROUND = int(sys.argv[1]) if len(sys.argv) > 1 else 30
+HERE = CAMPAIGNS / f"imitation_r{ROUND}"
 SOURCES = HERE / "sources"
+EXPLORATION = CAMPAIGNS / "imitation_r30" / "explorations" / "explore"
 ROUND26 = CAMPAIGNS / "roll_r26" / "sources"
 ROUND25 = CAMPAIGNS / "imitation_r25"
 SWEEPS = CAMPAIGNS / "designs32" / "sources"
@@ -97,11 +104,13 @@ def by_design(cases):
 
 
 def exploration() -> list[str]:
-    rows = runs_of(HERE / "explorations" / "explore")
+    mine = runs_of(HERE / "explorations" / "explore") if ROUND != 30 else []
+    rows = runs_of(EXPLORATION) + mine
     if not rows:
         return []
+    order = [f"dagger{ROUND}", "dagger30", "generalist25"]
     policies = sorted({r["policy"] for r in rows}, key=lambda p: (
-        "dagger30" not in p, "generalist25" not in p, p))
+        [name not in p for name in order], p))
     cases = by_design({r["case"] for r in rows})
     out = ["## Exploration (seed 2052's near-polar designs, seed 1's starts 0-3, 3 days)", "",
            "Median Lorentz work a day [MJ] (the peak's largest over the 4 starts [deg]).", "",
@@ -133,7 +142,7 @@ def geometric_mean_days(rows, policy_of) -> tuple[float, int, int]:
 
 
 def validation_polar() -> tuple[list[str], bool | None]:
-    flown = runs_of(SOURCES / "val30_polar")
+    flown = runs_of(SOURCES / f"val{ROUND}_polar")
     if not flown:
         return [], None
     rows = runs_of(*sorted(ROUND26.glob("val26_s2")), *sorted(ROUND26.glob("val26_g25_*"))) \
@@ -157,13 +166,13 @@ def validation_polar() -> tuple[list[str], bool | None]:
 
 
 def validation_others() -> tuple[list[str], bool | None]:
-    mine = sorted(SOURCES.glob("val30_*"))
-    mine = [f for f in mine if f.name != "val30_polar" and (f / "summary.json").exists()]
+    mine = sorted(SOURCES.glob(f"val{ROUND}_*"))
+    mine = [f for f in mine if not f.name.endswith("_polar") and (f / "summary.json").exists()]
     if len(mine) < 5:
         return [], None
     rows, max_days = load_validation_runs(
         sorted((ROUND25 / "sources").glob("val25_d25r0s0_*")) + mine)
-    scores = {("candidate" if "dagger30" in s["policy"] else "generalist25"): s
+    scores = {("candidate" if "dagger25" not in s["policy"] else "generalist25"): s
               for s in validation_scores(rows, max_days)}
     cases = sorted(scores["candidate"]["median_days"])
     out = ["## (b) Round 22's eleven cases (K = 8, seed 1, 200 d; round 25's configuration)",
@@ -226,7 +235,7 @@ def heldout() -> list[str]:
 
 
 def main():
-    out = ["# Round 30: generalist25 taught planner:35:30 on near-polar designs", "",
+    out = [f"# Round {ROUND}: generalist25 taught planner:35:30 on near-polar designs", "",
            "Written by compare.py from the committed run tables.", ""]
     out += exploration()
     polar, passed_a = validation_polar()

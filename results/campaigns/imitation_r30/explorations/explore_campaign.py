@@ -4,7 +4,10 @@ never a held-out or validation seed), seed 1's starts 0-3. The candidate and gen
 behind chi 45, generalist25 behind 20, the planner it was taught (planner:35:30) and
 strategy 2 at 16 and 24, compared by their Lorentz work a day. From the repository root:
 
-    python results/campaigns/imitation_r30/explorations/explore_campaign.py [STUDENT]
+    python results/campaigns/imitation_r30/explorations/explore_campaign.py [STUDENT [OUT]]
+
+With OUT (a later round's folder), only the student is flown there: the other flights are
+this folder's, from the same starts.
 """
 import sys
 
@@ -18,7 +21,10 @@ for d in designs:
 policies = [f"equator:45:shield:45:{STUDENT}", "equator:45:shield:45:results/agents/generalist25",
             "equator:45:shield:20:results/agents/generalist25", "planner:35:30",
             "strategy2:16", "strategy2:24"]
+out = "results/campaigns/imitation_r30/explorations/explore"
+if len(sys.argv) > 2:
+    policies, out = policies[:1], sys.argv[2]
 spec = CampaignSpec(policies, [design_case(d) for d in designs], starts=4, seed=1,
                     max_days=3.0, chunk_size=4, name="explore30")
-run_campaign(spec, "results/campaigns/imitation_r30/explorations/explore", executor="inline",
+run_campaign(spec, out, executor="inline",
              progress=False, figures=False, resume=True)
