@@ -17,9 +17,12 @@ observation, so that the policy is an agent (a few microseconds an action) again
   probability 1 - beta per control period) and the teachers label the states it visits.
   The planner can label any state because it re-plans from the measured one.
 
-Labels are in the student's action frame, the tilt frame of the base generalist
-(``edt_gym.actions``): a = clip(d - f, -1, 1) for the planner's drag fraction d and the
-tilt hold's f on the same observation. The student is the base network, fine-tuned by
+Labels are in the student's action frame, a residual frame of the base generalist
+(``edt_gym.actions``): in the tilt frame a = clip(d - f, -1, 1) for the planner's drag
+fraction d and the tilt hold's f on the same observation, which cannot label a reversal
+(d < 0) wherever f > 0; in the tilt_wide frame a = (d - f) / 2, exact
+(``widen_residual_frame`` moves a tilt-frame base there, its flight unchanged wherever its
+residual is at least -1). The student is the base network, fine-tuned by
 least squares on the labels (its ``VecNormalize`` statistics kept), written as a run
 folder that :class:`agents.policy.TrainedAgent` loads like any other.
 """
@@ -38,7 +41,7 @@ import numpy as np
 
 from agents.shield import SwitchShield
 from edt_gym import observation as obs_layout
-from edt_gym.actions import drag_fractions, tilt_fraction
+from edt_gym.actions import RESIDUAL_SCALES, drag_fractions, residual_labels
 
 TEACHER_SEED = 2030
 """The draw of the teacher designs (campaigns.designs.draw_designs)."""
@@ -106,23 +109,33 @@ class Pilot:
     teacher or a student and records the teacher's label on every observation it is given.
 
     The shield tells it the limit (it observes the switch's chi, as the student does), and
-    it answers in the EMF frame. teacher: the planner (EMF frame, 21 entries) or a tilt-frame
-    generalist (22 entries). student: None or a tilt-frame generalist; beta: the share of
-    control periods, per system, in which the teacher's action is flown."""
+    it answers in the EMF frame. teacher: the planner (EMF frame, 21 entries) or a
+    residual-frame generalist (22 entries). student: None or a residual-frame generalist;
+    beta: the share of control periods, per system, in which the teacher's action is flown;
+    label_frame: the residual frame of the labels (the student's)."""
 
     action_frame = "emf"
     observes_switch_chi = True
     n_obs = obs_layout.N_OBS_V1 + 1
 
-    def __init__(self, teacher, student=None, beta: float = 1.0, seed: int = 0):
+    def __init__(self, teacher, student=None, beta: float = 1.0, seed: int = 0,
+                 label_frame: str = "tilt"):
         if not 0.0 <= beta <= 1.0:
             raise ValueError(f"beta = {beta!r}; valid: a share in [0, 1]")
         if student is None and beta < 1.0:
             raise ValueError("beta < 1 flies a student: give one")
         self.teacher = teacher
         self.teacher_frame = getattr(teacher, "action_frame", "current")
-        if self.teacher_frame not in ("emf", "tilt"):
-            raise ValueError(f"teacher frame {self.teacher_frame!r}; valid: emf or tilt")
+        if self.teacher_frame != "emf" and self.teacher_frame not in RESIDUAL_SCALES:
+            raise ValueError(f"teacher frame {self.teacher_frame!r}; valid: emf, "
+                             f"{', '.join(RESIDUAL_SCALES)}")
+        if label_frame not in RESIDUAL_SCALES:
+            raise ValueError(f"label_frame = {label_frame!r}; valid: "
+                             f"{', '.join(RESIDUAL_SCALES)}")
+        if student is not None and student.action_frame != label_frame:
+            raise ValueError(f"the student acts in the {student.action_frame} frame, the "
+                             f"labels are in label_frame = {label_frame!r}: give the same")
+        self.label_frame = label_frame
         self.student = student
         self.beta = float(beta)
         self._rng = np.random.default_rng(seed)
@@ -140,14 +153,17 @@ class Pilot:
         return self
 
     def _teacher_fractions(self, obs) -> tuple[np.ndarray, np.ndarray]:
-        """(drag fractions, labels in the tilt frame)."""
-        if self.teacher_frame == "tilt":
+        """(drag fractions, labels in the label frame)."""
+        if self.teacher_frame in RESIDUAL_SCALES:
             a, _ = self.teacher.predict(obs, None, None, True)
             a = np.asarray(a, dtype=np.float64).reshape(-1)
-            return drag_fractions(a, obs, "tilt"), a
+            d = drag_fractions(a, obs, self.teacher_frame)
+            if self.teacher_frame == self.label_frame:
+                return d, a
+            return d, residual_labels(d, obs, self.label_frame)
         d, _ = self.teacher.predict(obs[:, :obs_layout.N_OBS_V1], None, None, True)
         d = np.asarray(d, dtype=np.float64).reshape(-1)
-        return d, np.clip(d - tilt_fraction(obs), -1.0, 1.0)
+        return d, residual_labels(d, obs, self.label_frame)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         obs = np.atleast_2d(np.asarray(observation, dtype=np.float32))
@@ -158,7 +174,8 @@ class Pilot:
         out = d
         if self.beta < 1.0:
             a, _ = self.student.predict(obs, None, None, True)
-            d_student = drag_fractions(np.asarray(a, dtype=np.float64).reshape(-1), obs, "tilt")
+            d_student = drag_fractions(np.asarray(a, dtype=np.float64).reshape(-1), obs,
+                                       self.label_frame)
             flies_student = self._rng.random(len(d)) >= self.beta
             out = np.where(flies_student, d_student, d)
             self.flown_student += int(flies_student.sum())
@@ -192,7 +209,8 @@ def record_flight(task: dict) -> dict:
 
         student = TrainedAgent.load(task["student"])
     pilot = Pilot(shield.agent, student, float(task.get("beta", 1.0)),
-                  seed=int(task.get("pilot_seed", 0)))
+                  seed=int(task.get("pilot_seed", 0)),
+                  label_frame=task.get("label_frame", "tilt"))
     flown = SwitchShield(pilot, shield.chi_deg, pilot.name, shield.energy_cap_deg,
                          shield.cap_high_authority, shield.low_authority_cap_deg,
                          shield.low_inclination_cap_deg)
@@ -349,6 +367,44 @@ def kept_designs(n: int, kind: str) -> list[dict]:
     return designs
 
 
+def residual_frame_of(run) -> str:
+    """The residual action frame a generalist run folder acts in (its training env's)."""
+    config = json.loads((Path(run) / "config.json").read_text())
+    frame = (config["hyperparams"].get("env_kwargs") or {}).get("action_frame", "current")
+    if frame not in RESIDUAL_SCALES:
+        raise ValueError(f"{run} acts in the {frame!r} frame; valid bases: a residual frame "
+                         f"({', '.join(RESIDUAL_SCALES)})")
+    return frame
+
+
+def widen_residual_frame(base_run, out_dir) -> Path:
+    """Write out_dir: the tilt-frame run base_run moved to the tilt_wide frame, its action
+    layer halved. Its drag fractions are the base's wherever the base's unclipped action is
+    at least -1 (where it is below, the wide frame gives the lower current the base's clip
+    withheld); its labels can then hold a reversal (``edt_gym.actions``). Returns out_dir."""
+    import torch
+
+    from agents.policy import TrainedAgent
+
+    base_run, out_dir = Path(base_run), Path(out_dir)
+    if residual_frame_of(base_run) != "tilt":
+        raise ValueError(f"widen_residual_frame: {base_run} is not in the tilt frame")
+    base = TrainedAgent.load(base_run, fast=False)
+    layer = base.model.policy.action_net
+    scale = RESIDUAL_SCALES["tilt"] / RESIDUAL_SCALES["tilt_wide"]
+    with torch.no_grad():
+        layer.weight.mul_(scale)
+        layer.bias.mul_(scale)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    base.model.save(out_dir / "model.zip")
+    shutil.copy(base_run / "vecnormalize.pkl", out_dir / "vecnormalize.pkl")
+    config = json.loads((base_run / "config.json").read_text())
+    config["hyperparams"]["env_kwargs"]["action_frame"] = "tilt_wide"
+    config["frame_widened_from"] = str(base_run)
+    (out_dir / "config.json").write_text(json.dumps(config, indent=1))
+    return out_dir
+
+
 def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design: int,
                  days: float, round_index: int = 0, student: str | None = None,
                  beta: float = 1.0, kind: str = "equatorial", kept: tuple[str, ...] = (),
@@ -360,21 +416,23 @@ def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design
     first = round_index * starts_per_design
     indices = list(range(first, first + starts_per_design))
     spec = _teacher_class(kind).spec
+    frame = residual_frame_of(base_run)
     if kind in kept:
         raise ValueError(f"kept = {kept!r} holds the taught class {kind!r}; valid: the "
                          "other classes")
     tasks = [{"design": d, "kind": "teacher", "teacher": spec, "student": student,
-              "beta": beta, "starts": indices, "days": days, "pilot_seed": k}
+              "beta": beta, "starts": indices, "days": days, "pilot_seed": k,
+              "label_frame": frame}
              for k, d in enumerate(teacher_designs(n_teacher, kind))]
     tasks += [{"design": d, "kind": "anchor",
                "teacher": base_flight(base_run, ANCHOR_CHIS[k % len(ANCHOR_CHIS)]),
                "student": student, "beta": beta, "starts": indices, "days": days,
-               "pilot_seed": 1000 + k}
+               "pilot_seed": 1000 + k, "label_frame": frame}
               for k, d in enumerate(anchor_designs(n_anchor, kind))]
     for c, other in enumerate(kept):
         tasks += [{"design": d, "kind": "anchor", "teacher": base_flight(base_run, KEPT_CHI),
                    "student": student, "beta": beta, "starts": indices, "days": days,
-                   "pilot_seed": 2000 + 1000 * c + k}
+                   "pilot_seed": 2000 + 1000 * c + k, "label_frame": frame}
                   for k, d in enumerate(kept_designs(n_kept, other))]
     return tasks
 
@@ -409,5 +467,5 @@ def load_rounds(paths) -> list[dict]:
 __all__ = ["ANCHOR_SEED", "PLANNER_SPEC", "POLAR_ANCHOR_SEED", "POLAR_PLANNER_SPEC",
            "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES", "TEACHER_SEED",
            "KEPT_CHI", "TeacherClass", "anchor_designs", "base_flight", "fit_student",
-           "flight_tasks", "kept_designs",
+           "flight_tasks", "kept_designs", "residual_frame_of", "widen_residual_frame",
            "load_rounds", "record_flight", "save_round", "teacher_designs"]

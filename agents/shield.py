@@ -33,6 +33,7 @@ import numpy as np
 
 from edt_gym import observation as obs_layout
 from edt_gym.actions import (
+    RESIDUAL_SCALES,
     authority_energy_cap,
     drag_fractions,
     energy_switch,
@@ -98,12 +99,13 @@ class SwitchShield:
                              f"EDTDeorbit-v1 observation (>= {obs_layout.N_OBS_V1} entries); "
                              f"the agent's has {self.n_obs}")
         self.agent_frame = getattr(agent, "action_frame", "current")
-        if self.agent_frame == "tilt" and self.n_obs < obs_layout.N_OBS_V1:
-            raise ValueError(f"shield: an agent in the tilt action frame reads an "
+        if self.agent_frame in RESIDUAL_SCALES and self.n_obs < obs_layout.N_OBS_V1:
+            raise ValueError(f"shield: an agent in the {self.agent_frame} action frame reads an "
                              f"EDTDeorbit-v1 observation (>= {obs_layout.N_OBS_V1} "
                              f"entries); the agent's has {self.n_obs}")
-        self.action_frame = "emf" if self.agent_frame == "tilt" else self.agent_frame
-        """The frame of the shield's own actions: a tilt-frame agent's residuals come out
+        self.action_frame = "emf" if self.agent_frame in RESIDUAL_SCALES else \
+            self.agent_frame
+        """The frame of the shield's own actions: a residual-frame agent's residuals come out
         as fractions of the drag current (emf frame), so that a withheld one is 0 A."""
         self.name = name or f"{getattr(agent, 'name', 'agent')}, shield chi {chi_deg:g}"
         self.switched_off = 0
@@ -132,8 +134,8 @@ class SwitchShield:
             action, state = self.agent.predict(observation, state, episode_start,
                                                deterministic)
         a = np.array(action, dtype=np.float32).reshape(batch.shape[0], -1)
-        if self.agent_frame == "tilt":
-            a[:, 0] = drag_fractions(a[:, 0], batch, "tilt")
+        if self.agent_frame in RESIDUAL_SCALES:
+            a[:, 0] = drag_fractions(a[:, 0], batch, self.agent_frame)
         # The switch needs the current's sign only: in the EMF frame a > 0 drags.
         candidates = a[:, 0].astype(np.float64)
         if self.action_frame == "emf":

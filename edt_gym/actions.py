@@ -12,6 +12,11 @@ defined, for the environments and for the campaigns that fly trained agents.
   analytic law. a = 0 holds the pitch at the drag-optimal tilt; a = -f switches the current
   off. The analytic law alone (``baselines.tilt``) flies held-out design 04 in 0.70 of the
   shipped generalist's time, and 05 in 0.94.
+- ``"tilt_wide"`` (v1 only): I = clip(f + 2 a, -1, 1) I_max sgn(E_m), the same residual
+  doubled. In the tilt frame a reversal (I = -I_max sgn(E_m)) is out of reach wherever
+  f > 0: the periodic planner reverses the current in 14-16 % of its control periods on
+  near-polar designs, and its labels there are clipped (round 33). Here every current is
+  within reach from every f in [0, 1]: a = (d - f) / 2 in [-1, 0.5] for the drag fraction d.
 
 ``energy_switch`` is the paper's energy switch (MODEL.md section 8, the physical test) on
 any candidate current: the env's ``switch_chi_deg`` and the campaigns' shield
@@ -43,7 +48,9 @@ from edt_gym.observation import (
     low_inclination_share,
 )
 
-ACTION_FRAMES = ("current", "emf", "tilt")
+ACTION_FRAMES = ("current", "emf", "tilt", "tilt_wide")
+RESIDUAL_SCALES = {"tilt": 1.0, "tilt_wide": 2.0}
+"""The residual frames: the tilt hold's drag fraction plus this multiple of the action."""
 
 DRAG_OPTIMAL_TILT_DEG = math.degrees(math.atan(1.0 / math.sqrt(2.0)))
 """[deg] the steady pitch that maximises sin(theta) cos^2(theta) (35.26): the tilt whose
@@ -174,15 +181,28 @@ def tilt_fraction_numpy(obs, tilt_deg: float = DRAG_OPTIMAL_TILT_DEG,
 
 def drag_fractions(actions, obs, frame: str) -> np.ndarray:
     """(N,) the current over I_max sgn(E_m) in the current frame's terms: actions (N,) in
-    the tilt frame as the clipped residual on the tilt hold (obs: the v1 observations the
-    policy saw), in the others unchanged."""
+    a residual frame (tilt, tilt_wide) as the clipped residual on the tilt hold (obs: the
+    v1 observations the policy saw), in the others unchanged."""
     a = np.asarray(actions, dtype=np.float64)
-    if frame != "tilt":
+    scale = RESIDUAL_SCALES.get(frame)
+    if scale is None:
         return a
     if obs is None or np.shape(obs)[-1] < N_OBS_V1:
-        raise ValueError(f"action_frame = 'tilt' needs the EDTDeorbit-v1 observation (>= "
+        raise ValueError(f"action_frame = {frame!r} needs the EDTDeorbit-v1 observation (>= "
                          f"{N_OBS_V1} entries) the policy saw")
-    return np.clip(tilt_fraction(obs) + a, -1.0, 1.0)
+    # scale * a is exact for scale 1: the tilt frame's committed flights to the bit.
+    return np.clip(tilt_fraction(obs) + scale * a, -1.0, 1.0)
+
+
+def residual_labels(fractions, obs, frame: str) -> np.ndarray:
+    """(N,) the actions in a residual frame whose drag fractions come closest to the given
+    ones (N,) in [-1, 1]: clip((d - f) / scale, -1, 1), exact in the tilt_wide frame."""
+    scale = RESIDUAL_SCALES.get(frame)
+    if scale is None:
+        raise ValueError(f"residual_labels: frame {frame!r}; valid: "
+                         f"{', '.join(RESIDUAL_SCALES)}")
+    d = np.asarray(fractions, dtype=np.float64)
+    return np.clip((d - tilt_fraction(obs)) / scale, -1.0, 1.0)
 
 
 def action_currents(actions, max_currents, emf, frame: str, obs=None) -> np.ndarray:
@@ -192,7 +212,7 @@ def action_currents(actions, max_currents, emf, frame: str, obs=None) -> np.ndar
     if frame not in ACTION_FRAMES:
         raise ValueError(f"action_frame = {frame!r}; valid: {', '.join(ACTION_FRAMES)}")
     currents = drag_fractions(actions, obs, frame) * max_currents
-    if frame in ("emf", "tilt"):
+    if frame != "current":
         return currents * np.sign(emf)
     return currents
 

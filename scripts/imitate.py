@@ -8,6 +8,9 @@ anchor, :mod:`agents.imitation`).
         --rounds 1 --name dagger30                            # round 30
     python scripts/imitate.py --teachers polar --keep equatorial --anchor-designs 48 \
         --anchor-weight 0.5 --base results/agents/generalist25 --rounds 1 --name dagger31
+    python scripts/imitate.py --teachers polar --keep equatorial --anchor-designs 48 \
+        --anchor-weight 0.5 --base results/agents/generalist31 --widen-base --rounds 2 \
+        --name dagger33                                       # round 33
 
 Each round flies the teacher designs (the planner labels; 6 s a simulated day a system)
 and the anchor designs (the base generalist labels itself), records every control
@@ -19,6 +22,9 @@ teachers labelling the states it visits. Writes ``runs/imitation/NAME/`` (``--ou
 ``equator:45:shield:45:runs/imitation/NAME/ppo-NAMErK-seedS``, and that the validation rule
 groups by round) and ``imitation.json`` (the rounds' record). A later round flies seed 0's
 student. ``--fit-only`` fits again from the rounds already flown (for more seeds).
+``--widen-base`` first moves a tilt-frame base to the tilt_wide frame (``base-wide/``, its
+flight unchanged wherever its residual is at least -1), so that the labels can hold the
+planner's reversals.
 """
 
 from __future__ import annotations
@@ -38,6 +44,7 @@ from agents.imitation import (
     load_rounds,
     record_flight,
     save_round,
+    widen_residual_frame,
 )
 from edt_gym.io import write_json
 
@@ -69,6 +76,9 @@ def parse(argv):
     p.add_argument("--base", default="results/agents/generalist23",
                    help="the generalist run folder the student starts from and that labels "
                         "the anchor designs")
+    p.add_argument("--widen-base", action="store_true",
+                   help="move the tilt-frame base to the tilt_wide frame first (OUT/base-wide),"
+                        " which labels the planner's reversals exactly (round 33)")
     p.add_argument("--rounds", type=int, default=2, help="DAgger rounds (round 0 included)")
     p.add_argument("--teachers", choices=tuple(TEACHER_CLASSES), default="equatorial",
                    help="the designs a planner teaches: round 25's equatorial strong-current "
@@ -177,6 +187,11 @@ def fit_round(args, r: int) -> list[dict]:
 def main(argv=None) -> int:
     args = parse(argv)
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.widen_base:
+        wide = args.out / "base-wide"
+        if not (wide / "config.json").exists():
+            widen_residual_frame(args.base, wide)
+        args.widened_from, args.base = args.base, str(wide)
     if not args.fit_only:
         # Compile the planner's NLP once here, not in every worker at once.
         from baselines.optimal.planner import PlanNLP

@@ -24,7 +24,9 @@ from agents.imitation import (
     flight_tasks,
     kept_designs,
     record_flight,
+    residual_frame_of,
     teacher_designs,
+    widen_residual_frame,
 )
 from agents.policy import TrainedAgent
 from campaigns.designs import (
@@ -224,3 +226,34 @@ def test_command_runs_two_tiny_rounds(tmp_path):
     assert config["variant"] == "imitationr0" and config["seed"] == 1
     with pytest.raises(SystemExit):
         imitate.main(["--beta", "2"])
+
+
+def test_a_widened_base_flies_as_before_and_its_labels_hold_the_reversals(tmp_path,
+                                                                          teacher_design):
+    # widen_residual_frame halves the action layer: the drag fractions equal the base's
+    # (to float32 rounding) wherever the base's action is above -1. The planner's labels in
+    # the tilt_wide frame give back every one of its currents (reversals included), where
+    # the tilt frame's are clipped.
+    wide = widen_residual_frame(BASE, tmp_path / "wide")
+    base, widened = TrainedAgent.load(BASE), TrainedAgent.load(wide)
+    assert widened.action_frame == "tilt_wide" and residual_frame_of(wide) == "tilt_wide"
+    out = record_flight(_task(teacher_design, "teacher", PLANNER_SPEC) |
+                        {"label_frame": "tilt_wide"})
+    obs, labels, d = out["observations"], out["labels"], out["teacher_fractions"]
+    a_base = base.predict(obs)[0].reshape(-1)
+    a_wide = widened.predict(obs)[0].reshape(-1)
+    above = a_base > -1.0
+    assert above.mean() > 0.5
+    np.testing.assert_allclose(drag_fractions(a_wide, obs, "tilt_wide")[above],
+                               drag_fractions(a_base, obs, "tilt")[above], atol=1e-6)
+    np.testing.assert_allclose(drag_fractions(labels, obs, "tilt_wide"), d, atol=1e-6)
+    tilt = record_flight(_task(teacher_design, "teacher", PLANNER_SPEC))
+    np.testing.assert_array_equal(tilt["teacher_fractions"], d)
+    clipped = np.abs(d - tilt_fraction(obs)) > 1.0
+    assert clipped.sum() >= 5 and np.all(d[clipped] < 0.0)  # 11 of 72 here
+    missed = np.abs(drag_fractions(tilt["labels"], obs, "tilt") - d)[clipped]
+    assert np.all(missed > 0.0) and missed.max() > 0.1
+    with pytest.raises(ValueError, match="not in the tilt frame"):
+        widen_residual_frame(wide, tmp_path / "twice")
+    with pytest.raises(ValueError, match="label_frame"):
+        Pilot(type("Planner", (), {"action_frame": "emf"})(), None, label_frame="emf")

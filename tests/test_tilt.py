@@ -210,3 +210,38 @@ def test_the_tilt_frame_needs_v1_observations_and_the_shield_switches_it_off():
     action, _ = shield.predict(obs)
     expected = np.clip(tilt_fraction(obs) + np.float64(np.float32(0.1)), -1, 1)
     assert action[0, 0] == np.float32(expected[0]) and action[1, 0] == 0.0
+
+
+def test_the_wide_tilt_frame_is_the_doubled_residual_and_reaches_a_reversal():
+    """action_frame='tilt_wide' flies clip(f + 2 a, -1, 1) of the drag current: over 120
+    steps of random actions in [-1, 1] its observations equal, to 1e-5 relative, the emf
+    frame's flying that fraction computed from the same observations (gym.make and
+    make_vec); residual_labels inverts it exactly for every fraction in [-1, 1], a reversal
+    included, where the tilt frame's labels are clipped."""
+    from edt_gym.actions import drag_fractions, residual_labels
+
+    kwargs = dict(inclination_deg=80.0)  # the paper's system: no tumble in 120 steps
+    rng = np.random.default_rng(0)
+    for make in (lambda frame: gym.make("EDTDeorbit-v1", **kwargs, action_frame=frame),
+                 lambda frame: gym.make_vec("EDTDeorbit-v1", num_envs=2, **kwargs,
+                                            action_frame=frame)):
+        wide, emf = make("tilt_wide"), make("emf")
+        obs_w, _ = wide.reset(seed=3)
+        obs_e, _ = emf.reset(seed=3)
+        for _ in range(120):
+            a = rng.uniform(-1.0, 1.0, np.shape(obs_w)[:-1] + (1,)).astype(np.float32)
+            d = drag_fractions(a.reshape(-1), np.atleast_2d(obs_w), "tilt_wide")
+            obs_w, _, done_w, *_ = wide.step(a)
+            obs_e, _, done_e, *_ = emf.step(d.astype(np.float32).reshape(a.shape))
+            np.testing.assert_allclose(obs_w, obs_e, rtol=1e-5, atol=1e-6)
+            assert not np.any(done_w) and not np.any(done_e)
+    obs = np.repeat(np.atleast_2d(obs_w)[:1], 201, axis=0)
+    f = tilt_fraction(obs)
+    assert 0.0 < f[0] <= 1.0
+    d = np.linspace(-1.0, 1.0, 201)
+    np.testing.assert_allclose(drag_fractions(residual_labels(d, obs, "tilt_wide"), obs,
+                                              "tilt_wide"), d, atol=1e-12)
+    tilt_back = drag_fractions(residual_labels(d, obs, "tilt"), obs, "tilt")
+    assert tilt_back.min() == pytest.approx(f[0] - 1.0) and tilt_back.min() > -1.0
+    with pytest.raises(ValueError, match="frame 'emf'; valid: tilt, tilt_wide"):
+        residual_labels(d, obs, "emf")

@@ -111,7 +111,7 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
     | libration_energy_threshold_deg | float | 0 | pitch amplitude [deg, 0-89] whose energy the shaping leaves free |
     | high_authority_fraction | float | 0 | fraction [0-1] of episodes whose system is redrawn until C_u I_max >= high_authority_min |
     | high_authority_min | float | 1 | the least C_u I_max of those systems (below what the ranges can reach) |
-    | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m); "tilt": I = clip(f + a, -1, 1) I_max sgn(E_m), f the tilt hold's drag fraction on the observation (``edt_gym.actions.tilt_fraction``): a residual on it |
+    | action_frame | str | "current" | "current": I = a I_max; "emf": I = a I_max sgn(E_m); "tilt": I = clip(f + a, -1, 1) I_max sgn(E_m), f the tilt hold's drag fraction on the observation (``edt_gym.actions.tilt_fraction``): a residual on it; "tilt_wide": I = clip(f + 2 a, -1, 1) I_max sgn(E_m), every current within reach from every f |
     | switch_chi_deg | float or (low, high) | 0 | the paper's energy switch [deg, 0-90] on the current (0: none); a range is drawn per episode (also a reset option) |
     | observe_switch_chi | bool | False | append the episode's switch limit to the observation (index 21) |
     | deorbit_scaling | str | "none" | "none", "dipole" or "dipole_low_authority": the deorbit reward's factor per episode |
@@ -145,7 +145,8 @@ class EDTDeorbitEnvV1(EDTDeorbitEnv):
       `switch_energy_cap_high_authority`, that cap faded out where the gravity gradient is
       the stiffer, and `switch_energy_cap_low_authority_deg`, a wider cap there;
       `switch_energy_cap_low_inclination_deg`, a wider high-authority cap near the equator;
-      `action_frame="tilt"`, the action as a residual on the tilt hold's drag fraction.
+      `action_frame="tilt"`, the action as a residual on the tilt hold's drag fraction;
+      `action_frame="tilt_wide"`, that residual doubled, so that a reversal is within reach.
     - v1: the whole system, orbit, epoch and solar activity as per-episode ranges; seven
       observation entries appended (14-20) and index 12 measured against the episode's
       drop instead of 100 km; the goal a drop below the start. v0 is unchanged.
