@@ -25,21 +25,20 @@ REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
                   "results/agents/ppo_hinge40",
-                  "equator:45:shield:45:results/agents/generalist25")
+                  "equator:45:shield:45:results/agents/generalist31")
 """The shipped agents the default campaign evaluates (relative to the source tree; a spec
 may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
 agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
-agents.validation.VALIDATION_RULE put first in the latest validation round, which flies
-the paper's system too: round 25's student ppo-dagger25r0-seed0
-(results/campaigns/imitation_r25/ranking.md), after rounds 14, 19 and 22 had put
-generalist19 and generalist23 first. generalist25 is generalist23's network fitted to the
-periodic planner's currents on equatorial strong-current systems and to generalist23's own
-actions elsewhere (agents.imitation); it keeps generalist23's training switch (limits of
-8-45 deg), so it flies the paper's system behind 45, as it was validated there, and with
-its cap at 45 near the equator (on the paper's system, C_u I_max 0.88, that cap is its
-training one)."""
+the latest imitation round's rule chose and shipped: round 31's student ppo-dagger31r1-seed0
+(results/campaigns/imitation_r31/PROTOCOL.md), after rounds 14, 19, 22 and 25 had put
+generalist19, 23 and 25 first. generalist31 is generalist25's network fitted to the
+receding-horizon planner's currents (planner:35:30) on near-polar moderate-current systems
+and to its own actions on its equatorial teacher designs and elsewhere, in a DAgger round
+(agents.imitation); it keeps generalist23's training switch (limits of 8-45 deg), so it
+flies the paper's system behind 45, as it was validated there, and with its cap at 45 near
+the equator (on the paper's system, C_u I_max 0.88, that cap is its training one)."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "equator:45:shield:45:results/agents/generalist25")
+                  "equator:45:shield:45:results/agents/generalist31")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
 README's campaigns). With the others the default took 3.7-4.6 minutes on 2 cores with
 generalist19 (220 and 274 s wall, nothing else running); with generalist23, 377 s on a day
