@@ -1,0 +1,143 @@
+"""Writes results.md: round 34's energy cap at flight on the polar class for generalist31
+(PROTOCOL.md), and its held-out 07 flights behind that cap, paired. From the repository
+root:
+
+    python results/campaigns/caps_r34/compare.py
+
+Ratios: the mean over the starts both reached of the paired ratio of days, with its 95 %
+bootstrap interval (`campaigns.analysis.ratio_cell`).
+"""
+
+import importlib.util
+import math
+from pathlib import Path
+
+from campaigns.analysis import best_stable_chi, ratio_cell
+from campaigns.stats import policy_summary
+
+HERE = Path(__file__).parent
+CAMPAIGNS = HERE.parent
+_spec = importlib.util.spec_from_file_location("compare32", CAMPAIGNS / "limits_r32" /
+                                               "compare.py")
+r32 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(r32)  # round 32's helpers: short, finished, geometric_mean
+UNCAPPED = CAMPAIGNS / "imitation_r31" / "sources" / "val31_polar"
+HELDOUT31 = CAMPAIGNS / "imitation_r31" / "heldout"
+CAPS = (30.0, 35.0, 40.0, 45.0)
+SHARE = 0.90
+"""The aim's 10 %: a cap qualifies at most at this share of strategy 2's geometric mean."""
+
+
+def spec_at(rows, cap) -> str | None:
+    return next((r["policy"] for r in rows if r["policy"].startswith(f"cap:{cap:g}:")), None)
+
+
+def validation() -> tuple[list[str], float | None]:
+    rows = r32.finished(r32.STRATEGY2, UNCAPPED, *sorted((HERE / "validation").glob("val34_*")))
+    cases = sorted({r["case"] for r in rows})
+    best = {c: best_stable_chi(rows, c)["best"] for c in cases}
+    stable = [c for c in cases if best[c]]
+    s2 = math.exp(sum(math.log(policy_summary([
+        r for r in rows if r["case"] == c and r["policy"] == best[c]])["days_osculating_median"])
+        for c in stable) / len(stable))
+    uncapped = next(r["policy"] for r in rows if r["policy"].startswith("equator:45:"))
+    out = ["## The cap on validation 10-13 (K = 8, seed 1, 200 d)", "",
+           f"Strategy 2 at its fastest stable chi ({', '.join(f'{c}: {best[c]}' for c in stable)}"
+           f"; none stable on {', '.join(c for c in cases if not best[c]) or 'none'}): "
+           f"geometric mean {s2:.1f} d over {', '.join(stable)}; the bar is {SHARE} of it, "
+           f"{SHARE * s2:.1f} d.", "",
+           "| cap [deg] | tumbles | geometric mean [d] | share of strategy 2's | p95 peak per "
+           "design [deg] | ratio to strategy 2 at best chi per design | qualifies |",
+           "|---|---|---|---|---|---|---|"]
+    chosen = None
+    for cap in (*CAPS, None):
+        spec = uncapped if cap is None else spec_at(rows, cap)
+        name = "none (the shipped flight)" if cap is None else f"{cap:g}"
+        if spec is None:
+            out.append(f"| {name} | not flown | | | | | |")
+            continue
+        mine = [r for r in rows if r["policy"] == spec]
+        tumbles = sum(bool(r["tumbled"]) for r in mine)
+        g = r32.geometric_mean(rows, spec, stable)
+        ok = tumbles == 0 and g is not None and g <= SHARE * s2
+        peaks = ", ".join(
+            f"{policy_summary([r for r in mine if r['case'] == c])['peak_libration_p95']:.1f}"
+            for c in cases)
+        ratios = ", ".join(ratio_cell(rows, spec, best[c], c) for c in stable)
+        out.append(f"| {name} | {tumbles} / {len(mine)} | "
+                   f"{'-' if g is None else f'{g:.1f}'} | "
+                   f"{'-' if g is None else f'{g / s2:.3f}'} | {peaks} | {ratios} | "
+                   f"{'yes' if ok else 'no'} |")
+        if cap is not None and ok and chosen is None:
+            chosen = cap
+    flown_all = all(spec_at(rows, cap) for cap in CAPS)
+    if flown_all:
+        verdict = ("none qualifies: the polar class keeps its flight" if chosen is None
+                   else f"{chosen:g}")
+        out += ["", f"**The cap: {verdict}** (the lowest qualifying).", ""]
+    return out, chosen if flown_all else None
+
+
+def heldout() -> list[str]:
+    out = []
+    for seed in (0, 1):
+        flown = r32.finished(*sorted((HERE / "heldout").glob(f"heldout_s{seed}_*")))
+        if not flown:
+            continue
+        refs = r32.finished(HELDOUT31 / f"heldout_s{seed}_d31_07")
+        if seed == 0:
+            refs += [r for r in r32.finished(r32.SWEEPS / "designs32_s2fine07")
+                     if r["case"] == "design 07"]
+        rows = refs + flown
+        policy = flown[0]["policy"]
+        others = ["strategy2:24"] if seed == 0 else []
+        others += [next(r["policy"] for r in refs if "dagger31" in r["policy"])]
+        out += [f"## Held-out 07, seed {seed}'s 32 starts (365 d)", "",
+                "| flight | tumbles | median d | p95 peak [deg] | ratio to it |",
+                "|---|---|---|---|---|"]
+        for p in [policy] + others:
+            s = policy_summary([r for r in rows if r["policy"] == p])
+            ratio = "-" if p == policy else ratio_cell(rows, policy, p, "design 07")
+            out.append(f"| {r32.short(p)} | "
+                       f"{s['tumbles']} / {s['runs']} | {s['days_osculating_median']:.1f} | "
+                       f"{s['peak_libration_p95']:.1f} | {ratio} |")
+        out.append("")
+    return out
+
+
+def exploration() -> list[str]:
+    """Held-out 07 behind the caps the rule did not choose, flown after its flights: the
+    front on that design, a reference that chooses nothing."""
+    flown = r32.finished(*sorted((HERE / "explorations").glob("explore_s0_*")))
+    if not flown:
+        return []
+    rows = flown + r32.finished(*sorted((HERE / "heldout").glob("heldout_s0_*")),
+                                HELDOUT31 / "heldout_s0_d31_07") + [
+        r for r in r32.finished(r32.SWEEPS / "designs32_s2fine07") if r["case"] == "design 07"]
+    policies = sorted({r["policy"] for r in rows if r["policy"].startswith("cap:")})
+    policies += [next(r["policy"] for r in rows if "dagger31" in r["policy"])]
+    out = ["## Exploration: held-out 07 behind every cap (seed 0's 32 starts, 365 d)", "",
+           "Flown after the rule's flights; it chooses nothing.", "",
+           "| flight | tumbles | median d | p95 peak [deg] | ratio to strategy 2 at chi 24 |",
+           "|---|---|---|---|---|"]
+    for p in policies + ["strategy2:24"]:
+        s = policy_summary([r for r in rows if r["policy"] == p])
+        ratio = "-" if p == "strategy2:24" else ratio_cell(rows, p, "strategy2:24",
+                                                            "design 07")
+        out.append(f"| {r32.short(p)} | {s['tumbles']} / {s['runs']} | "
+                   f"{s['days_osculating_median']:.1f} | {s['peak_libration_p95']:.1f} | "
+                   f"{ratio} |")
+    return out + [""]
+
+
+def main():
+    section, _ = validation()
+    out = ["# Round 34: the polar class's energy cap at flight for generalist31", "",
+           "Written by compare.py from the committed run tables; the ratio column is the "
+           "first row's flight against each row's.", ""] + section + heldout() + exploration()
+    (HERE / "results.md").write_text("\n".join(out))
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
