@@ -43,7 +43,8 @@ DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
 README's campaigns). With the others the default took 3.7-4.6 minutes on 2 cores with
 generalist19 (220 and 274 s wall, nothing else running); with generalist23, 377 s on a day
 the same machine took 310 s with generalist19; with generalist25 (generalist23's network
-shape), 391 s on 2026-12-22, nothing else running (README, Speed)."""
+shape), 391 s on 2026-12-22, nothing else running; with generalist31 (the same shape), 282 s
+on 2026-12-23, nothing else running (README, Speed)."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
