@@ -36,7 +36,7 @@ from campaigns.engine import read_runs
 from campaigns.stats import policy_summary
 
 CAMPAIGNS = Path(__file__).parent.parent
-ROUND = int(sys.argv[1]) if len(sys.argv) > 1 else 30
+ROUND = sys.argv[1] if len(sys.argv) > 1 else "30"  # 30, 31 or 31b
 HERE = CAMPAIGNS / f"imitation_r{ROUND}"
 SOURCES = HERE / "sources"
 EXPLORATION = CAMPAIGNS / "imitation_r30" / "explorations" / "explore"
@@ -104,7 +104,7 @@ def by_design(cases):
 
 
 def exploration() -> list[str]:
-    mine = runs_of(HERE / "explorations" / "explore") if ROUND != 30 else []
+    mine = runs_of(HERE / "explorations" / "explore") if ROUND != "30" else []
     rows = runs_of(EXPLORATION) + mine
     if not rows:
         return []
