@@ -243,9 +243,12 @@ def main():
     out += polar + others
     if passed_a is not None and passed_b is not None:
         chosen = passed_a and passed_b
+        verdict = (f"the candidate is {'chosen' if chosen else 'not chosen'}"
+                   if not ROUND.startswith("31b") else
+                   f"it {'would pass' if chosen else 'would fail'} round 31's rule (round "
+                   "31b chooses nothing)")
         out += [f"**The rule: (a) {'passes' if passed_a else 'fails'}, (b) "
-                f"{'passes' if passed_b else 'fails'}; the candidate is "
-                f"{'chosen' if chosen else 'not chosen'}.**", ""]
+                f"{'passes' if passed_b else 'fails'}; {verdict}.**", ""]
     out += heldout()
     (HERE / "results.md").write_text("\n".join(out))
     print("\n".join(out))
