@@ -9,10 +9,9 @@ bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
 import importlib.util
-import math
 from pathlib import Path
 
-from campaigns.analysis import best_stable_chi, ratio_cell
+from campaigns.analysis import ratio_cell
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
@@ -34,42 +33,17 @@ def spec_at(rows, cap) -> str | None:
 
 def validation() -> tuple[list[str], float | None]:
     rows = r32.finished(r32.STRATEGY2, UNCAPPED, *sorted((HERE / "validation").glob("val34_*")))
-    cases = sorted({r["case"] for r in rows})
-    best = {c: best_stable_chi(rows, c)["best"] for c in cases}
-    stable = [c for c in cases if best[c]]
-    s2 = math.exp(sum(math.log(policy_summary([
-        r for r in rows if r["case"] == c and r["policy"] == best[c]])["days_osculating_median"])
-        for c in stable) / len(stable))
+    bar = r32.strategy2_bar(rows)
     uncapped = next(r["policy"] for r in rows if r["policy"].startswith("equator:45:"))
-    out = ["## The cap on validation 10-13 (K = 8, seed 1, 200 d)", "",
-           f"Strategy 2 at its fastest stable chi ({', '.join(f'{c}: {best[c]}' for c in stable)}"
-           f"; none stable on {', '.join(c for c in cases if not best[c]) or 'none'}): "
-           f"geometric mean {s2:.1f} d over {', '.join(stable)}; the bar is {SHARE} of it, "
-           f"{SHARE * s2:.1f} d.", "",
-           "| cap [deg] | tumbles | geometric mean [d] | share of strategy 2's | p95 peak per "
-           "design [deg] | ratio to strategy 2 at best chi per design | qualifies |",
-           "|---|---|---|---|---|---|---|"]
+    out = ["## The cap on validation 10-13 (K = 8, seed 1, 200 d)", ""] + bar[4] + \
+        r32.table_head("cap [deg]")
     chosen = None
-    for cap in (*CAPS, None):
-        spec = uncapped if cap is None else spec_at(rows, cap)
-        name = "none (the shipped flight)" if cap is None else f"{cap:g}"
-        if spec is None:
-            out.append(f"| {name} | not flown | | | | | |")
-            continue
-        mine = [r for r in rows if r["policy"] == spec]
-        tumbles = sum(bool(r["tumbled"]) for r in mine)
-        g = r32.geometric_mean(rows, spec, stable)
-        ok = tumbles == 0 and g is not None and g <= SHARE * s2
-        peaks = ", ".join(
-            f"{policy_summary([r for r in mine if r['case'] == c])['peak_libration_p95']:.1f}"
-            for c in cases)
-        ratios = ", ".join(ratio_cell(rows, spec, best[c], c) for c in stable)
-        out.append(f"| {name} | {tumbles} / {len(mine)} | "
-                   f"{'-' if g is None else f'{g:.1f}'} | "
-                   f"{'-' if g is None else f'{g / s2:.3f}'} | {peaks} | {ratios} | "
-                   f"{'yes' if ok else 'no'} |")
-        if cap is not None and ok and chosen is None:
+    for cap in CAPS:
+        row, ok = r32.qualifying_row(rows, f"{cap:g}", spec_at(rows, cap), bar)
+        out.append(row)
+        if ok and chosen is None:
             chosen = cap
+    out.append(r32.qualifying_row(rows, "none (the shipped flight)", uncapped, bar)[0])
     flown_all = all(spec_at(rows, cap) for cap in CAPS)
     if flown_all:
         verdict = ("none qualifies: the polar class keeps its flight" if chosen is None
@@ -79,30 +53,8 @@ def validation() -> tuple[list[str], float | None]:
 
 
 def heldout() -> list[str]:
-    out = []
-    for seed in (0, 1):
-        flown = r32.finished(*sorted((HERE / "heldout").glob(f"heldout_s{seed}_*")))
-        if not flown:
-            continue
-        refs = r32.finished(HELDOUT31 / f"heldout_s{seed}_d31_07")
-        if seed == 0:
-            refs += [r for r in r32.finished(r32.SWEEPS / "designs32_s2fine07")
-                     if r["case"] == "design 07"]
-        rows = refs + flown
-        policy = flown[0]["policy"]
-        others = ["strategy2:24"] if seed == 0 else []
-        others += [next(r["policy"] for r in refs if "dagger31" in r["policy"])]
-        out += [f"## Held-out 07, seed {seed}'s 32 starts (365 d)", "",
-                "| flight | tumbles | median d | p95 peak [deg] | ratio to it |",
-                "|---|---|---|---|---|"]
-        for p in [policy] + others:
-            s = policy_summary([r for r in rows if r["policy"] == p])
-            ratio = "-" if p == policy else ratio_cell(rows, policy, p, "design 07")
-            out.append(f"| {r32.short(p)} | "
-                       f"{s['tumbles']} / {s['runs']} | {s['days_osculating_median']:.1f} | "
-                       f"{s['peak_libration_p95']:.1f} | {ratio} |")
-        out.append("")
-    return out
+    return r32.heldout_07(HERE / "heldout", lambda seed: (
+        HELDOUT31 / f"heldout_s{seed}_d31_07",), ("dagger31",))
 
 
 def exploration() -> list[str]:
