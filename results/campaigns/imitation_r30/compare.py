@@ -165,25 +165,23 @@ def validation_polar() -> tuple[list[str], bool | None]:
     return out, passed
 
 
-def validation_others() -> tuple[list[str], bool | None]:
-    mine = sorted(SOURCES.glob(f"val{ROUND}_*"))
-    mine = [f for f in mine if not f.name.endswith("_polar") and (f / "summary.json").exists()]
-    if len(mine) < 5:
-        return [], None
-    rows, max_days = load_validation_runs(
-        sorted((ROUND25 / "sources").glob("val25_d25r0s0_*")) + mine)
-    scores = {("candidate" if "dagger25" not in s["policy"] else "generalist25"): s
+def eleven_cases(reference_folders, mine, reference, is_candidate) -> tuple[list[str], bool]:
+    """(b): the candidate's flights (folders mine) against reference's (reference_folders)
+    on round 22's eleven cases: no more tumbles and a geometric mean at most TOLERANCE_B
+    times the reference's. is_candidate(policy) tells the two apart."""
+    rows, max_days = load_validation_runs(list(reference_folders) + list(mine))
+    scores = {("candidate" if is_candidate(s["policy"]) else reference): s
               for s in validation_scores(rows, max_days)}
     cases = sorted(scores["candidate"]["median_days"])
     out = ["## (b) Round 22's eleven cases (K = 8, seed 1, 200 d; round 25's configuration)",
            "", "| flight | tumbles | not arrived | geometric mean [d] | " +
            " | ".join(cases) + " |", "|" + "---|" * (4 + len(cases))]
-    for name in ("candidate", "generalist25"):
+    for name in ("candidate", reference):
         s = scores[name]
         out.append(f"| {name} | {s['tumbles']} / {s['runs']} | {s['not_arrived']} | "
                    f"{s['geometric_mean_days']:.1f} | " +
                    " | ".join(f"{s['median_days'][c]:.1f}" for c in cases) + " |")
-    new, old = scores["candidate"], scores["generalist25"]
+    new, old = scores["candidate"], scores[reference]
     passed = new["tumbles"] <= old["tumbles"] and \
         new["geometric_mean_days"] <= TOLERANCE_B * old["geometric_mean_days"]
     out += ["", f"(b): the candidate {new['tumbles']} tumbles against {old['tumbles']}, "
@@ -192,6 +190,31 @@ def validation_others() -> tuple[list[str], bool | None]:
             f"{TOLERANCE_B * old['geometric_mean_days']:.2f}: "
             + ("**passes**" if passed else "**fails**") + ".", ""]
     return out, passed
+
+
+def other_validation_folders(sources: Path, name: str) -> list[Path]:
+    """The finished validation campaigns val{name}_* of sources but the polar one."""
+    return [f for f in sorted(sources.glob(f"val{name}_*")) if not f.name.endswith("_polar")
+            and (f / "summary.json").exists()]
+
+
+def validation_others() -> tuple[list[str], bool | None]:
+    mine = other_validation_folders(SOURCES, ROUND)
+    if len(mine) < 5:
+        return [], None
+    return eleven_cases(sorted((ROUND25 / "sources").glob("val25_d25r0s0_*")), mine,
+                        "generalist25", lambda policy: "dagger25" not in policy)
+
+
+def rule_verdict(passed_a: bool, passed_b: bool, chooses: bool = True) -> list[str]:
+    """The rule's line: (a) and (b), and whether the candidate is chosen (or, for a round
+    that chooses nothing, would pass)."""
+    chosen = passed_a and passed_b
+    verdict = (f"the candidate is {'chosen' if chosen else 'not chosen'}" if chooses else
+               f"it {'would pass' if chosen else 'would fail'} round 31's rule (round "
+               "31b chooses nothing)")
+    return [f"**The rule: (a) {'passes' if passed_a else 'fails'}, (b) "
+            f"{'passes' if passed_b else 'fails'}; {verdict}.**", ""]
 
 
 def shipped_folder(seed: int, number: str) -> Path:
@@ -242,13 +265,7 @@ def main():
     others, passed_b = validation_others()
     out += polar + others
     if passed_a is not None and passed_b is not None:
-        chosen = passed_a and passed_b
-        verdict = (f"the candidate is {'chosen' if chosen else 'not chosen'}"
-                   if not ROUND.startswith("31b") else
-                   f"it {'would pass' if chosen else 'would fail'} round 31's rule (round "
-                   "31b chooses nothing)")
-        out += [f"**The rule: (a) {'passes' if passed_a else 'fails'}, (b) "
-                f"{'passes' if passed_b else 'fails'}; {verdict}.**", ""]
+        out += rule_verdict(passed_a, passed_b, chooses=not ROUND.startswith("31b"))
     out += heldout()
     (HERE / "results.md").write_text("\n".join(out))
     print("\n".join(out))

@@ -21,7 +21,6 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.validation import load_validation_runs, validation_scores
 from campaigns.analysis import best_stable_chi
 from campaigns.stats import policy_summary
 
@@ -35,7 +34,6 @@ SOURCES = HERE / "sources"
 ROUND31 = CAMPAIGNS / "imitation_r31"
 SHARE_OF_STRATEGY2 = 0.90
 PEAK_DESIGNS = ("validation 10", "validation 11", "validation 13")
-TOLERANCE_B = 1.005
 
 
 def exploration() -> list[str]:
@@ -100,34 +98,11 @@ def validation_polar() -> tuple[list[str], bool | None]:
 
 
 def validation_others() -> tuple[list[str], bool | None]:
-    def folders(sources, r):
-        return [f for f in sorted(sources.glob(f"val{r}_*")) if not f.name.endswith("_polar")
-                and (f / "summary.json").exists()]
-
-    mine = folders(SOURCES, 33)
+    mine = r30.other_validation_folders(SOURCES, "33")
     if len(mine) < 5:
         return [], None
-    rows, max_days = load_validation_runs(folders(ROUND31 / "sources", 31) + mine)
-    scores = {("candidate" if "dagger33" in s["policy"] else "round 31"): s
-              for s in validation_scores(rows, max_days)}
-    cases = sorted(scores["candidate"]["median_days"])
-    out = ["## (b) Round 22's eleven cases (K = 8, seed 1, 200 d; round 25's configuration)",
-           "", "| flight | tumbles | not arrived | geometric mean [d] | " +
-           " | ".join(cases) + " |", "|" + "---|" * (4 + len(cases))]
-    for name in ("candidate", "round 31"):
-        s = scores[name]
-        out.append(f"| {name} | {s['tumbles']} / {s['runs']} | {s['not_arrived']} | "
-                   f"{s['geometric_mean_days']:.1f} | " +
-                   " | ".join(f"{s['median_days'][c]:.1f}" for c in cases) + " |")
-    new, old = scores["candidate"], scores["round 31"]
-    passed = new["tumbles"] <= old["tumbles"] and \
-        new["geometric_mean_days"] <= TOLERANCE_B * old["geometric_mean_days"]
-    out += ["", f"(b): the candidate {new['tumbles']} tumbles against {old['tumbles']}, "
-            f"geometric mean {new['geometric_mean_days']:.2f} d against "
-            f"{TOLERANCE_B} x {old['geometric_mean_days']:.2f} = "
-            f"{TOLERANCE_B * old['geometric_mean_days']:.2f}: "
-            + ("**passes**" if passed else "**fails**") + ".", ""]
-    return out, passed
+    return r30.eleven_cases(r30.other_validation_folders(ROUND31 / "sources", "31"), mine,
+                            "round 31", lambda policy: "dagger33" in policy)
 
 
 def main():
@@ -139,10 +114,7 @@ def main():
     others, passed_b = validation_others()
     out += polar + others
     if passed_a is not None and passed_b is not None:
-        chosen = passed_a and passed_b
-        out += [f"**The rule: (a) {'passes' if passed_a else 'fails'}, (b) "
-                f"{'passes' if passed_b else 'fails'}; the candidate is "
-                f"{'chosen' if chosen else 'not chosen'}.**", ""]
+        out += r30.rule_verdict(passed_a, passed_b)
     (HERE / "results.md").write_text("\n".join(out))
     print("\n".join(out))
 
