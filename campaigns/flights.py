@@ -20,10 +20,12 @@ from __future__ import annotations
 import math
 
 from campaigns.designs import SYSTEM_KEYS, control_authority, is_polar_moderate_current
+from edt_gym.observation import AUTHORITY_FADE
 from edt_gym.params import TetherSystem, check_range
 
 SHIPPED_GENERALIST = "results/agents/generalist31"
-STRONG_CURRENT_AUTHORITY = 2.0
+STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[1]
+"""C_u I_max from which the switch's high-authority cap is whole (2)."""
 POLAR_CAP_DEG = 35.0
 FLIGHT_LIMIT_RANGE_DEG = (8.0, 45.0)
 
