@@ -178,6 +178,17 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
             "widest_chi_deg": widest, "bracketed": chi is not None and chi < widest}
 
 
+def best_chi_peak(rows, case: str, family: str = "strategy 2") -> float | None:
+    """The p95 peak libration [deg, to 0.1] over the case's starts of the family's fastest
+    stable member (``best_stable_chi``); None without one. The shipped generalist's cap on
+    the polar class is set from it (``campaigns.flights``, round 36)."""
+    best = best_stable_chi(rows, case, family)["best"]
+    if best is None:
+        return None
+    mine = [r for r in rows if r["case"] == case and r["policy"] == best]
+    return round(policy_summary(mine)["peak_libration_p95"], 1)
+
+
 FALLBACK_LIMIT_DEG = 20.0
 """[deg] the switch limit for a design where strategy 2 tumbles at every chi."""
 
@@ -188,10 +199,11 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     (the chi in [low, high], an agent's training range): its fastest stable chi
     (``best_stable_chi``); where no chi arrives in most starts but some never tumble, the
     widest of those; ``fallback`` where it tumbles at every chi. Returns {"case",
-    "chi_deg", "why", "open"}: ``open`` where the fastest stable chi is the widest swept
-    and below ``high``, so that a wider chi inside the range may be faster still (on
-    held-out 01, chi 25 was so, and chi 40 is 2.5 % faster); the limit is then the sweep's
-    widest, and the sweep should go wider."""
+    "chi_deg", "why", "open", "peak_p95_deg"}: ``peak_p95_deg`` the fastest stable chi's p95
+    peak libration (``best_chi_peak``; None without one), ``open`` where the fastest stable
+    chi is the widest swept and below ``high``, so that a wider chi inside the range may be
+    faster still (on held-out 01, chi 25 was so, and chi 40 is 2.5 % faster); the limit is
+    then the sweep's widest, and the sweep should go wider."""
     inside = [r for r in rows if r["case"] == case and r["family"] == "strategy 2"
               and r["parameter"] is not None and low <= r["parameter"] <= high]
     if not inside:
@@ -200,17 +212,19 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     best = best_stable_chi(inside, case)
     chi_of = {r["policy"]: float(r["parameter"]) for r in inside}
     if best["best"] is not None:
+        peak = best_chi_peak(inside, case)
         if not best["bracketed"] and best["chi_deg"] < high:
             return {"case": case, "chi_deg": best["chi_deg"], "open": True,
                     "why": f"fastest stable but the widest swept; a wider chi up to "
-                           f"{high:g} may be faster, sweep wider"}
+                           f"{high:g} may be faster, sweep wider", "peak_p95_deg": peak}
         return {"case": case, "chi_deg": best["chi_deg"], "why": "fastest stable",
-                "open": False}
+                "open": False, "peak_p95_deg": peak}
     if best["untumbled"]:
         return {"case": case, "chi_deg": max(chi_of[p] for p in best["untumbled"]),
-                "why": "widest never tumbling (none arrives in most starts)", "open": False}
+                "why": "widest never tumbling (none arrives in most starts)", "open": False,
+                "peak_p95_deg": None}
     return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi",
-            "open": False}
+            "open": False, "peak_p95_deg": None}
 
 
 def seed_groups(rows) -> dict:

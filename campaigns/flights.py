@@ -7,8 +7,11 @@ Each rule was fixed before the held-out flights that followed it:
   (validation rounds 14-19): behind chi 45, with the cap at 45 within 30 deg of the
   equator, ``equator:45:shield:45:AGENT``;
 - the near-polar moderate-current class (``campaigns.designs.is_polar_moderate_current``):
-  behind chi 45 with the energy cap at ``POLAR_CAP_DEG`` on every system (round 34,
-  ``results/campaigns/caps_r34/PROTOCOL.md``), ``cap:35:shield:45:AGENT``;
+  behind chi 45 with the energy cap at strategy 2's p95 peak libration on the design plus
+  ``POLAR_CAP_OFFSET_DEG`` (round 36, ``results/campaigns/caps_r36/PROTOCOL.md``; the peak
+  of strategy 2's fastest stable chi, ``campaigns.analysis.best_chi_peak``, which ``edt-gym
+  limits`` prints), ``cap:P+2:shield:45:AGENT``. Round 34's fixed cap at 35 kept the peak
+  low and cost the time where strategy 2 flies wider (held-out 07: 1.153 of its time);
 - elsewhere: behind strategy 2's fastest stable chi on the design within the agent's
   training range of limits (``FLIGHT_LIMIT_RANGE_DEG``; round 4, and round 28 on a sweep
   widened until that chi is bracketed), which ``edt-gym limits RUNS --range 8 45`` reads
@@ -26,7 +29,10 @@ from edt_gym.params import TetherSystem, check_range
 SHIPPED_GENERALIST = "results/agents/generalist31"
 STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[1]
 """C_u I_max from which the switch's high-authority cap is whole (2)."""
-POLAR_CAP_DEG = 35.0
+POLAR_CAP_OFFSET_DEG = 2.0
+"""[deg] the polar class's cap above strategy 2's p95 peak: the largest offset of 0-8 at
+which generalist31's p95 peak stayed below strategy 2's on all eight of round 36's
+validation designs."""
 FLIGHT_LIMIT_RANGE_DEG = (8.0, 45.0)
 
 
@@ -36,19 +42,34 @@ def is_paper_system(design: dict) -> bool:
     return all(math.isclose(design[k], getattr(paper, k), rel_tol=1e-9) for k in SYSTEM_KEYS)
 
 
+def polar_cap_deg(strategy2_peak_deg: float) -> float:
+    """[deg, to 0.1] the polar class's energy cap for strategy 2's p95 peak on the design."""
+    check_range("strategy2_peak_deg", strategy2_peak_deg, 0.0, 90.0, low_open=True)
+    return round(strategy2_peak_deg + POLAR_CAP_OFFSET_DEG, 1)
+
+
 def generalist_flight(design: dict, limit_deg: float | None = None,
-                      agent: str = SHIPPED_GENERALIST) -> str:
+                      agent: str = SHIPPED_GENERALIST,
+                      strategy2_peak_deg: float | None = None) -> str:
     """The spec to fly ``agent`` (the shipped generalist) behind on ``design`` (a dict with
     ``SYSTEM_KEYS`` and ``inclination_deg``, as ``campaigns.designs`` draws them).
     ``limit_deg``, strategy 2's fastest stable chi on the design, is needed (and only
-    used) where neither the strong-current nor the polar rule applies."""
+    used) where neither the strong-current nor the polar rule applies;
+    ``strategy2_peak_deg``, the p95 peak libration of strategy 2 at that chi, on the polar
+    class only."""
     missing = [k for k in (*SYSTEM_KEYS, "inclination_deg") if k not in design]
     if missing:
         raise ValueError(f"design lacks {', '.join(missing)}; valid: a dict with "
                          f"{', '.join(SYSTEM_KEYS)} and inclination_deg")
     authority = control_authority(design)
     if is_polar_moderate_current({**design, "control_authority": authority}):
-        return f"cap:{POLAR_CAP_DEG:g}:shield:45:{agent}"
+        if strategy2_peak_deg is None:
+            raise ValueError("strategy2_peak_deg is needed on the near-polar moderate-current "
+                             f"class (C_u I_max {authority:.3g}, inclination "
+                             f"{design['inclination_deg']:g} deg): strategy 2's p95 peak "
+                             "libration at its fastest stable chi on the design, in (0, 90] "
+                             "deg (edt-gym limits RUNS --range 8 45 prints it)")
+        return f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
     if authority >= STRONG_CURRENT_AUTHORITY or is_paper_system(design):
         return f"equator:45:shield:45:{agent}"
     if limit_deg is None:

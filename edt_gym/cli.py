@@ -363,8 +363,10 @@ def _add_limits(sub):
                        "chi: the limit to fly an agent trained over switch limits behind "
                        "(campaigns.analysis.flight_limit): strategy 2's fastest stable chi; "
                        "where none arrives but some never tumble, the widest of those; "
-                       "else the fallback. Prints the shield specs to fly, and says where "
-                       "the fastest stable chi is the widest swept (sweep wider there).")
+                       "else the fallback. Prints the shield specs to fly and the fastest stable "
+                       "chi's p95 peak libration (the polar class's cap is set from it, "
+                       "campaigns.flights), and says where the fastest stable chi is the "
+                       "widest swept (sweep wider there).")
     p.add_argument("folders", nargs="+", type=Path, help="campaign folders")
     p.add_argument("--range", nargs=2, type=float, default=(8.0, 30.0), metavar=("LOW", "HIGH"),
                    help="the agent's training range of limits [deg] (8 30)")
@@ -386,7 +388,9 @@ def _run_limits(args) -> int:
         print(f"edt-gym limits: {exc}", file=sys.stderr)
         return 2
     for lim in limits:
-        print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}): "
+        peak = "" if lim["peak_p95_deg"] is None else \
+            f"; strategy 2's p95 peak there {lim['peak_p95_deg']:g} deg"
+        print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}{peak}): "
               f"shield:{lim['chi_deg']:g}:{args.agent}")
     return 0
 

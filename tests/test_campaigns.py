@@ -478,6 +478,7 @@ def test_the_flight_limit_follows_strategy_2s_sweep():
                  _row("s2:20", "strategy 2", "design 04", k, 90.0, 30.0, parameter=20.0)]
     bracketed = flight_limit(rows, "design 01")
     assert bracketed["chi_deg"] == 20.0 and not bracketed["open"]
+    assert bracketed["peak_p95_deg"] == 30.0  # chi 20's peak in every start
     inside = flight_limit(rows, "design 01", 8.0, 15.0)
     assert inside["chi_deg"] == 12.0 and inside["open"]
     widest_swept = flight_limit(rows, "design 04", 8.0, 45.0)
@@ -486,6 +487,7 @@ def test_the_flight_limit_follows_strategy_2s_sweep():
     assert not flight_limit(rows, "design 04", 8.0, 20.0)["open"]  # the range's top
     widest = flight_limit(rows, "design 02")
     assert widest["chi_deg"] == 12.0 and widest["why"].startswith("widest")
+    assert widest["peak_p95_deg"] is None  # no chi arrives, so no fastest stable one
     assert flight_limit(rows, "design 03", fallback=18.0)["chi_deg"] == 18.0
     with pytest.raises(ValueError, match=r"chi in \[30, 40\]"):
         flight_limit(rows, "design 01", 30.0, 40.0)
@@ -572,7 +574,8 @@ def test_edt_gym_limits_reads_the_committed_held_out_sweep(capsys):
     widest never-tumbling chi where nothing arrives (06: 25, 08: 8) and the fallback 20
     where every chi tumbles (04, 05). There 01's and 07's fastest stable chi (25) is the
     widest swept, and it says so; with round 25's wider sweep (chi 30-70) and the range
-    8-45, 01's limit is 40 and 07's stays 25, neither open."""
+    8-45, 01's limit is 40 and 07's stays 25, neither open, each printed with its p95 peak
+    libration."""
     from edt_gym.cli import REPO, main
 
     folder = REPO / "results/campaigns/designs32/sources/designs32_baselines"
@@ -595,3 +598,6 @@ def test_edt_gym_limits_reads_the_committed_held_out_sweep(capsys):
     assert lines["design 01"].endswith("shield:40:RUN")
     assert lines["design 07"].endswith("shield:25:RUN")
     assert "sweep wider" not in lines["design 01"] + lines["design 07"]
+    # The fastest stable chi's p95 peak, as the held-out table states it (58.9 and 38.2).
+    assert "strategy 2's p95 peak there 58.9 deg" in lines["design 01"]
+    assert "strategy 2's p95 peak there 38.2 deg" in lines["design 07"]

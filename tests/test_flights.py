@@ -1,13 +1,16 @@
 """campaigns.flights: the shipped generalist's flight per design, checked against the specs
-the committed held-out campaigns flew (round 31's, and round 34's for the polar class)."""
+the committed held-out campaigns flew (round 31's, and round 36's for the polar class, whose
+cap follows strategy 2's p95 peak on the design)."""
 
 import json
 from dataclasses import asdict
 
 import pytest
 
-from campaigns.designs import heldout_designs
-from campaigns.flights import SHIPPED_GENERALIST, generalist_flight
+from campaigns.analysis import best_chi_peak
+from campaigns.designs import heldout_designs, select_designs
+from campaigns.engine import read_runs
+from campaigns.flights import SHIPPED_GENERALIST, generalist_flight, polar_cap_deg
 from edt_gym.cli import DEFAULT_AGENTS, REPO
 from edt_gym.params import TetherSystem
 
@@ -22,16 +25,26 @@ def flown_spec(folder) -> str:
 
 
 def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
-    """Strong-current designs (04, 05, 08, 10) and the polar class (07) need no limit; the
+    """Strong-current designs (04, 05, 08, 10) need no limit; the polar class (07) takes
+    strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
+    sweep) and flies behind a cap 2 deg above it, as round 36's held-out 07 was flown; the
     rest take strategy 2's fastest stable chi, as the held-out campaigns were flown with
     it, and without it the error names limit_deg and its range."""
     for design in heldout_designs():
         n = design["name"][-2:]
         flown = flown_spec(RESULTS / "imitation_r31" / "heldout" / f"heldout_s0_d31_{n}")
         if n == "07":
-            flown = flown_spec(RESULTS / "caps_r34" / "heldout" / "heldout_s0_cap35_07")
-            assert flown.startswith("cap:35:shield:45:")
-        if n in ("04", "05", "07", "08", "10"):
+            sweep = RESULTS / "designs32" / "sources" / "designs32_s2fine07" / "runs.parquet"
+            peak = best_chi_peak(read_runs(sweep), "design 07")
+            assert peak == 37.1
+            for seed in (0, 1):
+                flown = flown_spec(RESULTS / "caps_r36" / "heldout" / f"heldout_s{seed}_07")
+                assert flown == f"cap:39.1:shield:45:{SHIPPED_GENERALIST}"
+                assert generalist_flight(design, strategy2_peak_deg=peak) == flown
+            with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\(0, 90\]"):
+                generalist_flight(design)
+            continue
+        if n in ("04", "05", "08", "10"):
             assert generalist_flight(design) == flown
             continue
         limit = float(flown.split(":")[3])
@@ -51,3 +64,31 @@ def test_the_papers_system_flies_the_default_campaigns_spec_and_bad_input_is_nam
         generalist_flight(off_paper, 60)
     with pytest.raises(ValueError, match="design lacks inclination_deg"):
         generalist_flight(asdict(TetherSystem()))
+
+
+def test_the_polar_cap_is_the_one_round_36_flew_on_its_validation_and_test_designs():
+    """On each of round 36's validation designs the flight behind strategy 2's peak plus 2
+    (the rule's offset) is one the campaign flew, and on its test designs the first flight
+    is generalist_flight's for the design and strategy 2's peak from the test sweep; a peak
+    outside (0, 90] deg is refused by name."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "flights36", RESULTS / "caps_r36" / "flights.py")
+    flights36 = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(flights36)
+    for case, peak in flights36.validation_cases():
+        folder = RESULTS / "caps_r36" / "validation" / f"val36_{case.name.replace(' ', '')}"
+        policies = json.loads((folder / "campaign.json").read_text())["policies"]
+        assert f"cap:{polar_cap_deg(peak):g}:shield:45:{SHIPPED_GENERALIST}" in policies
+    for design in flights36.test_designs():
+        name = design["name"].replace(" ", "")
+        rows = read_runs(RESULTS / "caps_r36" / "test" / f"sweep36_{name}" / "runs.parquet")
+        peak = best_chi_peak(rows, design["name"])
+        folder = RESULTS / "caps_r36" / "test" / f"test36_{name}"
+        first = json.loads((folder / "campaign.json").read_text())["policies"][0]
+        assert generalist_flight(design, strategy2_peak_deg=peak) == first
+    (d07,) = select_designs(heldout_designs(), ["07"])
+    for bad in (0.0, 95.0, float("nan")):
+        with pytest.raises(ValueError, match="strategy2_peak_deg"):
+            generalist_flight(d07, strategy2_peak_deg=bad)

@@ -100,8 +100,8 @@ def validation() -> tuple[list[str], float | None]:
     if len(flown) < len(cases):
         return out + ["Not every design is flown yet; no choice.", ""], None
     chosen = max(qualifying, default=None)
-    out += [f"**The offset: {'none qualifies; cap 35 stays' if chosen is None else f'{chosen:g} deg'}"
-            "** (the largest qualifying).", ""]
+    verdict = "none qualifies; cap 35 stays" if chosen is None else f"{chosen:g} deg"
+    out += [f"**The offset: {verdict}** (the largest qualifying).", ""]
     return out, chosen
 
 
@@ -165,7 +165,7 @@ def test_designs() -> list[str]:
     out.append("")
     return out + tested("### generalist31 on the test designs", rows, lambda c: sorted(
         {r["policy"] for r in rows if r["case"] == c and r["policy"].startswith("cap:")},
-        key=lambda p: p != flights.cap_spec(flights.SHIPPED_CAP_DEG)), cases)
+        key=lambda p: p == flights.cap_spec(flights.SHIPPED_CAP_DEG)), cases)
 
 
 def heldout07() -> list[str]:
@@ -181,7 +181,7 @@ def heldout07() -> list[str]:
         policies = [flown[0]["policy"], shipped[0]["policy"]]
         if seed == 0:
             out += tested(f"## Held-out 07, seed {seed}'s 32 starts (365 d)", rows,
-                          lambda c: policies, ["design 07"])
+                          lambda c, flown_here=policies: flown_here, ["design 07"])
         else:
             out += [f"## Held-out 07, seed {seed}'s 32 starts (365 d)", ""] + \
                 r30.header(("ratio to cap 35 (shipped)",))

@@ -17,10 +17,9 @@ import sys
 from pathlib import Path
 
 from campaigns import CampaignSpec, Case, run_campaign
-from campaigns.analysis import best_stable_chi
+from campaigns.analysis import best_chi_peak, best_stable_chi
 from campaigns.designs import design_case, draw_designs, heldout_designs, select_designs
 from campaigns.engine import read_runs
-from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
@@ -42,12 +41,11 @@ def keep(d):
 
 def strategy2_peak(rows, case) -> tuple[str, float]:
     """Strategy 2's fastest stable chi on the case and its p95 peak libration [deg], to
-    0.1 deg (the cap's base)."""
+    0.1 deg (the cap's base, ``campaigns.analysis.best_chi_peak``)."""
     best = best_stable_chi(rows, case)["best"]
     if best is None:
         raise ValueError(f"{case}: strategy 2 has no stable chi; the rule needs one")
-    peak = policy_summary([r for r in rows if r["case"] == case and r["policy"] == best])
-    return best, round(peak["peak_libration_p95"], 1)
+    return best, best_chi_peak(rows, case)
 
 
 def cap_spec(cap_deg: float) -> str:
