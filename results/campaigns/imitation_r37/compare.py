@@ -1,0 +1,124 @@
+"""Writes results.md: round 37's candidate (generalist31 taught round 24's planner again on
+the equatorial strong-current designs, DAgger) against generalist31 on PROTOCOL.md's rule,
+and its held-out flights, paired. From the repository root:
+
+    python results/campaigns/imitation_r37/compare.py
+
+The candidate's flights are in sources/val37_* (flown by imitation_r30/validate.sh with
+ROUND=37), generalist31's are round 31's val31_* (the same network, byte for byte).
+"""
+
+import importlib.util
+import math
+from pathlib import Path
+
+from agents.validation import load_validation_runs, validation_scores
+from campaigns.analysis import best_stable_chi
+
+HERE = Path(__file__).parent
+CAMPAIGNS = HERE.parent
+_spec = importlib.util.spec_from_file_location("compare30", CAMPAIGNS / "imitation_r30" /
+                                               "compare.py")
+r30 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(r30)  # runs_of, geometric_mean_days, eleven_cases, heldout lines
+r30.TOLERANCE_B = 1.0  # this round's (b): at most generalist31's geometric mean
+ROUND31 = CAMPAIGNS / "imitation_r31" / "sources"
+TOLERANCE_A = 1.005
+EQUATORIAL = ("validation 03", "validation 07", "validation 08", "validation 09")
+"""The strong-current cases within 60 deg of the equatorial plane among the eleven."""
+
+
+def is_candidate(policy: str) -> bool:
+    return "dagger37" in policy
+
+
+def polar() -> tuple[list[str], bool | None]:
+    """(a): the candidate on validation 10-13 behind chi 45, no cap at flight, against
+    generalist31's val31_polar."""
+    mine = r30.runs_of(HERE / "sources" / "val37_polar")
+    if not mine:
+        return [], None
+    rows = mine + r30.runs_of(ROUND31 / "val31_polar")
+    out = ["## (a) Polar validation designs 10-13 (K = 8, seed 1, 200 d, behind chi 45)", ""]
+    out += r30.header(("ratio to generalist31",))
+    reference = next(r["policy"] for r in rows if not is_candidate(r["policy"]))
+    candidate = mine[0]["policy"]
+    for case in r30.by_design({r["case"] for r in mine}):
+        out += [r30.line(rows, case, candidate, (reference,)),
+                r30.line(rows, case, reference, ("-",))]
+    g_new, t_new, n_new = r30.geometric_mean_days(mine, lambda c: candidate)
+    g_old, _, _ = r30.geometric_mean_days(rows, lambda c: reference)
+    passed = t_new == 0 and g_new <= TOLERANCE_A * g_old
+    out += ["", f"(a): the candidate {t_new} / {n_new} tumbles, geometric mean {g_new:.1f} d "
+            f"against {TOLERANCE_A} x {g_old:.1f} = {TOLERANCE_A * g_old:.1f}: "
+            + ("**passes**" if passed else "**fails**") + ".", ""]
+    return out, passed
+
+
+def others() -> tuple[list[str], bool | None]:
+    """(b): round 22's eleven cases, and the equatorial strong-current ones among them."""
+    mine = r30.other_validation_folders(HERE / "sources", "37")
+    if len(mine) < 5:
+        return [], None
+    theirs = r30.other_validation_folders(ROUND31, "31")
+    out, passed = r30.eleven_cases(theirs, mine, "generalist31", is_candidate)
+    rows, max_days = load_validation_runs(list(theirs) + list(mine))
+    scores = {("candidate" if is_candidate(s["policy"]) else "generalist31"): s
+              for s in validation_scores(rows, max_days)}
+    g = {name: math.exp(sum(math.log(s["median_days"][c]) for c in EQUATORIAL) /
+                        len(EQUATORIAL)) for name, s in scores.items()}
+    faster = g["candidate"] < g["generalist31"]
+    out += [f"On {', '.join(EQUATORIAL)}: geometric mean {g['candidate']:.2f} d against "
+            f"generalist31's {g['generalist31']:.2f}: "
+            + ("**lower**" if faster else "**not lower**") + ".", ""]
+    return out, passed and faster
+
+
+def shipped_folder(seed: int, number: str) -> Path:
+    """generalist31's shipped flight on a held-out design: round 36's on 07 (the polar
+    class's cap), round 31's elsewhere."""
+    if number == "07":
+        return CAMPAIGNS / "caps_r36" / "heldout" / f"heldout_s{seed}_07"
+    return CAMPAIGNS / "imitation_r31" / "heldout" / f"heldout_s{seed}_d31_{number}"
+
+
+def heldout() -> list[str]:
+    out = []
+    for seed in (0, 1):
+        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_*")))
+        if not flown:
+            continue
+        numbers = sorted({r["case"].split()[-1] for r in flown})
+        shipped = r30.runs_of(*(shipped_folder(seed, n) for n in numbers))
+        sweeps = [r for r in r30.runs_of(*r30.SWEEP_FOLDERS)
+                  if r["case"].split()[-1] in numbers] if seed == 0 else []
+        rows = flown + shipped + sweeps
+        out += [f"## Held-out designs, seed {seed}'s 32 starts (365 d)", ""] + r30.header(
+            ("ratio to strategy 2 at best chi", "ratio to generalist31's shipped flight",
+             "strategy 2's best stable chi"))
+        for case in r30.by_design({r["case"] for r in flown}):
+            mine = next(r["policy"] for r in flown if r["case"] == case)
+            ship = next(r["policy"] for r in shipped if r["case"] == case)
+            best = best_stable_chi(rows, case)["best"] if seed == 0 else "-"
+            chi = r30.best_chi_text(rows, case) if seed == 0 else "-"
+            out += [r30.line(rows, case, mine, (best, ship))[:-1] + f"| {chi} |",
+                    r30.line(rows, case, ship, (best, "-"))[:-1] + f"| {chi} |"]
+        out.append("")
+    return out
+
+
+def main():
+    out = ["# Round 37: generalist31 taught round 24's planner again, with DAgger", "",
+           "Written by compare.py from the committed run tables.", ""]
+    table_a, passed_a = polar()
+    table_b, passed_b = others()
+    out += table_a + table_b
+    if passed_a is not None and passed_b is not None:
+        out += r30.rule_verdict(passed_a, passed_b)
+    out += heldout()
+    (HERE / "results.md").write_text("\n".join(out))
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
