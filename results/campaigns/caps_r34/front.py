@@ -1,7 +1,7 @@
 """Draws front07.png: held-out 07's speed-libration front from seed 0's 32 starts (365 d):
 median deorbit days against the p95 peak libration, for strategy 2 over chi, generalist31
-behind each energy cap (round 34, its rule's cap and the exploration's) and uncapped
-(round 31), the planner without the repeat (round 29) and the rigid tether. From the
+behind each energy cap (round 34, its rule's cap and the exploration's; round 36's at
+strategy 2's peak plus 2, 39.1) and uncapped (round 31), the planner without the repeat (round 29) and the rigid tether. From the
 repository root:
 
     python results/campaigns/caps_r34/front.py
@@ -25,7 +25,8 @@ SOURCES = [CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
            CAMPAIGNS / "planner_r29" / "heldout" / "planner07_s0",
            CAMPAIGNS / "imitation_r31" / "heldout" / "heldout_s0_d31_07",
            *sorted((HERE / "heldout").glob("heldout_s0_*")),
-           *sorted((HERE / "explorations").glob("explore_s0_*"))]
+           *sorted((HERE / "explorations").glob("explore_s0_*")),
+           CAMPAIGNS / "caps_r36" / "heldout" / "heldout_s0_07"]
 
 
 def point(rows, policy):
