@@ -27,8 +27,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
   another; one trained over a range of limits needs a shield spec with a chi inside that
   range (and, if it observes the limit, ``observe_switch_chi``, is told that chi);
 - ``cap:DEG:SHIELDED``: a shielded agent (``shield:CHI:AGENT``, or an agent trained
-  behind a switch) or a direct strategy (``strategy2:CHI``, ``strategy1:CHI:physical``)
-  with the switch's energy cap at the energy of a pure pitch libration of DEG
+  behind a switch), a direct strategy (``strategy2:CHI``, ``strategy1:CHI:physical``) or a
+  law flown behind the switch (``tilt...``, ``planner...``: its cap 45 replaced) with the
+  switch's energy cap at the energy of a pure pitch libration of DEG
   (``edt_gym.actions.energy_switch``; 0: none), in the family '... (energy cap DEG)'. An
   agent trained with a cap (the env's ``switch_energy_cap_deg``, and the high-authority one
   of ``switch_energy_cap_high_authority``, ', energy cap DEG (high authority)', with
@@ -276,15 +277,21 @@ def _describe_cap(s: str, spec: str) -> PolicySpec:
     deg = check_range("energy cap", _number(deg_text, spec), 0.0, 89.0)
     inner = describe(inner_spec) if inner_spec and not split_cap(inner_spec) else None
     direct = inner is not None and inner_spec.partition(":")[0] in DIRECT
+    switched_law = inner is not None and inner_spec.partition(":")[0] in ("tilt", "planner")
     if direct and not inner.family.endswith("(physical)") and \
             inner_spec.startswith("strategy1"):
         raise ValueError(f"policy {spec!r}: the capped switch takes the physical test; "
                          f"write cap:{deg_text}:{inner_spec}:physical")
-    if inner is None or not (direct or inner.family.endswith("(shield)")):
+    if inner is None or not (direct or switched_law or inner.family.endswith("(shield)")):
         raise ValueError(f"policy {spec!r}: the energy cap is the switch's; write "
                          "cap:DEG:shield:CHI:AGENT, cap:DEG:AGENT for an agent trained "
-                         "behind a switch, or cap:DEG:strategy2:CHI")
+                         "behind a switch, cap:DEG:strategy2:CHI, cap:DEG:tilt or "
+                         "cap:DEG:planner:...")
     label = inner.label.split(", energy cap ")[0]
+    if switched_law:  # its own switch's cap is replaced, so the label drops it
+        from baselines.tilt import SWITCH_CHI_DEG
+
+        label = label.rsplit(" (chi ", 1)[0] + f" (chi {SWITCH_CHI_DEG:g})"
     if not deg:
         return PolicySpec(s, inner.family, inner.parameter, label)
     return PolicySpec(s, f"{inner.family} (energy cap {deg:g})", inner.parameter,

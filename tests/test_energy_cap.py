@@ -414,3 +414,25 @@ def test_a_shipped_generalist_flies_behind_its_training_switch_on_any_limit_in_r
     rows = run_task({"policy": f"shield:45:{run}", "case": Case(44.0).as_dict(),
                      "distribution": "random", "seed": 0, "indices": [0], "max_days": 0.02})
     assert rows[0]["status"] == "ok" and math.isfinite(rows[0]["J"])
+
+
+def test_a_cap_on_the_tilt_hold_or_the_planner_replaces_its_switchs_cap():
+    """cap:DEG:planner:BOUND:TARGET and cap:DEG:tilt build the same law behind the same
+    switch (chi 45) with the cap at DEG instead of the law's 45, and say so in the family
+    and label; cap:0 removes the cap."""
+    from baselines.optimal.planner import PeriodicPlanner
+    from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG, TiltHold
+    from campaigns.policies import build, describe
+
+    plain = build("planner:32:27", 0.1)
+    capped = build("cap:39.1:planner:32:27", 0.1)
+    assert (plain.chi_deg, plain.energy_cap_deg) == (SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG)
+    assert isinstance(capped.agent, PeriodicPlanner)
+    assert (capped.agent.bound_deg, capped.agent.energy_target_deg) == (32.0, 27.0)
+    assert (capped.chi_deg, capped.energy_cap_deg) == (SWITCH_CHI_DEG, 39.1)
+    spec = describe("cap:39.1:planner:32:27")
+    assert spec.family == "planner (end energy) (energy cap 39.1)"
+    assert spec.label.endswith("(chi 45), energy cap 39.1") and "cap 45" not in spec.label
+    tilt = build("cap:40:tilt", 0.1)
+    assert isinstance(tilt.agent, TiltHold) and tilt.energy_cap_deg == 40.0
+    assert build("cap:0:tilt", 0.1).energy_cap_deg == 0.0
