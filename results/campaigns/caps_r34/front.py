@@ -1,8 +1,8 @@
 """Draws front07.png: held-out 07's speed-libration front from seed 0's 32 starts (365 d):
 median deorbit days against the p95 peak libration, for strategy 2 over chi, generalist31
 behind each energy cap (round 34, its rule's cap and the exploration's; round 36's at
-strategy 2's peak plus 2, 39.1) and uncapped (round 31), the planner without the repeat (round 29) and the rigid tether. From the
-repository root:
+strategy 2's peak plus 2, 39.1) and uncapped (round 31), the planner without the repeat
+(round 29) and the rigid tether. From the repository root:
 
     python results/campaigns/caps_r34/front.py
 """
