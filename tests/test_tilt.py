@@ -129,7 +129,9 @@ def test_bad_settings_observations_and_specs_are_refused():
     bad[3] = np.nan
     with pytest.raises(ValueError, match="non-finite"):
         TiltHold().predict(bad)
-    for spec in ("tilt:70", "tilt:x", "shield:30:tilt", "cap:30:tilt", "equator:45:tilt"):
+    # cap:DEG:tilt is a valid spec since round 36's exploration (test_energy_cap); a bad
+    # tilt under it is refused as the bare one is.
+    for spec in ("tilt:70", "tilt:x", "shield:30:tilt", "cap:30:tilt:70", "equator:45:tilt"):
         with pytest.raises(ValueError):
             describe(spec)
     assert describe("tilt").parameter == pytest.approx(DRAG_OPTIMAL_TILT_DEG)
