@@ -182,10 +182,15 @@ def best_chi_peak(rows, case: str, family: str = "strategy 2") -> float | None:
     """The p95 peak libration [deg, to 0.1] over the case's starts of the family's fastest
     stable member (``best_stable_chi``); None without one. The shipped generalist's cap on
     the polar class is set from it (``campaigns.flights``, round 36)."""
-    best = best_stable_chi(rows, case, family)["best"]
-    if best is None:
+    return _p95_peak(rows, case, best_stable_chi(rows, case, family)["best"])
+
+
+def _p95_peak(rows, case: str, policy: str | None) -> float | None:
+    """The policy's p95 peak libration [deg, to 0.1] over the case's starts; None for no
+    policy."""
+    if policy is None:
         return None
-    mine = [r for r in rows if r["case"] == case and r["policy"] == best]
+    mine = [r for r in rows if r["case"] == case and r["policy"] == policy]
     return round(policy_summary(mine)["peak_libration_p95"], 1)
 
 
@@ -212,7 +217,7 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     best = best_stable_chi(inside, case)
     chi_of = {r["policy"]: float(r["parameter"]) for r in inside}
     if best["best"] is not None:
-        peak = best_chi_peak(inside, case)
+        peak = _p95_peak(inside, case, best["best"])  # best_chi_peak without a second sweep
         if not best["bracketed"] and best["chi_deg"] < high:
             return {"case": case, "chi_deg": best["chi_deg"], "open": True,
                     "why": f"fastest stable but the widest swept; a wider chi up to "
