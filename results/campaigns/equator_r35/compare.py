@@ -1,6 +1,6 @@
 """Writes results.md: round 35's equator cap for generalist31 on the strong-current
-validation designs (PROTOCOL.md's rule) and, if a cap other than 45 is chosen, its
-held-out 05 and 10 flights, paired. From the repository root:
+validation designs (PROTOCOL.md's rule). The rule kept cap 45, so the held-out flights it
+would have led to were not flown. From the repository root:
 
     python results/campaigns/equator_r35/compare.py
 
@@ -12,7 +12,6 @@ import importlib.util
 import math
 from pathlib import Path
 
-from campaigns.analysis import best_stable_chi
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
@@ -20,7 +19,7 @@ CAMPAIGNS = HERE.parent
 _spec = importlib.util.spec_from_file_location("compare30", CAMPAIGNS / "imitation_r30" /
                                                "compare.py")
 r30 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r30)  # runs_of, line, header, best_chi_text, SWEEP_FOLDERS
+_spec.loader.exec_module(r30)  # runs_of
 CAPS = (45, 50, 55, 60)
 SEEDS = (1, 3)
 HORIZON = 200.0
@@ -29,7 +28,6 @@ TOLERANCE = 0.995
 """The chosen cap's score is at most this share of cap 45's."""
 TIE = 0.001
 """A cap within this share of a lower qualifying cap's score loses to it."""
-SHIPPED31 = CAMPAIGNS / "imitation_r31" / "heldout"
 ROUND31 = CAMPAIGNS / "imitation_r31" / "sources"
 
 
@@ -113,40 +111,11 @@ def validation() -> tuple[list[str], int | None]:
     return out, chosen
 
 
-def heldout(cap: int) -> list[str]:
-    out = []
-    for seed in (0, 1):
-        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_cap{cap}_*")))
-        if not flown:
-            continue
-        numbers = sorted({r["case"].split()[-1] for r in flown})
-        shipped = r30.runs_of(*(SHIPPED31 / f"heldout_s{seed}_d31_{n}" for n in numbers))
-        sweeps = [r for r in r30.runs_of(*r30.SWEEP_FOLDERS)
-                  if r["case"].split()[-1] in numbers] if seed == 0 else []
-        rows = flown + shipped + sweeps
-        out += [f"## Held-out designs behind equator cap {cap}, seed {seed}'s 32 starts "
-                "(365 d)", ""] + r30.header(("ratio to strategy 2 at best chi",
-                                             "ratio to generalist31's shipped flight",
-                                             "strategy 2's best stable chi"))
-        for case in sorted({r["case"] for r in flown}):
-            mine = next(r["policy"] for r in flown if r["case"] == case)
-            ship = next(r["policy"] for r in shipped if r["case"] == case)
-            best = best_stable_chi(rows, case)["best"] if seed == 0 else "-"
-            for policy in (mine, ship):
-                text = r30.line(rows, case, policy, (best, ship if policy == mine else "-"))
-                out.append(text + (f" {r30.best_chi_text(rows, case)} |" if seed == 0
-                                   else " - |"))
-        out.append("")
-    return out
-
-
 def main():
     out = ["# Round 35: the equator cap for generalist31 on strong-current systems", "",
            "Written by compare.py from the committed run tables.", ""]
-    table, chosen = validation()
+    table, _ = validation()
     out += table + repeat_check()
-    if chosen not in (None, 45):
-        out += heldout(chosen)
     (HERE / "results.md").write_text("\n".join(out))
     print("\n".join(out))
 

@@ -1,6 +1,6 @@
 """Writes results.md: round 37's candidate (generalist31 taught round 24's planner again on
-the equatorial strong-current designs, DAgger) against generalist31 on PROTOCOL.md's rule,
-and its held-out flights, paired. From the repository root:
+the equatorial strong-current designs, DAgger) against generalist31 on PROTOCOL.md's rule.
+It was not chosen, so its held-out flights were not flown. From the repository root:
 
     python results/campaigns/imitation_r37/compare.py
 
@@ -13,14 +13,13 @@ import math
 from pathlib import Path
 
 from agents.validation import load_validation_runs, validation_scores
-from campaigns.analysis import best_stable_chi
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
 _spec = importlib.util.spec_from_file_location("compare30", CAMPAIGNS / "imitation_r30" /
                                                "compare.py")
 r30 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r30)  # runs_of, geometric_mean_days, eleven_cases, heldout lines
+_spec.loader.exec_module(r30)  # runs_of, geometric_mean_days, eleven_cases, rule_verdict
 r30.TOLERANCE_B = 1.0  # this round's (b): at most generalist31's geometric mean
 ROUND31 = CAMPAIGNS / "imitation_r31" / "sources"
 TOLERANCE_A = 1.005
@@ -74,39 +73,6 @@ def others() -> tuple[list[str], bool | None]:
     return out, passed and faster
 
 
-def shipped_folder(seed: int, number: str) -> Path:
-    """generalist31's shipped flight on a held-out design: round 36's on 07 (the polar
-    class's cap), round 31's elsewhere."""
-    if number == "07":
-        return CAMPAIGNS / "caps_r36" / "heldout" / f"heldout_s{seed}_07"
-    return CAMPAIGNS / "imitation_r31" / "heldout" / f"heldout_s{seed}_d31_{number}"
-
-
-def heldout() -> list[str]:
-    out = []
-    for seed in (0, 1):
-        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_*")))
-        if not flown:
-            continue
-        numbers = sorted({r["case"].split()[-1] for r in flown})
-        shipped = r30.runs_of(*(shipped_folder(seed, n) for n in numbers))
-        sweeps = [r for r in r30.runs_of(*r30.SWEEP_FOLDERS)
-                  if r["case"].split()[-1] in numbers] if seed == 0 else []
-        rows = flown + shipped + sweeps
-        out += [f"## Held-out designs, seed {seed}'s 32 starts (365 d)", ""] + r30.header(
-            ("ratio to strategy 2 at best chi", "ratio to generalist31's shipped flight",
-             "strategy 2's best stable chi"))
-        for case in r30.by_design({r["case"] for r in flown}):
-            mine = next(r["policy"] for r in flown if r["case"] == case)
-            ship = next(r["policy"] for r in shipped if r["case"] == case)
-            best = best_stable_chi(rows, case)["best"] if seed == 0 else "-"
-            chi = r30.best_chi_text(rows, case) if seed == 0 else "-"
-            out += [r30.line(rows, case, mine, (best, ship))[:-1] + f"| {chi} |",
-                    r30.line(rows, case, ship, (best, "-"))[:-1] + f"| {chi} |"]
-        out.append("")
-    return out
-
-
 def main():
     out = ["# Round 37: generalist31 taught round 24's planner again, with DAgger", "",
            "Written by compare.py from the committed run tables.", ""]
@@ -115,7 +81,6 @@ def main():
     out += table_a + table_b
     if passed_a is not None and passed_b is not None:
         out += r30.rule_verdict(passed_a, passed_b)
-    out += heldout()
     (HERE / "results.md").write_text("\n".join(out))
     print("\n".join(out))
 
