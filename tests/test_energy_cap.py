@@ -23,6 +23,7 @@ from edt_gym.actions import SEPARATRIX_ENERGY, authority_energy_cap, energy_swit
 from edt_gym.core.libration import (
     libration_energy,
     pitch_amplitude_energy,
+    pitch_amplitude_of_roll_deg,
     roll_amplitude_energy,
 )
 from edt_gym.observation import ANGLE_SCALE, N_OBS_V1
@@ -59,6 +60,20 @@ def test_roll_amplitude_energy_is_the_jacobi_integral_at_the_turning_point():
         assert roll_amplitude_energy(deg) == pytest.approx(
             libration_energy(0.0, np.radians(deg), 0.0, 0.0, 1.0), rel=1e-12)
     assert roll_amplitude_energy(0.0) == 0.0
+
+
+def test_a_pitch_of_a_rolls_energy_has_the_rolls_jacobi_integral():
+    """The pitch amplitude of a roll's energy: the Jacobi integral of a pitch at rest at it
+    equals that of a pure roll at rest at the roll amplitude (rel 1e-12); a roll of 60 deg
+    or more, whose energy is past the pitch's separatrix, and a negative one are refused."""
+    for deg in (0.0, 10.0, 33.3, 45.0, 59.0):
+        pitch = pitch_amplitude_of_roll_deg(deg)
+        assert libration_energy(np.radians(pitch), 0.0, 0.0, 0.0, 1.0) == pytest.approx(
+            libration_energy(0.0, np.radians(deg), 0.0, 0.0, 1.0), rel=1e-12, abs=1e-15)
+        assert pitch >= deg
+    for bad in (60.0, 75.0, -1.0, float("nan")):
+        with pytest.raises(ValueError, match=r"roll_deg = .* valid: \[0, 60\) deg"):
+            pitch_amplitude_of_roll_deg(bad)
 
 
 def test_the_cap_withholds_only_pumping_currents_at_or_above_it():

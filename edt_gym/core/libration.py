@@ -27,3 +27,17 @@ def roll_amplitude_energy(amplitude_deg: float) -> float:
     """h of a pure roll libration of that amplitude [deg], at rest at its turning point:
     2 sin^2 (the roll's stiffness is 4 orbital rates squared against the pitch's 3)."""
     return 2.0 * math.sin(math.radians(amplitude_deg)) ** 2
+
+
+ROLL_OF_PITCH_SEPARATRIX_DEG = 60.0
+"""[deg] the pure roll amplitude whose energy is a pitch's at 90 deg (2 sin^2 = 1.5)."""
+
+
+def pitch_amplitude_of_roll_deg(roll_deg: float) -> float:
+    """[deg] the pitch amplitude whose energy is that of a pure roll of amplitude roll_deg,
+    asin(sqrt(4/3) sin roll): an energy cap written in a pitch's degrees that a roll reaches
+    at roll_deg. Defined for rolls in [0, 60) deg."""
+    if not 0.0 <= roll_deg < ROLL_OF_PITCH_SEPARATRIX_DEG:
+        raise ValueError(f"roll_deg = {roll_deg:g} has no pitch amplitude of its energy; "
+                         f"valid: [0, {ROLL_OF_PITCH_SEPARATRIX_DEG:g}) deg")
+    return math.degrees(math.asin(math.sqrt(4.0 / 3.0) * math.sin(math.radians(roll_deg))))
