@@ -7,11 +7,14 @@ Each rule was fixed before the held-out flights that followed it:
   (validation rounds 14-19): behind chi 45, with the cap at 45 within 30 deg of the
   equator, ``equator:45:shield:45:AGENT``;
 - the near-polar moderate-current class (``campaigns.designs.is_polar_moderate_current``):
-  behind chi 45 with the energy cap at strategy 2's p95 peak libration on the design plus
-  ``POLAR_CAP_OFFSET_DEG`` (round 36, ``results/campaigns/caps_r36/PROTOCOL.md``; the peak
-  of strategy 2's fastest stable chi, ``campaigns.analysis.best_chi_peak``, which ``edt-gym
-  limits`` prints), ``cap:P+2:shield:45:AGENT``. Round 34's fixed cap at 35 kept the peak
-  low and cost the time where strategy 2 flies wider (held-out 07: 1.153 of its time);
+  behind chi 45 with the energy cap at a pure roll's energy of amplitude P -
+  ``POLAR_CAP_MARGIN_DEG``, P strategy 2's p95 peak libration on the design (the peak of its
+  fastest stable chi, ``campaigns.analysis.best_chi_peak``, which ``edt-gym limits``
+  prints with the cap): ``cap:C:shield:45:AGENT``, C = asin(sqrt(4/3) sin(P - 1)) (round 38,
+  ``results/campaigns/rollcap_r38/PROTOCOL.md``). There the roll carries the libration, and
+  behind a cap the roll rides at the cap's energy. Round 34's fixed cap at 35 kept the peak
+  low and cost the time where strategy 2 flies wider (held-out 07: 1.153 of its time), and
+  round 36's P + 2 left the peak 1.5-4 deg below strategy 2's where P is large;
 - elsewhere: behind strategy 2's fastest stable chi on the design within the agent's
   training range of limits (``FLIGHT_LIMIT_RANGE_DEG``; round 4, and round 28 on a sweep
   widened until that chi is bracketed), which ``edt-gym limits RUNS --range 8 45`` reads
@@ -23,16 +26,17 @@ from __future__ import annotations
 import math
 
 from campaigns.designs import SYSTEM_KEYS, control_authority, is_polar_moderate_current
+from edt_gym.core.libration import ROLL_OF_PITCH_SEPARATRIX_DEG, pitch_amplitude_of_roll_deg
 from edt_gym.observation import AUTHORITY_FADE
 from edt_gym.params import TetherSystem, check_range
 
 SHIPPED_GENERALIST = "results/agents/generalist31"
 STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[1]
 """C_u I_max from which the switch's high-authority cap is whole (2)."""
-POLAR_CAP_OFFSET_DEG = 2.0
-"""[deg] the polar class's cap above strategy 2's p95 peak: the largest offset of 0-8 at
-which generalist31's p95 peak stayed below strategy 2's on all eight of round 36's
-validation designs."""
+POLAR_CAP_MARGIN_DEG = 1.0
+"""[deg] the polar class's cap is a roll's energy this far below strategy 2's p95 peak: the
+smallest margin of 0.5-2 at which generalist31's p95 peak stayed below strategy 2's on all
+eight of round 38's validation designs."""
 FLIGHT_LIMIT_RANGE_DEG = (8.0, 45.0)
 
 
@@ -42,10 +46,17 @@ def is_paper_system(design: dict) -> bool:
     return all(math.isclose(design[k], getattr(paper, k), rel_tol=1e-9) for k in SYSTEM_KEYS)
 
 
+POLAR_PEAK_RANGE_DEG = (POLAR_CAP_MARGIN_DEG, ROLL_OF_PITCH_SEPARATRIX_DEG + POLAR_CAP_MARGIN_DEG)
+"""[deg] strategy 2's p95 peaks the polar cap is defined for: [1, 61), a roll at or past 60
+deg having a pitch's energy at the separatrix."""
+
+
 def polar_cap_deg(strategy2_peak_deg: float) -> float:
-    """[deg, to 0.1] the polar class's energy cap for strategy 2's p95 peak on the design."""
-    check_range("strategy2_peak_deg", strategy2_peak_deg, 0.0, 90.0, low_open=True)
-    return round(strategy2_peak_deg + POLAR_CAP_OFFSET_DEG, 1)
+    """[deg, to 0.1] the polar class's energy cap for strategy 2's p95 peak on the design:
+    the pitch amplitude with the energy of a pure roll at that peak less the margin."""
+    check_range("strategy2_peak_deg", strategy2_peak_deg, *POLAR_PEAK_RANGE_DEG,
+                high_open=True)
+    return round(pitch_amplitude_of_roll_deg(strategy2_peak_deg - POLAR_CAP_MARGIN_DEG), 1)
 
 
 def generalist_flight(design: dict, limit_deg: float | None = None,
@@ -67,8 +78,9 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
             raise ValueError("strategy2_peak_deg is needed on the near-polar moderate-current "
                              f"class (C_u I_max {authority:.3g}, inclination "
                              f"{design['inclination_deg']:g} deg): strategy 2's p95 peak "
-                             "libration at its fastest stable chi on the design, in (0, 90] "
-                             "deg (edt-gym limits RUNS --range 8 45 prints it)")
+                             "libration at its fastest stable chi on the design, in "
+                             f"[{POLAR_PEAK_RANGE_DEG[0]:g}, {POLAR_PEAK_RANGE_DEG[1]:g}) deg "
+                             "(edt-gym limits RUNS --range 8 45 prints it)")
         return f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
     if authority >= STRONG_CURRENT_AUTHORITY or is_paper_system(design):
         return f"equator:45:shield:45:{agent}"

@@ -376,6 +376,7 @@ def _add_limits(sub):
 
 def _run_limits(args) -> int:
     from campaigns.analysis import flight_limit
+    from campaigns.flights import POLAR_PEAK_RANGE_DEG, polar_cap_deg
     from campaigns.report import load_campaign
 
     rows = []
@@ -390,6 +391,9 @@ def _run_limits(args) -> int:
     for lim in limits:
         peak = "" if lim["peak_p95_deg"] is None else \
             f"; strategy 2's p95 peak there {lim['peak_p95_deg']:g} deg"
+        low, high = POLAR_PEAK_RANGE_DEG
+        if lim["peak_p95_deg"] is not None and low <= lim["peak_p95_deg"] < high:
+            peak += f", the polar class's cap {polar_cap_deg(lim['peak_p95_deg']):g}"
         print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}{peak}): "
               f"shield:{lim['chi_deg']:g}:{args.agent}")
     return 0

@@ -601,3 +601,6 @@ def test_edt_gym_limits_reads_the_committed_held_out_sweep(capsys):
     # The fastest stable chi's p95 peak, as the held-out table states it (58.9 and 38.2).
     assert "strategy 2's p95 peak there 58.9 deg" in lines["design 01"]
     assert "strategy 2's p95 peak there 38.2 deg" in lines["design 07"]
+    # and the polar class's cap there: a roll of 38.2 - 1 deg has a 44.3 deg pitch's energy
+    # (asin(sqrt(4/3) sin 37.2 deg) = 44.28 deg).
+    assert "the polar class's cap 44.3" in lines["design 07"]

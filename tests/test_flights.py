@@ -1,5 +1,5 @@
 """campaigns.flights: the shipped generalist's flight per design, checked against the specs
-the committed held-out campaigns flew (round 31's, and round 36's for the polar class, whose
+the committed held-out campaigns flew (round 31's, and round 38's for the polar class, whose
 cap follows strategy 2's p95 peak on the design)."""
 
 import json
@@ -27,7 +27,8 @@ def flown_spec(folder) -> str:
 def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
     """Strong-current designs (04, 05, 08, 10) need no limit; the polar class (07) takes
     strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
-    sweep) and flies behind a cap 2 deg above it, as round 36's held-out 07 was flown; the
+    sweep) and flies behind the cap at a roll's energy of 36.1 deg (asin(sqrt(4/3) sin 36.1
+    deg) = 42.9), as round 38's held-out 07 was flown; the
     rest take strategy 2's fastest stable chi, as the held-out campaigns were flown with
     it, and without it the error names limit_deg and its range."""
     for design in heldout_designs():
@@ -38,10 +39,10 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
             peak = best_chi_peak(read_runs(sweep), "design 07")
             assert peak == 37.1
             for seed in (0, 1):
-                flown = flown_spec(RESULTS / "caps_r36" / "heldout" / f"heldout_s{seed}_07")
-                assert flown == f"cap:39.1:shield:45:{SHIPPED_GENERALIST}"
+                flown = flown_spec(RESULTS / "rollcap_r38" / "heldout" / f"heldout_s{seed}_07")
+                assert flown == f"cap:42.9:shield:45:{SHIPPED_GENERALIST}"
                 assert generalist_flight(design, strategy2_peak_deg=peak) == flown
-            with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\(0, 90\]"):
+            with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\[1, 61\)"):
                 generalist_flight(design)
             continue
         if n in ("04", "05", "08", "10"):
@@ -66,29 +67,32 @@ def test_the_papers_system_flies_the_default_campaigns_spec_and_bad_input_is_nam
         generalist_flight(asdict(TetherSystem()))
 
 
-def test_the_polar_cap_is_the_one_round_36_flew_on_its_validation_and_test_designs():
-    """On each of round 36's validation designs the flight behind strategy 2's peak plus 2
-    (the rule's offset) is one the campaign flew, and on its test designs the first flight
-    is generalist_flight's for the design and strategy 2's peak from the test sweep; a peak
-    outside (0, 90] deg is refused by name."""
+def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_designs():
+    """On each of round 38's validation designs the flight behind the roll cap at strategy
+    2's peak less 1 deg (the rule's margin) is one the campaign flew, and on its test designs
+    (its own four and round 36's) the first flight is generalist_flight's for the design and
+    strategy 2's peak from the test sweep; a peak outside [1, 61) deg is refused by name."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location(
-        "flights36", RESULTS / "caps_r36" / "flights.py")
-    flights36 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(flights36)
-    for case, peak in flights36.validation_cases():
-        folder = RESULTS / "caps_r36" / "validation" / f"val36_{case.name.replace(' ', '')}"
+        "flights38", RESULTS / "rollcap_r38" / "flights.py")
+    flights38 = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(flights38)
+    for case, peak in flights38.r36.validation_cases():
+        folder = RESULTS / "rollcap_r38" / "validation" / f"val38_{case.name.replace(' ', '')}"
         policies = json.loads((folder / "campaign.json").read_text())["policies"]
         assert f"cap:{polar_cap_deg(peak):g}:shield:45:{SHIPPED_GENERALIST}" in policies
-    for design in flights36.test_designs():
-        name = design["name"].replace(" ", "")
-        rows = read_runs(RESULTS / "caps_r36" / "test" / f"sweep36_{name}" / "runs.parquet")
-        peak = best_chi_peak(rows, design["name"])
-        folder = RESULTS / "caps_r36" / "test" / f"test36_{name}"
-        first = json.loads((folder / "campaign.json").read_text())["policies"][0]
-        assert generalist_flight(design, strategy2_peak_deg=peak) == first
+        assert polar_cap_deg(peak) == flights38.roll_cap_deg(peak, 1.0)
+    for designs, sweeps in ((flights38.test_designs(), RESULTS / "rollcap_r38" / "test"),
+                            (flights38.r36.test_designs(), RESULTS / "caps_r36" / "test")):
+        for design in designs:
+            name = design["name"].replace(" ", "")
+            sweep = next(sweeps.glob(f"sweep3?_{name}"))
+            peak = best_chi_peak(read_runs(sweep / "runs.parquet"), design["name"])
+            folder = RESULTS / "rollcap_r38" / "test" / f"test38_{name}"
+            first = json.loads((folder / "campaign.json").read_text())["policies"][0]
+            assert generalist_flight(design, strategy2_peak_deg=peak) == first
     (d07,) = select_designs(heldout_designs(), ["07"])
-    for bad in (0.0, 95.0, float("nan")):
-        with pytest.raises(ValueError, match="strategy2_peak_deg"):
+    for bad in (0.5, 61.0, 95.0, float("nan")):
+        with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[1.0, 61.0\)"):
             generalist_flight(d07, strategy2_peak_deg=bad)

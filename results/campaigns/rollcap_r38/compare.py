@@ -218,7 +218,8 @@ def heldout07(margin) -> list[str]:
         policies = [flown[0]["policy"], shipped[0]["policy"]]
         title = f"## Held-out 07, seed {seed}'s 32 starts (365 d, P = {peak:.1f})"
         if seed == 0:
-            out += tested(title, rows, [("design 07", peak)], lambda c, p: policies)
+            out += tested(title, rows, [("design 07", peak)],
+                          lambda c, p, flown_here=policies: flown_here)
         else:
             out += [title, ""] + r30.header(("ratio to P + 2",))
             out += [r30.line(rows, "design 07", p, (policies[1] if p != policies[1] else "-",),
