@@ -1,7 +1,8 @@
 """Draws front07.png: held-out 07's speed-libration front from seed 0's 32 starts (365 d):
 median deorbit days against the p95 peak libration, for strategy 2 over chi, generalist31
 behind each energy cap (round 34, its rule's cap and the exploration's; round 36's at
-strategy 2's peak plus 2, 39.1) and uncapped (round 31), the planner without the repeat
+strategy 2's peak plus 2, 39.1; round 38's at a roll's energy of that peak less 1, 42.9)
+and uncapped (round 31), the planner without the repeat
 (round 29) and the rigid tether. From the repository root:
 
     python results/campaigns/caps_r34/front.py
@@ -26,7 +27,8 @@ SOURCES = [CAMPAIGNS / "designs32" / "sources" / "designs32_baselines",
            CAMPAIGNS / "imitation_r31" / "heldout" / "heldout_s0_d31_07",
            *sorted((HERE / "heldout").glob("heldout_s0_*")),
            *sorted((HERE / "explorations").glob("explore_s0_*")),
-           CAMPAIGNS / "caps_r36" / "heldout" / "heldout_s0_07"]
+           CAMPAIGNS / "caps_r36" / "heldout" / "heldout_s0_07",
+           CAMPAIGNS / "rollcap_r38" / "heldout" / "heldout_s0_07"]
 
 
 def point(rows, policy):
@@ -51,8 +53,11 @@ def main():
         [("no cap", *point(rows, uncapped))]
     ax.plot([g[1] for g in gen], [g[2] for g in gen], "s-", color="C3",
             label="generalist31 behind chi 45, by energy cap")
+    offsets = {"cap 39.1": (-48, -2), "cap 40": (-6, -14), "cap 42.9": (-30, -16),
+               "cap 45": (4, 4)}  # the caps of 39-45 deg lie close together
     for name, x, y, _ in gen:
-        ax.annotate(name, (x, y), fontsize=7, xytext=(-12, -12), textcoords="offset points")
+        ax.annotate(name, (x, y), fontsize=7, xytext=offsets.get(name, (-12, -12)),
+                    textcoords="offset points")
     x, y, _ = point(rows, "planner:35:30")
     ax.plot([x], [y], "D", color="C2", label="planner:35:30 (round 29)")
     x, y, _ = point(rows, "rigid")
