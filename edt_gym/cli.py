@@ -368,22 +368,45 @@ def _add_limits(sub):
                        "campaigns.flights), and says where the fastest stable chi is the "
                        "widest swept (sweep wider there).")
     p.add_argument("folders", nargs="+", type=Path, help="campaign folders")
-    p.add_argument("--range", nargs=2, type=float, default=(8.0, 30.0), metavar=("LOW", "HIGH"),
-                   help="the agent's training range of limits [deg] (8 30)")
-    p.add_argument("--agent", default="RUN", help="the agent's run folder, for the specs")
+    p.add_argument("--range", nargs=2, type=float, default=None, metavar=("LOW", "HIGH"),
+                   help="the agent's training range of limits [deg] (8 30; with "
+                   "--generalist, the generalist's 8 45)")
+    p.add_argument("--agent", default=None, help="the agent's run folder, for the specs (RUN; "
+                   "with --generalist, the shipped generalist)")
+    p.add_argument("--generalist", action="store_true",
+                   help="also print the shipped generalist's whole flight per design "
+                   "(campaigns.flights.generalist_flight: the strong-current, polar and "
+                   "elsewhere rules), from the case's system and inclination")
     p.set_defaults(run=_run_limits)
 
 
 def _run_limits(args) -> int:
     from campaigns.analysis import flight_limit
-    from campaigns.flights import POLAR_PEAK_RANGE_DEG, polar_cap_deg
+    from campaigns.flights import (
+        FLIGHT_LIMIT_RANGE_DEG,
+        POLAR_PEAK_RANGE_DEG,
+        SHIPPED_GENERALIST,
+        polar_cap_deg,
+    )
     from campaigns.report import load_campaign
+    from campaigns.starts import Case
 
-    rows = []
+    if args.generalist and args.range is not None and \
+            tuple(args.range) != FLIGHT_LIMIT_RANGE_DEG:
+        low, high = FLIGHT_LIMIT_RANGE_DEG
+        print(f"edt-gym limits: --generalist reads the limits in the generalist's training "
+              f"range, --range {low:g} {high:g}; got --range {args.range[0]:g} "
+              f"{args.range[1]:g}", file=sys.stderr)
+        return 2
+    limit_range = args.range or (FLIGHT_LIMIT_RANGE_DEG if args.generalist else (8.0, 30.0))
+    agent = args.agent or (SHIPPED_GENERALIST if args.generalist else "RUN")
+    rows, cases = [], {}
     for folder in args.folders:
-        rows += load_campaign(folder)[0]
+        folder_rows, spec = load_campaign(folder)
+        rows += folder_rows
+        cases.update({c.label: c for c in map(Case.from_dict, spec.get("cases", []))})
     try:
-        limits = [flight_limit(rows, c, *args.range)
+        limits = [flight_limit(rows, c, *limit_range)
                   for c in sorted({r["case"] for r in rows})]
     except ValueError as exc:
         print(f"edt-gym limits: {exc}", file=sys.stderr)
@@ -395,8 +418,27 @@ def _run_limits(args) -> int:
         if lim["peak_p95_deg"] is not None and low <= lim["peak_p95_deg"] < high:
             peak += f", the polar class's cap {polar_cap_deg(lim['peak_p95_deg']):g}"
         print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}{peak}): "
-              f"shield:{lim['chi_deg']:g}:{args.agent}")
+              f"shield:{lim['chi_deg']:g}:{agent}")
+        if args.generalist:
+            print(f"{lim['case']}: generalist flight "
+                  f"{_generalist_flight(cases.get(lim['case']), lim, agent)}")
     return 0
+
+
+def _generalist_flight(case, lim: dict, agent: str) -> str:
+    """The shipped generalist's spec on a campaign case, or why there is none."""
+    from dataclasses import asdict
+
+    from campaigns.flights import generalist_flight
+    from edt_gym.params import TetherSystem
+
+    if case is None:
+        return "none (the case is not in the folders' campaign.json)"
+    design = {**asdict(TetherSystem(**case.system)), "inclination_deg": case.inclination_deg}
+    try:
+        return generalist_flight(design, lim["chi_deg"], agent, lim["peak_p95_deg"])
+    except ValueError as exc:
+        return f"none ({exc})"
 
 
 def _add_widen(sub):

@@ -96,3 +96,27 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
     for bad in (0.5, 61.0, 95.0, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[1.0, 61.0\)"):
             generalist_flight(d07, strategy2_peak_deg=bad)
+
+
+def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys):
+    """`edt-gym limits --generalist` on the committed strategy 2 sweeps of the held-out
+    designs (the first sweep, the wide one and 07's fine one) prints, per design, the
+    spec its shipping campaign flew: round 38's for 07, round 31's elsewhere (read from
+    their campaign.json). Another --range is refused by name."""
+    from edt_gym.cli import main
+
+    sweeps = RESULTS / "designs32" / "sources"
+    folders = [str(sweeps / f) for f in ("designs32_baselines", "designs32_s2wide",
+                                         "designs32_s2fine07")]
+    assert main(["limits", *folders, "--generalist"]) == 0
+    printed = dict(line.split(": generalist flight ") for line in
+                   capsys.readouterr().out.splitlines() if ": generalist flight " in line)
+    assert len(printed) == 12
+    for design in heldout_designs():
+        n = design["name"][-2:]
+        folder = RESULTS / ("rollcap_r38/heldout/heldout_s0_07" if n == "07" else
+                            f"imitation_r31/heldout/heldout_s0_d31_{n}")
+        assert printed[design["name"]] == flown_spec(folder), n
+    assert main(["limits", *folders, "--generalist", "--range", "8", "30"]) == 2
+    assert "--generalist reads the limits in the generalist's training range, --range 8 45" \
+        in capsys.readouterr().err
