@@ -84,12 +84,18 @@ def _is_polar(design: dict) -> bool:
     return is_polar_moderate_current(design)
 
 
+GENERALIST25_SPEC = "equator:45:shield:45:results/agents/generalist25"
+"""generalist25's flight on the equatorial strong-current class: round 25's student of
+round 24's planner, 0.895 of strategy 2's time on held-out 10 (round 39's teacher)."""
 TEACHER_CLASSES = {
     "equatorial": TeacherClass(TEACHER_SEED, _is_equatorial, PLANNER_SPEC, ANCHOR_SEED),
     "polar": TeacherClass(POLAR_TEACHER_SEED, _is_polar, POLAR_PLANNER_SPEC,
-                          POLAR_ANCHOR_SEED)}
-"""round 25's equatorial strong-current designs taught by round 24's planner, and round
-30's near-polar moderate-current designs taught by round 29's."""
+                          POLAR_ANCHOR_SEED),
+    "equatorial25": TeacherClass(TEACHER_SEED, _is_equatorial, GENERALIST25_SPEC,
+                                 ANCHOR_SEED)}
+"""round 25's equatorial strong-current designs taught by round 24's planner, round 30's
+near-polar moderate-current designs taught by round 29's, and round 25's designs taught by
+round 25's own student (generalist25, whose labels the tilt frame holds exactly)."""
 ALTITUDE_TO_GO = obs_layout.INDEX["altitude_to_go"]
 ALTITUDE_TO_GO_SPAN = (0.0, 1.05)
 """The altitude to go (over the drop) that a teacher sample is given in a fit: a deorbit's
@@ -464,7 +470,8 @@ def load_rounds(paths) -> list[dict]:
     return out
 
 
-__all__ = ["ANCHOR_SEED", "PLANNER_SPEC", "POLAR_ANCHOR_SEED", "POLAR_PLANNER_SPEC",
+__all__ = ["ANCHOR_SEED", "GENERALIST25_SPEC", "PLANNER_SPEC", "POLAR_ANCHOR_SEED",
+           "POLAR_PLANNER_SPEC",
            "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES", "TEACHER_SEED",
            "KEPT_CHI", "TeacherClass", "anchor_designs", "base_flight", "fit_student",
            "flight_tasks", "kept_designs", "residual_frame_of", "widen_residual_frame",

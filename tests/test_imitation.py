@@ -11,6 +11,7 @@ import pytest
 from agents.imitation import (
     ALTITUDE_TO_GO,
     ANCHOR_SEED,
+    GENERALIST25_SPEC,
     PLANNER_SPEC,
     POLAR_ANCHOR_SEED,
     POLAR_PLANNER_SPEC,
@@ -103,8 +104,22 @@ def test_polar_teachers_are_round_30s_class_and_fly_round_29s_planner():
                                                   base_flight(BASE, 20.0)]
     assert [t["design"] for t in tasks[:2]] == teachers[:2]
     assert flight_tasks(1, 0, BASE, 1, 1.0)[0]["teacher"] == PLANNER_SPEC
-    with pytest.raises(ValueError, match="teachers = 'arctic'; valid: equatorial, polar"):
+    with pytest.raises(ValueError,
+                       match="teachers = 'arctic'; valid: equatorial, polar, equatorial25"):
         teacher_designs(1, "arctic")
+
+
+def test_round_39s_teacher_is_generalist25_on_round_25s_designs():
+    """The equatorial25 class: round 25's teacher designs and anchors, labelled by
+    generalist25 behind its own flight (a network in the student's frame, so its labels are
+    its actions), with round 30's polar designs kept as anchors."""
+    tasks = flight_tasks(2, 1, BASE, 2, 3.0, kind="equatorial25", kept=("polar",), n_kept=1)
+    assert [t["teacher"] for t in tasks[:2]] == [GENERALIST25_SPEC] * 2
+    assert [t["design"] for t in tasks[:2]] == teacher_designs(2)
+    assert [t["kind"] for t in tasks] == ["teacher", "teacher", "anchor", "anchor"]
+    assert tasks[3]["design"]["inclination_deg"] == teacher_designs(1, "polar")[0][
+        "inclination_deg"]
+    assert anchor_designs(3, "equatorial25") == anchor_designs(3)
 
 
 def test_kept_classes_are_round_25s_teacher_designs_flown_by_the_base():
