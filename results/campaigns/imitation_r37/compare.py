@@ -25,16 +25,20 @@ ROUND31 = CAMPAIGNS / "imitation_r31" / "sources"
 TOLERANCE_A = 1.005
 EQUATORIAL = ("validation 03", "validation 07", "validation 08", "validation 09")
 """The strong-current cases within 60 deg of the equatorial plane among the eleven."""
+ROUND = "37"
+"""The round whose candidate (ppo-daggerROUND...) and flights (sources/valROUND_*) are read;
+round 39, which keeps this rule, sets it and HERE and TITLE."""
+TITLE = "# Round 37: generalist31 taught round 24's planner again, with DAgger"
 
 
 def is_candidate(policy: str) -> bool:
-    return "dagger37" in policy
+    return f"dagger{ROUND}" in policy
 
 
 def polar() -> tuple[list[str], bool | None]:
     """(a): the candidate on validation 10-13 behind chi 45, no cap at flight, against
     generalist31's val31_polar."""
-    mine = r30.runs_of(HERE / "sources" / "val37_polar")
+    mine = r30.runs_of(HERE / "sources" / f"val{ROUND}_polar")
     if not mine:
         return [], None
     rows = mine + r30.runs_of(ROUND31 / "val31_polar")
@@ -56,7 +60,7 @@ def polar() -> tuple[list[str], bool | None]:
 
 def others() -> tuple[list[str], bool | None]:
     """(b): round 22's eleven cases, and the equatorial strong-current ones among them."""
-    mine = r30.other_validation_folders(HERE / "sources", "37")
+    mine = r30.other_validation_folders(HERE / "sources", ROUND)
     if len(mine) < 5:
         return [], None
     theirs = r30.other_validation_folders(ROUND31, "31")
@@ -74,7 +78,7 @@ def others() -> tuple[list[str], bool | None]:
 
 
 def main():
-    out = ["# Round 37: generalist31 taught round 24's planner again, with DAgger", "",
+    out = [TITLE, "",
            "Written by compare.py from the committed run tables.", ""]
     table_a, passed_a = polar()
     table_b, passed_b = others()

@@ -1,0 +1,47 @@
+"""Round 39's held-out flights (PROTOCOL.md: flown only if the candidate is chosen), from
+the repository root, single-threaded:
+
+    python results/campaigns/imitation_r39/heldout.py LANE     # LANE 1 or 2
+
+All 12 held-out designs, seed 0's and seed 1's 32 starts, 365 d, each behind the shipped
+generalist's flight for it (campaigns.flights.generalist_flight, with strategy 2's limit
+and p95 peak from the committed held-out sweeps, as `edt-gym limits --generalist` prints
+them). Seed 0's flights first on both lanes; the lanes split the campaigns by round 31's
+wall times (06 and 08, which do not arrive within 365 d, take most of it).
+"""
+import sys
+from pathlib import Path
+
+from campaigns import CampaignSpec, run_campaign
+from campaigns.analysis import flight_limit
+from campaigns.designs import design_case, heldout_designs
+from campaigns.engine import read_runs
+from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, generalist_flight
+
+HERE = Path(__file__).parent
+SWEEPS = HERE.parent / "designs32" / "sources"
+CANDIDATE = "results/agents/candidates/ppo-dagger39r1-seed0"
+LANES = {1: [(0, "06"), (0, "07"), (0, "05"), (0, "03"), (0, "10"), (0, "01"), (0, "11"),
+             (1, "08"), (1, "07"), (1, "05"), (1, "03"), (1, "10"), (1, "01"), (1, "11")],
+         2: [(0, "08"), (0, "04"), (0, "09"), (0, "02"), (0, "12"),
+             (1, "06"), (1, "04"), (1, "09"), (1, "02"), (1, "12")]}
+
+
+def flight(design) -> str:
+    rows = [r for f in ("designs32_baselines", "designs32_s2wide", "designs32_s2fine07")
+            for r in read_runs(SWEEPS / f / "runs.parquet")]
+    lim = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
+    return generalist_flight(design, lim["chi_deg"], CANDIDATE, lim["peak_p95_deg"])
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2 or sys.argv[1] not in ("1", "2"):
+        sys.exit("usage: heldout.py LANE; LANE 1 or 2")
+    designs = {d["name"][-2:]: d for d in heldout_designs()}
+    for seed, n in LANES[int(sys.argv[1])]:
+        name = f"heldout_s{seed}_d39_{n}"
+        spec = CampaignSpec([flight(designs[n])], [design_case(designs[n])], starts=32,
+                            seed=seed, max_days=365.0, chunk_size=8, name=name)
+        print(name, spec.policies[0], flush=True)
+        run_campaign(spec, HERE / "heldout" / name, executor="inline", progress=False,
+                     figures=False, resume=True)
