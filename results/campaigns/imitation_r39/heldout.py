@@ -7,7 +7,8 @@ All 12 held-out designs, seed 0's and seed 1's 32 starts, 365 d, each behind the
 generalist's flight for it (campaigns.flights.generalist_flight, with strategy 2's limit
 and p95 peak from the committed held-out sweeps, as `edt-gym limits --generalist` prints
 them). Seed 0's flights first on both lanes; the lanes split the campaigns by round 31's
-wall times (06 and 08, which do not arrive within 365 d, take most of it).
+wall times (06 and 08, which do not arrive within 365 d, take most of it), 10 and 07
+first.
 """
 import sys
 from pathlib import Path
@@ -21,10 +22,9 @@ from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, generalist_flight
 HERE = Path(__file__).parent
 SWEEPS = HERE.parent / "designs32" / "sources"
 CANDIDATE = "results/agents/candidates/ppo-dagger39r1-seed0"
-LANES = {1: [(0, "06"), (0, "07"), (0, "05"), (0, "03"), (0, "10"), (0, "01"), (0, "11"),
-             (1, "08"), (1, "07"), (1, "05"), (1, "03"), (1, "10"), (1, "01"), (1, "11")],
-         2: [(0, "08"), (0, "04"), (0, "09"), (0, "02"), (0, "12"),
-             (1, "06"), (1, "04"), (1, "09"), (1, "02"), (1, "12")]}
+LANES = {lane: [(seed, n) for seed in (0, 1) for n in designs]
+         for lane, designs in ((1, ("10", "07", "06", "05", "01", "11")),
+                               (2, ("08", "04", "03", "09", "02", "12")))}
 
 
 def flight(design) -> str:
