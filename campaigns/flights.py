@@ -30,7 +30,7 @@ from edt_gym.core.libration import ROLL_OF_PITCH_SEPARATRIX_DEG, pitch_amplitude
 from edt_gym.observation import AUTHORITY_FADE
 from edt_gym.params import TetherSystem, check_range
 
-SHIPPED_GENERALIST = "results/agents/generalist31"
+SHIPPED_GENERALIST = "results/agents/generalist39"
 STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[1]
 """C_u I_max from which the switch's high-authority cap is whole (2)."""
 POLAR_CAP_MARGIN_DEG = 1.0

@@ -1,6 +1,6 @@
 """campaigns.flights: the shipped generalist's flight per design, checked against the specs
-the committed held-out campaigns flew (round 31's, and round 38's for the polar class, whose
-cap follows strategy 2's p95 peak on the design)."""
+the committed held-out campaigns flew (round 39's, whose polar class flies behind round 38's
+cap, which follows strategy 2's p95 peak on the design)."""
 
 import json
 from dataclasses import asdict
@@ -15,6 +15,8 @@ from edt_gym.cli import DEFAULT_AGENTS, REPO
 from edt_gym.params import TetherSystem
 
 RESULTS = REPO / "results" / "campaigns"
+ROUND38_AGENT = "results/agents/generalist31"
+"""The agent round 38's validation and test campaigns flew."""
 
 
 def flown_spec(folder) -> str:
@@ -28,18 +30,19 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
     """Strong-current designs (04, 05, 08, 10) need no limit; the polar class (07) takes
     strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
     sweep) and flies behind the cap at a roll's energy of 36.1 deg (asin(sqrt(4/3) sin 36.1
-    deg) = 42.9), as round 38's held-out 07 was flown; the
+    deg) = 42.9), as round 39's held-out 07 was flown; the
     rest take strategy 2's fastest stable chi, as the held-out campaigns were flown with
     it, and without it the error names limit_deg and its range."""
     for design in heldout_designs():
         n = design["name"][-2:]
-        flown = flown_spec(RESULTS / "imitation_r31" / "heldout" / f"heldout_s0_d31_{n}")
+        flown = flown_spec(RESULTS / "imitation_r39" / "heldout" / f"heldout_s0_d39_{n}")
         if n == "07":
             sweep = RESULTS / "designs32" / "sources" / "designs32_s2fine07" / "runs.parquet"
             peak = best_chi_peak(read_runs(sweep), "design 07")
             assert peak == 37.1
             for seed in (0, 1):
-                flown = flown_spec(RESULTS / "rollcap_r38" / "heldout" / f"heldout_s{seed}_07")
+                flown = flown_spec(RESULTS / "imitation_r39" / "heldout" /
+                                   f"heldout_s{seed}_d39_07")
                 assert flown == f"cap:42.9:shield:45:{SHIPPED_GENERALIST}"
                 assert generalist_flight(design, strategy2_peak_deg=peak) == flown
             with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\[1, 61\)"):
@@ -71,7 +74,8 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
     """On each of round 38's validation designs the flight behind the roll cap at strategy
     2's peak less 1 deg (the rule's margin) is one the campaign flew, and on its test designs
     (its own four and round 36's) the first flight is generalist_flight's for the design and
-    strategy 2's peak from the test sweep; a peak outside [1, 61) deg is refused by name."""
+    strategy 2's peak from the test sweep (round 38 flew generalist31, the rule is the same
+    for any agent); a peak outside [1, 61) deg is refused by name."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location(
@@ -81,7 +85,7 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
     for case, peak in flights38.r36.validation_cases():
         folder = RESULTS / "rollcap_r38" / "validation" / f"val38_{case.name.replace(' ', '')}"
         policies = json.loads((folder / "campaign.json").read_text())["policies"]
-        assert f"cap:{polar_cap_deg(peak):g}:shield:45:{SHIPPED_GENERALIST}" in policies
+        assert f"cap:{polar_cap_deg(peak):g}:shield:45:{ROUND38_AGENT}" in policies
         assert polar_cap_deg(peak) == flights38.roll_cap_deg(peak, 1.0)
     for designs, sweeps in ((flights38.test_designs(), RESULTS / "rollcap_r38" / "test"),
                             (flights38.r36.test_designs(), RESULTS / "caps_r36" / "test")):
@@ -91,7 +95,8 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
             peak = best_chi_peak(read_runs(sweep / "runs.parquet"), design["name"])
             folder = RESULTS / "rollcap_r38" / "test" / f"test38_{name}"
             first = json.loads((folder / "campaign.json").read_text())["policies"][0]
-            assert generalist_flight(design, strategy2_peak_deg=peak) == first
+            assert generalist_flight(design, agent=ROUND38_AGENT,
+                                     strategy2_peak_deg=peak) == first
     (d07,) = select_designs(heldout_designs(), ["07"])
     for bad in (0.5, 61.0, 95.0, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[1.0, 61.0\)"):
@@ -101,8 +106,8 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
 def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys):
     """`edt-gym limits --generalist` on the committed strategy 2 sweeps of the held-out
     designs (the first sweep, the wide one and 07's fine one) prints, per design, the
-    spec its shipping campaign flew: round 38's for 07, round 31's elsewhere (read from
-    their campaign.json). Another --range is refused by name."""
+    spec its shipping campaign flew (round 39's, read from their campaign.json). Another
+    --range is refused by name."""
     from edt_gym.cli import main
 
     sweeps = RESULTS / "designs32" / "sources"
@@ -114,8 +119,7 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     assert len(printed) == 12
     for design in heldout_designs():
         n = design["name"][-2:]
-        folder = RESULTS / ("rollcap_r38/heldout/heldout_s0_07" if n == "07" else
-                            f"imitation_r31/heldout/heldout_s0_d31_{n}")
+        folder = RESULTS / "imitation_r39" / "heldout" / f"heldout_s0_d39_{n}"
         assert printed[design["name"]] == flown_spec(folder), n
     assert main(["limits", *folders, "--generalist", "--range", "8", "30"]) == 2
     assert "--generalist reads the limits in the generalist's training range, --range 8 45" \
