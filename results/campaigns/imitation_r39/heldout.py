@@ -22,6 +22,8 @@ from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, generalist_flight
 HERE = Path(__file__).parent
 SWEEPS = HERE.parent / "designs32" / "sources"
 CANDIDATE = "results/agents/candidates/ppo-dagger39r1-seed0"
+"""The path the flights named; shipped, it is now results/agents/generalist39 (a byte copy):
+point CANDIDATE there to fly them again."""
 LANES = {lane: [(seed, n) for seed in (0, 1) for n in designs]
          for lane, designs in ((1, ("10", "07", "06", "05", "01", "11")),
                                (2, ("08", "04", "03", "09", "02", "12")))}
