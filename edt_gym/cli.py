@@ -383,12 +383,7 @@ def _add_limits(sub):
 
 def _run_limits(args) -> int:
     from campaigns.analysis import flight_limit
-    from campaigns.flights import (
-        FLIGHT_LIMIT_RANGE_DEG,
-        POLAR_PEAK_RANGE_DEG,
-        SHIPPED_GENERALIST,
-        polar_cap_deg,
-    )
+    from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST, polar_cap_deg
     from campaigns.report import load_campaign
     from campaigns.starts import Case
 
@@ -415,9 +410,11 @@ def _run_limits(args) -> int:
     for lim in limits:
         peak = "" if lim["peak_p95_deg"] is None else \
             f"; strategy 2's p95 peak there {lim['peak_p95_deg']:g} deg"
-        low, high = POLAR_PEAK_RANGE_DEG
-        if lim["peak_p95_deg"] is not None and low <= lim["peak_p95_deg"] < high:
-            peak += f", the polar class's cap {polar_cap_deg(lim['peak_p95_deg']):g}"
+        if lim["peak_p95_deg"] is not None:
+            try:
+                peak += f", the polar class's cap {polar_cap_deg(lim['peak_p95_deg']):g}"
+            except ValueError:  # a peak the cap is not defined for (polar_cap_deg's range)
+                pass
         print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}{peak}): "
               f"shield:{lim['chi_deg']:g}:{agent}")
         if args.generalist:

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from campaigns.designs import design_case, draw_designs, heldout_designs, select_designs
 from campaigns.engine import read_runs
+from edt_gym.core.libration import pitch_amplitude_of_roll_deg
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
@@ -39,11 +40,7 @@ TEST_SEED = 2046
 def roll_cap_deg(peak_deg: float, margin_deg: float) -> float:
     """[deg, to 0.1] the pitch amplitude whose energy (1.5 sin^2) is a pure roll's (2 sin^2)
     of amplitude peak - margin."""
-    s = math.sqrt(4.0 / 3.0) * math.sin(math.radians(peak_deg - margin_deg))
-    if not 0.0 < s < 1.0:
-        raise ValueError(f"a roll of {peak_deg - margin_deg:g} deg has no pitch amplitude of "
-                         "its energy; valid: peak - margin in (0, 60) deg")
-    return round(math.degrees(math.asin(s)), 1)
+    return round(pitch_amplitude_of_roll_deg(peak_deg - margin_deg), 1)
 
 
 def validate(lane):
