@@ -136,6 +136,31 @@ def tested(title, rows, flown_policies_of, cases) -> list[str]:
     return out + [""]
 
 
+def design_lines(designs) -> list[str]:
+    """A bullet per drawn design: its inclination, control authority, sub-satellite and
+    rigid-tether estimate."""
+    return [f"- {d['name']}: inclination {d['inclination_deg']:.1f} deg, C_u I_max "
+            f"{d['control_authority']:.3f}, sub-satellite {d['sub_mass']:.1f} kg, "
+            f"rigid-tether estimate {d['estimated_rigid_days']:.1f} d" for d in designs]
+
+
+def sweep_table(rows, cases) -> list[str]:
+    """Strategy 2's sweep on the cases, per chi: median d, p95 peak, tumbles."""
+    sweep = sorted({r["policy"] for r in rows if r["policy"].startswith("strategy2:")},
+                   key=lambda p: float(p.split(":")[1]))
+    out = ["Strategy 2's sweep (median d, p95 peak [deg], tumbles):", "",
+           "| case | " + " | ".join(sweep) + " |", "|" + "---|" * (1 + len(sweep))]
+    for case in cases:
+        cells = []
+        for p in sweep:
+            s = policy_summary([r for r in rows if r["case"] == case and r["policy"] == p])
+            days = s["days_osculating_median"]
+            cells.append(f"{'-' if days is None else f'{days:.1f}'}, "
+                         f"{s['peak_libration_p95']:.1f}, {s['tumbles']}")
+        out.append(f"| {case} | " + " | ".join(cells) + " |")
+    return out + [""]
+
+
 def test_designs() -> list[str]:
     designs = flights.test_designs()
     names = [d["name"].replace(" ", "") for d in designs]
@@ -145,24 +170,7 @@ def test_designs() -> list[str]:
         return []
     cases = [d["name"] for d in designs if any(r["case"] == d["name"] for r in rows)]
     out = ["## Test designs (seed 2045; seed 6's 16 starts, 365 d)", ""]
-    for d in designs:
-        out.append(f"- {d['name']}: inclination {d['inclination_deg']:.1f} deg, C_u I_max "
-                   f"{d['control_authority']:.3f}, sub-satellite {d['sub_mass']:.1f} kg, "
-                   f"rigid-tether estimate {d['estimated_rigid_days']:.1f} d")
-    out.append("")
-    sweep = sorted({r["policy"] for r in rows if r["policy"].startswith("strategy2:")},
-                   key=lambda p: float(p.split(":")[1]))
-    out += ["Strategy 2's sweep (median d, p95 peak [deg], tumbles):", "",
-            "| case | " + " | ".join(sweep) + " |", "|" + "---|" * (1 + len(sweep))]
-    for case in cases:
-        cells = []
-        for p in sweep:
-            s = policy_summary([r for r in rows if r["case"] == case and r["policy"] == p])
-            days = s["days_osculating_median"]
-            cells.append(f"{'-' if days is None else f'{days:.1f}'}, "
-                         f"{s['peak_libration_p95']:.1f}, {s['tumbles']}")
-        out.append(f"| {case} | " + " | ".join(cells) + " |")
-    out.append("")
+    out += design_lines(designs) + [""] + sweep_table(rows, cases)
     return out + tested("### generalist31 on the test designs", rows, lambda c: sorted(
         {r["policy"] for r in rows if r["case"] == c and r["policy"].startswith("cap:")},
         key=lambda p: p == flights.cap_spec(flights.SHIPPED_CAP_DEG)), cases)

@@ -159,26 +159,8 @@ def test_designs(margin) -> list[str]:
                          for n in names))
     if rows:
         out += ["## New test designs (seed 2046; seed 7's 16 starts, 365 d)", ""]
-        out += [f"- {d['name']}: inclination {d['inclination_deg']:.1f} deg, C_u I_max "
-                f"{d['control_authority']:.3f}, sub-satellite {d['sub_mass']:.1f} kg, "
-                f"rigid-tether estimate {d['estimated_rigid_days']:.1f} d" for d in new]
-        sweep = sorted({r["policy"] for r in rows if r["policy"].startswith("strategy2:")},
-                       key=lambda p: float(p.split(":")[1]))
-        out += ["", "Strategy 2's sweep (median d, p95 peak [deg], tumbles):", "",
-                "| case | " + " | ".join(sweep) + " |", "|" + "---|" * (1 + len(sweep))]
-        for d in new:
-            cells = []
-            for p in sweep:
-                s = policy_summary([r for r in rows if r["case"] == d["name"] and
-                                    r["policy"] == p])
-                if not s["runs"]:
-                    continue
-                days = s["days_osculating_median"]
-                cells.append(f"{'-' if days is None else f'{days:.1f}'}, "
-                             f"{s['peak_libration_p95']:.1f}, {s['tumbles']}")
-            if cells:
-                out.append(f"| {d['name']} | " + " | ".join(cells) + " |")
-        out.append("")
+        cases = [d["name"] for d in new if any(r["case"] == d["name"] for r in rows)]
+        out += r36c.design_lines(new) + [""] + r36c.sweep_table(rows, cases)
         flown = [d["name"] for d in new if any(
             r["case"] == d["name"] and r["policy"].startswith("cap:") for r in rows)]
         p2 = lambda p: round36_cap(p).removeprefix(ROUND36_TAG)  # flown in this round  # noqa: E731
@@ -190,12 +172,12 @@ def test_designs(margin) -> list[str]:
     rows = r30.runs_of(*(R36 / "test" / f"sweep36_{n}" for n in old),
                        *(HERE / "test" / f"test38_{n}" for n in old)) + \
         tagged(r30.runs_of(*(R36 / "test" / f"test36_{n}" for n in old)))
-    flown = sorted({r["case"] for r in rows if r["policy"].startswith("cap:") and
-                    r["policy"] == flights.r36.cap_spec(flights.roll_cap_deg(
-                        flights.r36.strategy2_peak(rows, r["case"])[1], margin))})
+    peaks = peaks_of(rows, sorted({r["case"] for r in rows}))
+    flown = [(case, peak) for case, peak in peaks if any(
+        r["case"] == case and r["policy"] == flights.r36.cap_spec(
+            flights.roll_cap_deg(peak, margin)) for r in rows)]
     if flown:
-        out += tested("## Round 36's test designs (seed 6's 16 starts, 365 d)", rows,
-                      peaks_of(rows, flown),
+        out += tested("## Round 36's test designs (seed 6's 16 starts, 365 d)", rows, flown,
                       lambda c, p: [flights.r36.cap_spec(flights.roll_cap_deg(p, margin)),
                                     round36_cap(p)])
     return out
