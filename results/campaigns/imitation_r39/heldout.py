@@ -29,9 +29,13 @@ LANES = {lane: [(seed, n) for seed in (0, 1) for n in designs]
                                (2, ("08", "04", "03", "09", "02", "12")))}
 
 
-def flight(design) -> str:
-    rows = [r for f in ("designs32_baselines", "designs32_s2wide", "designs32_s2fine07")
+def sweep_rows() -> list[dict]:
+    """Strategy 2's committed held-out sweeps: the first, the wide one and 07's fine one."""
+    return [r for f in ("designs32_baselines", "designs32_s2wide", "designs32_s2fine07")
             for r in read_runs(SWEEPS / f / "runs.parquet")]
+
+
+def flight(design, rows) -> str:
     lim = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
     return generalist_flight(design, lim["chi_deg"], CANDIDATE, lim["peak_p95_deg"])
 
@@ -40,9 +44,10 @@ if __name__ == "__main__":
     if len(sys.argv) != 2 or sys.argv[1] not in ("1", "2"):
         sys.exit("usage: heldout.py LANE; LANE 1 or 2")
     designs = {d["name"][-2:]: d for d in heldout_designs()}
+    rows = sweep_rows()
     for seed, n in LANES[int(sys.argv[1])]:
         name = f"heldout_s{seed}_d39_{n}"
-        spec = CampaignSpec([flight(designs[n])], [design_case(designs[n])], starts=32,
+        spec = CampaignSpec([flight(designs[n], rows)], [design_case(designs[n])], starts=32,
                             seed=seed, max_days=365.0, chunk_size=8, name=name)
         print(name, spec.policies[0], flush=True)
         run_campaign(spec, HERE / "heldout" / name, executor="inline", progress=False,
