@@ -63,13 +63,23 @@ held-out 07."""
 
 
 class TeacherClass(NamedTuple):
-    """Where a planner teaches: the designs it labels (drawn from seed with keep), the
-    planner's spec, and the seed of the anchor designs (every design keep refuses)."""
+    """Where a teacher teaches: the designs it labels (drawn from seed with keep, or by
+    draw(n, seed) where given), its spec, and the seed of the anchor designs (every design
+    keep refuses). A teacher that is an agent without a switch of its own (a v0
+    specialist) is flown behind switch (a shield spec without the agent: the base's is
+    appended); days: its flights' length where they are not the round's; record_every: the
+    control periods per recorded sample; free_altitude: whether its label is free of the
+    altitude to go (a planner's: the fit then gives its samples every altitude to go)."""
 
     seed: int
     keep: Callable[[dict], bool]
     spec: str
     anchor_seed: int
+    draw: Callable[[int, int], list[dict]] | None = None
+    switch: str | None = None
+    days: float | None = None
+    record_every: int = 1
+    free_altitude: bool = True
 
 
 def _is_equatorial(design: dict) -> bool:
@@ -84,6 +94,27 @@ def _is_polar(design: dict) -> bool:
     return is_polar_moderate_current(design)
 
 
+def _is_paper(design: dict) -> bool:
+    from campaigns.flights import is_paper_system
+
+    return is_paper_system(design)
+
+
+def _paper_designs(n: int, seed: int) -> list[dict]:
+    from campaigns.designs import paper_system_designs
+
+    return paper_system_designs(n, seed)
+
+
+PAPER_TEACHER_SEED = 2060
+"""The draw of the paper's system's teacher designs (round 40)."""
+PAPER_ANCHOR_SEED = 2061
+"""The draw of round 40's anchor designs."""
+HINGE40_SPEC = "results/agents/ppo_hinge40"
+"""The shipped PPO hinge 40 specialist of the paper's system (an EDTDeorbit-v0 agent)."""
+PAPER_TEACHER_DAYS = 200.0
+"""[d] its flights: whole deorbits (the paper's system takes 100-150 days behind it), so
+that its labels span the altitude to go, on which its current depends."""
 GENERALIST25_SPEC = "equator:45:shield:45:results/agents/generalist25"
 """generalist25's flight on the equatorial strong-current class: round 25's student of
 round 24's planner, 0.895 of strategy 2's time on held-out 10 (round 39's teacher)."""
@@ -92,10 +123,15 @@ TEACHER_CLASSES = {
     "polar": TeacherClass(POLAR_TEACHER_SEED, _is_polar, POLAR_PLANNER_SPEC,
                           POLAR_ANCHOR_SEED),
     "equatorial25": TeacherClass(TEACHER_SEED, _is_equatorial, GENERALIST25_SPEC,
-                                 ANCHOR_SEED)}
+                                 ANCHOR_SEED),
+    "paper40": TeacherClass(PAPER_TEACHER_SEED, _is_paper, HINGE40_SPEC, PAPER_ANCHOR_SEED,
+                            draw=_paper_designs, switch="equator:45:shield:45",
+                            days=PAPER_TEACHER_DAYS, record_every=4, free_altitude=False)}
 """round 25's equatorial strong-current designs taught by round 24's planner, round 30's
-near-polar moderate-current designs taught by round 29's, and round 25's designs taught by
-round 25's own student (generalist25, whose labels the tilt frame holds exactly)."""
+near-polar moderate-current designs taught by round 29's, round 25's designs taught by
+round 25's own student (generalist25, whose labels the tilt frame holds exactly), and the
+paper's system taught by the shipped PPO hinge 40 specialist (round 40) over whole
+deorbits behind the generalist's flight there, a sample every fourth control period."""
 ALTITUDE_TO_GO = obs_layout.INDEX["altitude_to_go"]
 ALTITUDE_TO_GO_SPAN = (0.0, 1.05)
 """The altitude to go (over the drop) that a teacher sample is given in a fit: a deorbit's
@@ -108,6 +144,36 @@ the shipped flight's limits span 8-45."""
 def base_flight(base_run: str, chi_deg: float) -> str:
     """The campaign spec of the base generalist's shipped kind of flight at chi_deg."""
     return f"equator:45:shield:{chi_deg:g}:{base_run}"
+
+
+class V0Teacher:
+    """An EDTDeorbit-v0 agent (the paper's specialists) as a teacher on the v1 observation:
+    it is given v0's entries, the altitude to go rescaled from over the drop to over v0's
+    100 km, and its current (the current frame) is answered as a drag fraction (the EMF
+    frame), as the planner answers. drop [m]: the flight's drop from the start to the goal
+    (one design a flight)."""
+
+    action_frame = "emf"
+
+    def __init__(self, agent, drop: float):
+        if getattr(agent, "n_obs", None) != obs_layout.N_OBS or \
+                getattr(agent, "action_frame", "current") != "current":
+            raise ValueError(f"V0Teacher: {getattr(agent, 'name', agent)!r} is not an "
+                             f"EDTDeorbit-v0 agent ({obs_layout.N_OBS} entries, the current "
+                             "frame)")
+        if not (math.isfinite(drop) and drop > 0.0):
+            raise ValueError(f"drop = {drop!r}; valid: a drop to the goal > 0 m")
+        self.agent = agent
+        self.name = getattr(agent, "name", "v0 agent")
+        self.altitude_factor = float(drop) / obs_layout.ALTITUDE_SCALE
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = np.atleast_2d(np.asarray(observation, dtype=np.float32))
+        v0 = obs[:, :obs_layout.N_OBS].copy()
+        v0[:, ALTITUDE_TO_GO] = obs[:, ALTITUDE_TO_GO] * self.altitude_factor
+        a, _ = self.agent.predict(v0, None, None, True)
+        a = np.asarray(a, dtype=np.float64).reshape(-1)
+        return (a * np.sign(obs[:, obs_layout.INDEX["emf"]])).astype(np.float32), state
 
 
 class Pilot:
@@ -125,7 +191,11 @@ class Pilot:
     n_obs = obs_layout.N_OBS_V1 + 1
 
     def __init__(self, teacher, student=None, beta: float = 1.0, seed: int = 0,
-                 label_frame: str = "tilt"):
+                 label_frame: str = "tilt", record_every: int = 1):
+        if int(record_every) != record_every or record_every < 1:
+            raise ValueError(f"record_every = {record_every!r}; valid: an integer >= 1")
+        self.record_every = int(record_every)
+        self._calls = 0
         if not 0.0 <= beta <= 1.0:
             raise ValueError(f"beta = {beta!r}; valid: a share in [0, 1]")
         if student is None and beta < 1.0:
@@ -174,9 +244,11 @@ class Pilot:
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         obs = np.atleast_2d(np.asarray(observation, dtype=np.float32))
         d, label = self._teacher_fractions(obs)
-        self.observations.append(obs.copy())
-        self.labels.append(label.astype(np.float32))
-        self.teacher_fractions.append(d.astype(np.float32))
+        if self._calls % self.record_every == 0:
+            self.observations.append(obs.copy())
+            self.labels.append(label.astype(np.float32))
+            self.teacher_fractions.append(d.astype(np.float32))
+        self._calls += 1
         out = d
         if self.beta < 1.0:
             a, _ = self.student.predict(obs, None, None, True)
@@ -198,7 +270,9 @@ class Pilot:
 
 def record_flight(task: dict) -> dict:
     """One recorded flight: task {"design": design dict, "teacher": spec, "student": run
-    folder or None, "beta", "starts": indices, "days"}. Returns the observations (n, 22)
+    folder or None, "beta", "starts": indices, "days"} and optionally "switch" (the
+    shield spec flown, when the teacher is an agent without a switch: a v0 agent then
+    teaches through V0Teacher) and "record_every". Returns the observations (n, 22)
     float32, the labels (n,) float32, and the flight's Lorentz work a day per start."""
     from campaigns.designs import design_case
     from campaigns.execute import PredictPolicy, _single_threaded
@@ -208,19 +282,27 @@ def record_flight(task: dict) -> dict:
     _single_threaded()
     start_wall = time.perf_counter()
     case = design_case(task["design"])
-    shield = build(task["teacher"], case.max_current)
+    starts = draw_starts("random", START_SEED, task["starts"], case)
+    if task.get("switch"):
+        shield = build(task["switch"], case.max_current)
+        teacher = build(task["teacher"], case.max_current)
+        if getattr(teacher, "n_obs", None) == obs_layout.N_OBS:
+            teacher = V0Teacher(teacher, starts[0].drop)
+    else:
+        shield = build(task["teacher"], case.max_current)
+        teacher = shield.agent
     student = None
     if task.get("student"):
         from agents.policy import TrainedAgent
 
         student = TrainedAgent.load(task["student"])
-    pilot = Pilot(shield.agent, student, float(task.get("beta", 1.0)),
+    pilot = Pilot(teacher, student, float(task.get("beta", 1.0)),
                   seed=int(task.get("pilot_seed", 0)),
-                  label_frame=task.get("label_frame", "tilt"))
+                  label_frame=task.get("label_frame", "tilt"),
+                  record_every=int(task.get("record_every", 1)))
     flown = SwitchShield(pilot, shield.chi_deg, pilot.name, shield.energy_cap_deg,
                          shield.cap_high_authority, shield.low_authority_cap_deg,
                          shield.low_inclination_cap_deg)
-    starts = draw_starts("random", START_SEED, task["starts"], case)
     sim = simulator_of(starts)
     flown.attach(sim)
     control = PredictPolicy(flown, sim.n, sim, [s.drop for s in starts])
@@ -241,13 +323,14 @@ def record_flight(task: dict) -> dict:
 def fit_student(base_run, datasets: list[dict], out_dir, epochs: int = 20,
                 learning_rate: float = 1e-4, batch_size: int = 4096,
                 anchor_weight: float = 0.5, seed: int = 0, variant: str | None = None,
-                log=print) -> dict:
+                log=print, free_altitude: bool = True) -> dict:
     """Fine-tune the base run's actor on the recorded labels by least squares (the
     Gaussian mean against the label); the anchor designs' samples weigh anchor_weight of
     the loss, the teacher designs' the rest. Writes out_dir as a run folder (the base's
     config with an "imitation" record, the model and the base's normalisation); returns
     the fit's record. variant: the config's variant name (default the base's); its seed
-    is the fit's."""
+    is the fit's. free_altitude: the teacher's label does not depend on the altitude to
+    go (a planner's), so each teacher sample is given one drawn over a deorbit's span."""
     import torch
 
     from agents.policy import TrainedAgent
@@ -267,7 +350,7 @@ def fit_student(base_run, datasets: list[dict], out_dir, epochs: int = 20,
         raw = np.concatenate([d["observations"] for d in sets])
         y = np.concatenate([d["labels"] for d in sets])
         tensors.append((torch.as_tensor(base.normalize(raw)), torch.as_tensor(y), weight,
-                        raw if sets is teach else None))
+                        raw if sets is teach and free_altitude else None))
     torch.manual_seed(seed)
     generator = np.random.default_rng(seed)
 
@@ -312,6 +395,7 @@ def fit_student(base_run, datasets: list[dict], out_dir, epochs: int = 20,
     config = json.loads((base_run / "config.json").read_text())
     record = {"base_run": str(base_run), "epochs": epochs, "learning_rate": learning_rate,
               "batch_size": batch_size, "anchor_weight": anchor_weight, "seed": seed,
+              "free_altitude": bool(free_altitude),
               "samples": {"teacher": int(sum(len(d["labels"]) for d in teach)),
                           "anchor": int(sum(len(d["labels"]) for d in anchor))},
               "mse_history": history}
@@ -349,6 +433,11 @@ def teacher_designs(n: int, kind: str = "equatorial") -> list[dict]:
     """n designs of the teacher class kind (TEACHER_CLASSES), drawn as the validation ones
     from its seed onwards."""
     teacher = _teacher_class(kind)
+    if teacher.draw is not None:
+        designs = teacher.draw(n, teacher.seed)
+        for k, d in enumerate(designs):
+            d["name"] = f"teacher {k + 1:02d}"
+        return designs
     return _designs(n, teacher.seed, teacher.keep, "teacher")
 
 
@@ -421,14 +510,15 @@ def flight_tasks(n_teacher: int, n_anchor: int, base_run: str, starts_per_design
     flown by the base behind KEPT_CHI."""
     first = round_index * starts_per_design
     indices = list(range(first, first + starts_per_design))
-    spec = _teacher_class(kind).spec
+    teacher = _teacher_class(kind)
     frame = residual_frame_of(base_run)
+    switch = {} if teacher.switch is None else {"switch": f"{teacher.switch}:{base_run}"}
     if kind in kept:
         raise ValueError(f"kept = {kept!r} holds the taught class {kind!r}; valid: the "
                          "other classes")
-    tasks = [{"design": d, "kind": "teacher", "teacher": spec, "student": student,
-              "beta": beta, "starts": indices, "days": days, "pilot_seed": k,
-              "label_frame": frame}
+    tasks = [{"design": d, "kind": "teacher", "teacher": teacher.spec, "student": student,
+              "beta": beta, "starts": indices, "days": teacher.days or days, "pilot_seed": k,
+              "label_frame": frame, "record_every": teacher.record_every, **switch}
              for k, d in enumerate(teacher_designs(n_teacher, kind))]
     tasks += [{"design": d, "kind": "anchor",
                "teacher": base_flight(base_run, ANCHOR_CHIS[k % len(ANCHOR_CHIS)]),
@@ -470,7 +560,8 @@ def load_rounds(paths) -> list[dict]:
     return out
 
 
-__all__ = ["ANCHOR_SEED", "GENERALIST25_SPEC", "PLANNER_SPEC", "POLAR_ANCHOR_SEED",
+__all__ = ["ANCHOR_SEED", "GENERALIST25_SPEC", "HINGE40_SPEC", "PAPER_ANCHOR_SEED",
+           "PAPER_TEACHER_DAYS", "PAPER_TEACHER_SEED", "PLANNER_SPEC", "V0Teacher", "POLAR_ANCHOR_SEED",
            "POLAR_PLANNER_SPEC",
            "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES", "TEACHER_SEED",
            "KEPT_CHI", "TeacherClass", "anchor_designs", "base_flight", "fit_student",

@@ -43,6 +43,7 @@ import numpy as np
 from campaigns.starts import Case
 from edt_gym.envs.core import loguniform, uniform
 from edt_gym.observation import PAPER_DEORBIT_AUTHORITY
+from edt_gym.params import TetherSystem
 
 HELDOUT_SEED = 2026
 HELDOUT_FILE = Path(__file__).resolve().parent / "heldout_designs.json"
@@ -230,6 +231,33 @@ def paper_validation_name(inclination_deg: float) -> str:
     round 14, ``results/campaigns/validation_r14/PROTOCOL.md``): the rule chooses on the
     system the specialists fly, from other starts than the comparisons with them."""
     return f"validation paper {inclination_deg:g} deg"
+
+
+PAPER_DESIGN_RANGES = {"inclination_deg": (40.0, 70.0), "f107": (70.0, 150.0)}
+"""The paper's system's orbits that the specialists were trained over (the PPO hinge runs'
+env_kwargs: inclination 40-70 deg, F10.7 70-150) and that its teacher designs are drawn
+from (round 40)."""
+
+
+def paper_system_designs(n: int, seed: int, prefix: str = "paper") -> list[dict]:
+    """n designs of the paper's tether system (``TetherSystem()``) at the paper's start (500
+    km, a circular orbit, the goal 50 km below, 2024, Ap 5), the inclination and F10.7
+    drawn uniformly over PAPER_DESIGN_RANGES from seed, named "PREFIX NN"."""
+    if n < 1:
+        raise ValueError(f"n = {n!r}; valid: >= 1")
+    rng = np.random.default_rng(seed)
+    system = TetherSystem()
+    designs = []
+    for k in range(n):
+        d = {key: float(getattr(system, key)) for key in SYSTEM_KEYS}
+        d |= {"initial_altitude": 500.0e3, "goal_drop": 50.0e3, "eccentricity": 0.0,
+              "arg_perigee_deg": 0.0, "year": 2024.0, "ap": 5.0}
+        d |= {key: uniform(span, rng) for key, span in PAPER_DESIGN_RANGES.items()}
+        d["estimated_rigid_days"] = estimated_rigid_days(d)
+        d["control_authority"] = control_authority(d)
+        d["name"] = f"{prefix} {k + 1:02d}"
+        designs.append(d)
+    return designs
 
 
 DESIGN_SETS = {"heldout": heldout_designs, "validation": validation_designs,

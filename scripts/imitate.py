@@ -11,6 +11,9 @@ anchor, :mod:`agents.imitation`).
     python scripts/imitate.py --teachers polar --keep equatorial --anchor-designs 48 \
         --anchor-weight 0.5 --base results/agents/generalist31 --widen-base --rounds 2 \
         --name dagger33                                       # round 33
+    python scripts/imitate.py --teachers paper40 --keep equatorial25 polar \
+        --teacher-designs 16 --anchor-designs 48 --anchor-weight 0.5 \
+        --base results/agents/generalist39 --rounds 2 --name dagger40   # round 40
 
 Each round flies the teacher designs (the planner labels; 6 s a simulated day a system)
 and the anchor designs (the base generalist labels itself), records every control
@@ -81,10 +84,11 @@ def parse(argv):
                         " which labels the planner's reversals exactly (round 33)")
     p.add_argument("--rounds", type=int, default=2, help="DAgger rounds (round 0 included)")
     p.add_argument("--teachers", choices=tuple(TEACHER_CLASSES), default="equatorial",
-                   help="the designs a planner teaches: round 25's equatorial strong-current "
-                        "ones (round 24's planner) or round 30's near-polar moderate-current "
-                        "ones (round 29's planner:35:30); the anchor designs are every other "
-                        "kind")
+                   help="the designs a teacher teaches: round 25's equatorial strong-current "
+                        "ones (round 24's planner; equatorial25: generalist25), round 30's "
+                        "near-polar moderate-current ones (round 29's planner:35:30) or the "
+                        "paper's system (paper40: the PPO hinge 40 specialist, whole "
+                        "deorbits); the anchor designs are every other kind")
     p.add_argument("--keep", nargs="*", choices=tuple(TEACHER_CLASSES), default=[],
                    help="teacher classes an earlier round taught the base: their teacher "
                         "designs are flown by the base behind chi 45 as anchors, so that the "
@@ -177,7 +181,8 @@ def fit_round(args, r: int) -> list[dict]:
         t1 = time.perf_counter()
         fit = fit_student(args.base, datasets, folder, args.epochs, args.learning_rate,
                           anchor_weight=args.anchor_weight, seed=seed,
-                          variant=f"{args.name}r{r}")
+                          variant=f"{args.name}r{r}",
+                          free_altitude=TEACHER_CLASSES[args.teachers].free_altitude)
         fits.append({"student": str(folder), "wall_s": time.perf_counter() - t1,
                      "mse_first_last": [fit["mse_history"][0], fit["mse_history"][-1]],
                      "samples": fit["samples"]})
