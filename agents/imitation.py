@@ -154,6 +154,7 @@ class V0Teacher:
     (one design a flight)."""
 
     action_frame = "emf"
+    n_obs = obs_layout.N_OBS_V1
 
     def __init__(self, agent, drop: float):
         if getattr(agent, "n_obs", None) != obs_layout.N_OBS or \
@@ -560,10 +561,9 @@ def load_rounds(paths) -> list[dict]:
     return out
 
 
-__all__ = ["ANCHOR_SEED", "GENERALIST25_SPEC", "HINGE40_SPEC", "PAPER_ANCHOR_SEED",
-           "PAPER_TEACHER_DAYS", "PAPER_TEACHER_SEED", "PLANNER_SPEC", "V0Teacher", "POLAR_ANCHOR_SEED",
-           "POLAR_PLANNER_SPEC",
-           "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES", "TEACHER_SEED",
-           "KEPT_CHI", "TeacherClass", "anchor_designs", "base_flight", "fit_student",
-           "flight_tasks", "kept_designs", "residual_frame_of", "widen_residual_frame",
-           "load_rounds", "record_flight", "save_round", "teacher_designs"]
+__all__ = ["ANCHOR_SEED", "GENERALIST25_SPEC", "HINGE40_SPEC", "KEPT_CHI", "PAPER_ANCHOR_SEED",
+           "PAPER_TEACHER_DAYS", "PAPER_TEACHER_SEED", "PLANNER_SPEC", "POLAR_ANCHOR_SEED",
+           "POLAR_PLANNER_SPEC", "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES",
+           "TEACHER_SEED", "TeacherClass", "V0Teacher", "anchor_designs", "base_flight",
+           "fit_student", "flight_tasks", "kept_designs", "load_rounds", "record_flight",
+           "residual_frame_of", "save_round", "teacher_designs", "widen_residual_frame"]
