@@ -549,6 +549,38 @@ def save_round(path, results: list[dict]):
     path.with_suffix(".json").write_text(json.dumps(flights, indent=1, default=float))
 
 
+def relabel_round(path, out, anchor_run, teacher_fractions, label_frame: str):
+    """Write the saved round path again at out with its labels in label_frame, the
+    observations kept: each anchor sample's label is anchor_run's action (a run acting in
+    label_frame: the base the anchors were flown by, moved to it), each teacher sample's
+    residual_labels(teacher_fractions(observations)) (a deterministic teacher's drag
+    fractions, e.g. a V0Teacher's). The flights' record is copied beside it. Returns out."""
+    from agents.policy import TrainedAgent
+
+    path, out = Path(path), Path(out)
+    anchor = TrainedAgent.load(anchor_run)
+    if anchor.action_frame != label_frame:
+        raise ValueError(f"anchor_run acts in the {anchor.action_frame} frame; valid: a run "
+                         f"in label_frame = {label_frame!r}")
+    z = np.load(path)
+    obs, kind = z["observations"], z["kind"]
+    labels = np.empty(len(obs), np.float32)
+    chunk = 200_000
+    for first in range(0, len(obs), chunk):
+        o, taught = obs[first:first + chunk], kind[first:first + chunk] == "teacher"
+        part = np.empty(len(o), np.float32)
+        if (~taught).any():
+            part[~taught] = np.asarray(anchor.predict(o[~taught])[0]).reshape(-1)
+        if taught.any():
+            d = np.asarray(teacher_fractions(o[taught]), dtype=np.float64).reshape(-1)
+            part[taught] = residual_labels(d, o[taught], label_frame)
+        labels[first:first + chunk] = part
+    out.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(out, observations=obs, labels=labels, kind=kind, design=z["design"])
+    shutil.copy(path.with_suffix(".json"), out.with_suffix(".json"))
+    return out
+
+
 def load_rounds(paths) -> list[dict]:
     """Datasets (one per kind and round) from saved rounds."""
     out = []
@@ -566,4 +598,5 @@ __all__ = ["ANCHOR_SEED", "GENERALIST25_SPEC", "HINGE40_SPEC", "KEPT_CHI", "PAPE
            "POLAR_PLANNER_SPEC", "POLAR_TEACHER_SEED", "Pilot", "START_SEED", "TEACHER_CLASSES",
            "TEACHER_SEED", "TeacherClass", "V0Teacher", "anchor_designs", "base_flight",
            "fit_student", "flight_tasks", "kept_designs", "load_rounds", "record_flight",
-           "residual_frame_of", "save_round", "teacher_designs", "widen_residual_frame"]
+           "relabel_round", "residual_frame_of", "save_round", "teacher_designs",
+           "widen_residual_frame"]

@@ -127,3 +127,40 @@ def test_a_fit_keeps_the_altitude_to_go_of_a_teacher_that_reads_it(tmp_path):
         a, _ = student.predict(data[0]["observations"])
         mse[free] = float(np.mean((a.reshape(-1) - data[0]["labels"]) ** 2))
     assert mse[False] < 0.05 and mse[True] > 0.15, mse
+
+
+def test_a_round_relabelled_in_its_own_frame_is_unchanged_and_the_wide_frame_holds_reversals(
+        tmp_path, hinge40):
+    # Round 40's teacher flight on a paper design and an anchor flight, saved as a round.
+    # Relabelled in the tilt frame by the same base and the teacher's recorded fractions,
+    # the labels are the recorded ones; relabelled in the tilt_wide frame by the widened
+    # base and hinge 40 (V0Teacher), the teacher labels give back hinge 40's currents,
+    # reversals included, and the anchors' are the widened base's actions.
+    from agents.imitation import relabel_round, save_round, widen_residual_frame
+    from edt_gym.actions import drag_fractions
+
+    task = flight_tasks(1, 1, BASE, 1, 0.05, kind="paper40")
+    flights = [record_flight(t | {"days": 0.3}) for t in task]
+    save_round(tmp_path / "round_0.npz", flights)
+    recorded = np.concatenate([f["teacher_fractions"] for f in flights])
+    again = relabel_round(tmp_path / "round_0.npz", tmp_path / "same" / "round_0.npz", BASE,
+                          lambda o: recorded[:len(o)], "tilt")
+    z0, z1 = np.load(tmp_path / "round_0.npz"), np.load(again)
+    np.testing.assert_array_equal(z1["labels"], z0["labels"])
+    assert (tmp_path / "same" / "round_0.json").read_text() == \
+        (tmp_path / "round_0.json").read_text()
+    wide = widen_residual_frame(BASE, tmp_path / "wide")
+    teacher = V0Teacher(hinge40, 50e3)
+    out = np.load(relabel_round(tmp_path / "round_0.npz", tmp_path / "w" / "round_0.npz",
+                                wide, lambda o: teacher.predict(o[:, :21])[0], "tilt_wide"))
+    taught = out["kind"] == "teacher"
+    obs = out["observations"]
+    d = teacher.predict(obs[taught][:, :21])[0]
+    assert (d < 0).any()  # reversals, which the tilt frame's labels clip where f > 0
+    np.testing.assert_allclose(drag_fractions(out["labels"][taught], obs[taught],
+                                              "tilt_wide"), d, atol=1e-6)
+    a, _ = TrainedAgent.load(wide).predict(obs[~taught])
+    np.testing.assert_array_equal(out["labels"][~taught], a.reshape(-1))
+    with pytest.raises(ValueError, match="label_frame"):
+        relabel_round(tmp_path / "round_0.npz", tmp_path / "x.npz", BASE, teacher.predict,
+                      "tilt_wide")

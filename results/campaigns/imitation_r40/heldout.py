@@ -1,0 +1,51 @@
+"""Round 40's shipping flights (PROTOCOL.md: flown only if the candidate is chosen), from
+the repository root, single-threaded:
+
+    python results/campaigns/imitation_r40/heldout.py LANE     # LANE 1 or 2
+
+All 12 held-out designs, seed 0's and seed 1's 32 starts, 365 d, each behind the shipped
+generalist's flight for it, as round 39's heldout.py flies them (its flight and lanes),
+and, first on lane 2, the default campaign's cases on the paper's system (K = 16, seed 0,
+365 d; paired with the default campaign's references, `edt-gym evaluate`).
+"""
+import importlib.util
+import sys
+from pathlib import Path
+
+from campaigns import CampaignSpec, run_campaign
+from campaigns.designs import design_case, heldout_designs
+from campaigns.starts import Case
+
+HERE = Path(__file__).parent
+CANDIDATE = "results/agents/candidates/ppo-dagger40r1-seed0"
+_spec = importlib.util.spec_from_file_location("heldout39", HERE.parent / "imitation_r39" /
+                                               "heldout.py")
+r39 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(r39)
+r39.CANDIDATE = CANDIDATE
+
+
+def paper_campaign():
+    """The default campaign's cases and starts (edt-gym evaluate) for the candidate."""
+    spec = CampaignSpec([f"equator:45:shield:45:{CANDIDATE}"],
+                        [Case(44.0, name="44 deg"), Case(65.0, name="65 deg")], starts=16,
+                        seed=0, max_days=365.0, chunk_size=16, name="paper40")
+    run_campaign(spec, HERE / "paper" / "paper40", executor="inline", progress=False,
+                 figures=False, resume=True)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2 or sys.argv[1] not in ("1", "2"):
+        sys.exit("usage: heldout.py LANE; LANE 1 or 2")
+    lane = int(sys.argv[1])
+    if lane == 2:
+        paper_campaign()
+    designs = {d["name"][-2:]: d for d in heldout_designs()}
+    rows = r39.sweep_rows()
+    for seed, n in r39.LANES[lane]:
+        name = f"heldout_s{seed}_d40_{n}"
+        spec = CampaignSpec([r39.flight(designs[n], rows)], [design_case(designs[n])],
+                            starts=32, seed=seed, max_days=365.0, chunk_size=8, name=name)
+        print(name, spec.policies[0], flush=True)
+        run_campaign(spec, HERE / "heldout" / name, executor="inline", progress=False,
+                     figures=False, resume=True)
