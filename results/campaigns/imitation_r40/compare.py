@@ -23,6 +23,12 @@ CAMPAIGNS = HERE.parent
 ROUND39 = CAMPAIGNS / "imitation_r39"
 TOLERANCE = 1.005
 PAPER = ("validation paper 44 deg", "validation paper 65 deg")
+ROUND = "40"
+"""The round whose candidate (ppo-daggerROUND...) and flights (sources/valROUND_*,
+heldout/heldout_s*_dROUND_*) are read; round 41, which keeps this rule, sets it, HERE and
+TITLE."""
+TITLE = ("# Round 40: generalist39 taught the hinge 40 specialist's actions on the paper's "
+         "system, with DAgger")
 
 
 def _load(name, path):
@@ -37,7 +43,7 @@ r36c = _load("compare36", CAMPAIGNS / "caps_r36" / "compare.py")  # aims
 
 
 def is_candidate(policy: str) -> bool:
-    return "dagger40" in policy
+    return f"dagger{ROUND}" in policy
 
 
 def geometric_mean(values) -> float:
@@ -47,7 +53,7 @@ def geometric_mean(values) -> float:
 
 def polar() -> tuple[list[str], bool | None]:
     """(a): validation 10-13 behind chi 45 against generalist39's val39_polar."""
-    mine = r30.runs_of(HERE / "sources" / "val40_polar")
+    mine = r30.runs_of(HERE / "sources" / f"val{ROUND}_polar")
     if not mine:
         return [], None
     rows = mine + r30.runs_of(ROUND39 / "sources" / "val39_polar")
@@ -70,7 +76,7 @@ def polar() -> tuple[list[str], bool | None]:
 def others() -> tuple[list[str], bool | None]:
     """(b): round 22's eleven cases: no more tumbles, the nine that are not the paper's
     system within TOLERANCE of generalist39's geometric mean, the paper's two below it."""
-    mine = r30.other_validation_folders(HERE / "sources", "40")
+    mine = r30.other_validation_folders(HERE / "sources", ROUND)
     if len(mine) < 5:
         return [], None
     theirs = r30.other_validation_folders(ROUND39 / "sources", "39")
@@ -100,7 +106,7 @@ def others() -> tuple[list[str], bool | None]:
 def heldout() -> list[str]:
     out = []
     for seed in (0, 1):
-        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_d40_*")))
+        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_d{ROUND}_*")))
         if not flown:
             continue
         numbers = sorted({r["case"].split()[-1] for r in flown})
@@ -131,9 +137,7 @@ def heldout() -> list[str]:
 
 
 def main():
-    out = ["# Round 40: generalist39 taught the hinge 40 specialist's actions on the paper's "
-           "system, with DAgger", "", "Written by compare.py from the committed run tables.",
-           ""]
+    out = [TITLE, "", "Written by compare.py from the committed run tables.", ""]
     table_a, passed_a = polar()
     table_b, passed_b = others()
     out += table_a + table_b

@@ -1,5 +1,6 @@
-"""Round 40's shipping flights (PROTOCOL.md: flown only if the candidate is chosen), from
-the repository root, single-threaded:
+"""Round 40's shipping flights (PROTOCOL.md: flown only if the candidate is chosen; it was
+not, and round 41 flies its own with this script's main), from the repository root,
+single-threaded:
 
     python results/campaigns/imitation_r40/heldout.py LANE     # LANE 1 or 2
 
@@ -17,35 +18,39 @@ from campaigns.designs import design_case, heldout_designs
 from campaigns.starts import Case
 
 HERE = Path(__file__).parent
-CANDIDATE = "results/agents/candidates/ppo-dagger40r1-seed0"
 _spec = importlib.util.spec_from_file_location("heldout39", HERE.parent / "imitation_r39" /
                                                "heldout.py")
 r39 = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(r39)
-r39.CANDIDATE = CANDIDATE
 
 
-def paper_campaign():
+def paper_campaign(candidate: str, round_name: str, here: Path):
     """The default campaign's cases and starts (edt-gym evaluate) for the candidate."""
-    spec = CampaignSpec([f"equator:45:shield:45:{CANDIDATE}"],
+    spec = CampaignSpec([f"equator:45:shield:45:{candidate}"],
                         [Case(44.0, name="44 deg"), Case(65.0, name="65 deg")], starts=16,
-                        seed=0, max_days=365.0, chunk_size=16, name="paper40")
-    run_campaign(spec, HERE / "paper" / "paper40", executor="inline", progress=False,
-                 figures=False, resume=True)
+                        seed=0, max_days=365.0, chunk_size=16, name=f"paper{round_name}")
+    run_campaign(spec, here / "paper" / f"paper{round_name}", executor="inline",
+                 progress=False, figures=False, resume=True)
 
 
-if __name__ == "__main__":
-    if len(sys.argv) != 2 or sys.argv[1] not in ("1", "2"):
+def main(argv, candidate: str, round_name: str, here: Path):
+    """Fly lane argv[1] of the round's shipping flights into here/heldout and here/paper."""
+    if len(argv) != 2 or argv[1] not in ("1", "2"):
         sys.exit("usage: heldout.py LANE; LANE 1 or 2")
-    lane = int(sys.argv[1])
+    lane = int(argv[1])
+    r39.CANDIDATE = candidate
     if lane == 2:
-        paper_campaign()
+        paper_campaign(candidate, round_name, here)
     designs = {d["name"][-2:]: d for d in heldout_designs()}
     rows = r39.sweep_rows()
     for seed, n in r39.LANES[lane]:
-        name = f"heldout_s{seed}_d40_{n}"
+        name = f"heldout_s{seed}_d{round_name}_{n}"
         spec = CampaignSpec([r39.flight(designs[n], rows)], [design_case(designs[n])],
                             starts=32, seed=seed, max_days=365.0, chunk_size=8, name=name)
         print(name, spec.policies[0], flush=True)
-        run_campaign(spec, HERE / "heldout" / name, executor="inline", progress=False,
+        run_campaign(spec, here / "heldout" / name, executor="inline", progress=False,
                      figures=False, resume=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv, "results/agents/candidates/ppo-dagger40r1-seed0", "40", HERE)
