@@ -17,6 +17,11 @@ observation, so that the policy is an agent (a few microseconds an action) again
   probability 1 - beta per control period) and the teachers label the states it visits.
   The planner can label any state because it re-plans from the measured one.
 
+A teacher class (``TEACHER_CLASSES``) names the designs, the teacher and how it flies: the
+planners, a generalist (round 39), or a v0 specialist of the paper's system
+(``V0Teacher``, round 40), flown behind the generalist's own switch over whole deorbits.
+``relabel_round`` labels a saved round again in another frame (round 41).
+
 Labels are in the student's action frame, a residual frame of the base generalist
 (``edt_gym.actions``): in the tilt frame a = clip(d - f, -1, 1) for the planner's drag
 fraction d and the tilt hold's f on the same observation, which cannot label a reversal
