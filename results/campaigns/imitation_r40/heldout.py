@@ -24,23 +24,31 @@ r39 = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(r39)
 
 
-def paper_campaign(candidate: str, round_name: str, here: Path):
-    """The default campaign's cases and starts (edt-gym evaluate) for the candidate."""
-    spec = CampaignSpec([f"equator:45:shield:45:{candidate}"],
+PAPER_FLIGHT = "equator:45:shield:45"
+"""The generalist's flight on the paper's system (campaigns.flights.generalist_flight's)."""
+
+
+def paper_campaign(candidate: str, round_name: str, here: Path,
+                   paper_flight: str = PAPER_FLIGHT):
+    """The default campaign's cases and starts (edt-gym evaluate) for the candidate behind
+    paper_flight."""
+    spec = CampaignSpec([f"{paper_flight}:{candidate}"],
                         [Case(44.0, name="44 deg"), Case(65.0, name="65 deg")], starts=16,
                         seed=0, max_days=365.0, chunk_size=16, name=f"paper{round_name}")
     run_campaign(spec, here / "paper" / f"paper{round_name}", executor="inline",
                  progress=False, figures=False, resume=True)
 
 
-def main(argv, candidate: str, round_name: str, here: Path):
-    """Fly lane argv[1] of the round's shipping flights into here/heldout and here/paper."""
+def main(argv, candidate: str, round_name: str, here: Path,
+         paper_flight: str = PAPER_FLIGHT):
+    """Fly lane argv[1] of the round's shipping flights into here/heldout and here/paper
+    (the paper's system behind paper_flight)."""
     if len(argv) != 2 or argv[1] not in ("1", "2"):
         sys.exit("usage: heldout.py LANE; LANE 1 or 2")
     lane = int(argv[1])
     r39.CANDIDATE = candidate
     if lane == 2:
-        paper_campaign(candidate, round_name, here)
+        paper_campaign(candidate, round_name, here, paper_flight)
     designs = {d["name"][-2:]: d for d in heldout_designs()}
     rows = r39.sweep_rows()
     for seed, n in r39.LANES[lane]:

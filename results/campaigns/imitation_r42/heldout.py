@@ -1,0 +1,20 @@
+"""Round 42's shipping flights (PROTOCOL.md), as round 40's heldout.py flies them, the
+paper's system behind the switch at chi 45 without the training's caps
+(cap:89:shield:45), from the repository root, single-threaded:
+
+    python results/campaigns/imitation_r42/heldout.py LANE     # LANE 1 or 2
+"""
+import importlib.util
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).parent
+_spec = importlib.util.spec_from_file_location("heldout40", HERE.parent / "imitation_r40" /
+                                               "heldout.py")
+r40 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(r40)
+PAPER_FLIGHT = "cap:89:shield:45"
+
+if __name__ == "__main__":
+    r40.main(sys.argv, "results/agents/candidates/ppo-dagger41r1-seed0", "42", HERE,
+             PAPER_FLIGHT)
