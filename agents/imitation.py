@@ -69,7 +69,7 @@ held-out 07."""
 
 class TeacherClass(NamedTuple):
     """Where a teacher teaches: the designs it labels (drawn from seed with keep, or by
-    draw(n, seed) where given), its spec, and the seed of the anchor designs (every design
+    draw(n, seed, prefix) where given), its spec, and the seed of the anchor designs (every design
     keep refuses). A teacher that is an agent without a switch of its own (a v0
     specialist) is flown behind switch (a shield spec without the agent: the base's is
     appended); days: its flights' length where they are not the round's; record_every: the
@@ -80,7 +80,7 @@ class TeacherClass(NamedTuple):
     keep: Callable[[dict], bool]
     spec: str
     anchor_seed: int
-    draw: Callable[[int, int], list[dict]] | None = None
+    draw: Callable[[int, int, str], list[dict]] | None = None
     switch: str | None = None
     days: float | None = None
     record_every: int = 1
@@ -105,10 +105,10 @@ def _is_paper(design: dict) -> bool:
     return is_paper_system(design)
 
 
-def _paper_designs(n: int, seed: int) -> list[dict]:
+def _paper_designs(n: int, seed: int, prefix: str) -> list[dict]:
     from campaigns.designs import paper_system_designs
 
-    return paper_system_designs(n, seed)
+    return paper_system_designs(n, seed, prefix)
 
 
 PAPER_TEACHER_SEED = 2060
@@ -440,10 +440,7 @@ def teacher_designs(n: int, kind: str = "equatorial") -> list[dict]:
     from its seed onwards."""
     teacher = _teacher_class(kind)
     if teacher.draw is not None:
-        designs = teacher.draw(n, teacher.seed)
-        for k, d in enumerate(designs):
-            d["name"] = f"teacher {k + 1:02d}"
-        return designs
+        return teacher.draw(n, teacher.seed, "teacher")
     return _designs(n, teacher.seed, teacher.keep, "teacher")
 
 
