@@ -8,26 +8,19 @@ Ratios: the mean over the starts both reached of the paired ratio of days, with 
 bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
-import importlib.util
 import math
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
 
 
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-r30 = _load("compare30", CAMPAIGNS / "imitation_r30" / "compare.py")  # runs_of, line, header
-flights = _load("flights36", HERE / "flights.py")  # the designs, offsets and caps flown
+r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py")  # runs_of, line, header
+flights = load_round_script(HERE / "flights.py")  # the designs, offsets and caps flown
 HORIZON = 200.0
 CAPS34 = CAMPAIGNS / "caps_r34" / "heldout"
 

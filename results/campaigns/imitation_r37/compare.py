@@ -29,6 +29,9 @@ ROUND = "37"
 """The round whose candidate (ppo-daggerROUND...) and flights (sources/valROUND_*) are read;
 round 39, which keeps this rule, sets it and HERE and TITLE."""
 TITLE = "# Round 37: generalist31 taught round 24's planner again, with DAgger"
+REFERENCE_POLAR = ROUND31 / "val31_polar"
+"""(a)'s reference flights; round 40, which keeps (a), sets them and REFERENCE_NAME."""
+REFERENCE_NAME = "generalist31"
 
 
 def is_candidate(policy: str) -> bool:
@@ -37,13 +40,13 @@ def is_candidate(policy: str) -> bool:
 
 def polar() -> tuple[list[str], bool | None]:
     """(a): the candidate on validation 10-13 behind chi 45, no cap at flight, against
-    generalist31's val31_polar."""
+    REFERENCE_NAME's REFERENCE_POLAR (generalist31's val31_polar)."""
     mine = r30.runs_of(HERE / "sources" / f"val{ROUND}_polar")
     if not mine:
         return [], None
-    rows = mine + r30.runs_of(ROUND31 / "val31_polar")
+    rows = mine + r30.runs_of(REFERENCE_POLAR)
     out = ["## (a) Polar validation designs 10-13 (K = 8, seed 1, 200 d, behind chi 45)", ""]
-    out += r30.header(("ratio to generalist31",))
+    out += r30.header((f"ratio to {REFERENCE_NAME}",))
     reference = next(r["policy"] for r in rows if not is_candidate(r["policy"]))
     candidate = mine[0]["policy"]
     for case in r30.by_design({r["case"] for r in mine}):

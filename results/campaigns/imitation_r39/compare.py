@@ -12,26 +12,22 @@ Held-out: generalist31's shipped flights are round 31's (heldout_s*_d31_*) and, 
 round 38's behind the roll cap.
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-
-
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-r37 = _load("compare37", CAMPAIGNS / "imitation_r37" / "compare.py")  # the rule
+r37 = load_round_script(CAMPAIGNS / "imitation_r37" / "compare.py")  # the rule
 r37.HERE, r37.ROUND = HERE, "39"
-r36c = _load("compare36", CAMPAIGNS / "caps_r36" / "compare.py")  # aims
+r36c = load_round_script(CAMPAIGNS / "caps_r36" / "compare.py")  # aims
 r30 = r37.r30  # runs_of, line, header, best_chi_text, SWEEP_FOLDERS
+ROUND = "39"
+"""The round whose held-out flights (heldout/heldout_s*_dROUND_*) heldout() reads; round
+40, which reuses heldout(), sets it, HERE, SHIPPED and shipped_folder."""
+SHIPPED = "generalist31"
+"""The shipped generalist the held-out flights are compared with (shipped_folder's)."""
 
 
 def shipped_folder(seed: int, number: str) -> Path:
@@ -44,7 +40,7 @@ def shipped_folder(seed: int, number: str) -> Path:
 def heldout() -> list[str]:
     out = []
     for seed in (0, 1):
-        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_d39_*")))
+        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_d{ROUND}_*")))
         if not flown:
             continue
         numbers = sorted({r["case"].split()[-1] for r in flown})
@@ -52,7 +48,7 @@ def heldout() -> list[str]:
         references = shipped + ([r for r in r30.runs_of(*r30.SWEEP_FOLDERS)
                                  if r["case"].split()[-1] in numbers] if seed == 0 else [])
         rows = references + flown
-        columns = ("ratio to generalist31's shipped flight",) + (
+        columns = (f"ratio to {SHIPPED}'s shipped flight",) + (
             ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
              "strategy 2's best stable chi", "no later than 1 % after strategy 2",
              "switch binds: 10 % sooner and a lower p95 peak") if seed == 0 else ())
@@ -60,15 +56,15 @@ def heldout() -> list[str]:
             r30.header(columns)
         for case in r30.by_design({r["case"] for r in flown}):
             policy = next(r["policy"] for r in flown if r["case"] == case)
-            g31 = next(r["policy"] for r in shipped if r["case"] == case)
+            reference = next(r["policy"] for r in shipped if r["case"] == case)
             if seed == 0:
                 best = best_stable_chi(rows, case)["best"]
-                text = r30.line(rows, case, policy, (g31, best, "rigid"))
+                text = r30.line(rows, case, policy, (reference, best, "rigid"))
                 text = text[:-1] + f"| {r30.best_chi_text(rows, case)} | " \
                     f"{r36c.aims(rows, case, policy, best)} |"
             else:
-                text = r30.line(rows, case, policy, (g31,))
-            out += [text, r30.line(rows, case, g31, ("-",) * len(columns))]
+                text = r30.line(rows, case, policy, (reference,))
+            out += [text, r30.line(rows, case, reference, ("-",) * len(columns))]
         out.append("")
     return out
 

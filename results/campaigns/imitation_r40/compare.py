@@ -11,12 +11,12 @@ ROUND=40); generalist39's are round 39's val39_* (the same network, byte for byt
 held-out flights round 39's heldout/heldout_s*_d39_*.
 """
 
-import importlib.util
-import math
 from pathlib import Path
 
+from scipy.stats import gmean
+
 from agents.validation import load_validation_runs, validation_scores
-from campaigns.analysis import best_stable_chi
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
@@ -29,48 +29,22 @@ heldout/heldout_s*_dROUND_*) are read; round 41, which keeps this rule, sets it,
 TITLE."""
 TITLE = ("# Round 40: generalist39 taught the hinge 40 specialist's actions on the paper's "
          "system, with DAgger")
-
-
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-r30 = _load("compare30", CAMPAIGNS / "imitation_r30" / "compare.py")  # tables, verdict
-r36c = _load("compare36", CAMPAIGNS / "caps_r36" / "compare.py")  # aims
+r37 = load_round_script(CAMPAIGNS / "imitation_r37" / "compare.py")  # (a)
+r37.REFERENCE_POLAR, r37.REFERENCE_NAME = ROUND39 / "sources" / "val39_polar", "generalist39"
+r39 = load_round_script(ROUND39 / "compare.py")  # the held-out tables
+r39.SHIPPED = "generalist39"
+r39.shipped_folder = lambda seed, number: ROUND39 / "heldout" / f"heldout_s{seed}_d39_{number}"
+r30 = r37.r30  # tables, verdict
 
 
 def is_candidate(policy: str) -> bool:
     return f"dagger{ROUND}" in policy
 
 
-def geometric_mean(values) -> float:
-    values = list(values)
-    return math.exp(sum(math.log(v) for v in values) / len(values))
-
-
 def polar() -> tuple[list[str], bool | None]:
-    """(a): validation 10-13 behind chi 45 against generalist39's val39_polar."""
-    mine = r30.runs_of(HERE / "sources" / f"val{ROUND}_polar")
-    if not mine:
-        return [], None
-    rows = mine + r30.runs_of(ROUND39 / "sources" / "val39_polar")
-    out = ["## (a) Polar validation designs 10-13 (K = 8, seed 1, 200 d, behind chi 45)", ""]
-    out += r30.header(("ratio to generalist39",))
-    reference = next(r["policy"] for r in rows if not is_candidate(r["policy"]))
-    candidate = mine[0]["policy"]
-    for case in r30.by_design({r["case"] for r in mine}):
-        out += [r30.line(rows, case, candidate, (reference,)),
-                r30.line(rows, case, reference, ("-",))]
-    g_new, t_new, n_new = r30.geometric_mean_days(mine, lambda c: candidate)
-    g_old, _, _ = r30.geometric_mean_days(rows, lambda c: reference)
-    passed = t_new == 0 and g_new <= TOLERANCE * g_old
-    out += ["", f"(a): the candidate {t_new} / {n_new} tumbles, geometric mean {g_new:.1f} d "
-            f"against {TOLERANCE} x {g_old:.1f} = {TOLERANCE * g_old:.1f}: "
-            + ("**passes**" if passed else "**fails**") + ".", ""]
-    return out, passed
+    """(a): round 37's, validation 10-13 behind chi 45 against generalist39's val39_polar."""
+    r37.HERE, r37.ROUND, r37.TOLERANCE_A = HERE, ROUND, TOLERANCE
+    return r37.polar()
 
 
 def others() -> tuple[list[str], bool | None]:
@@ -87,9 +61,9 @@ def others() -> tuple[list[str], bool | None]:
     scores = {("candidate" if is_candidate(s["policy"]) else "generalist39"): s
               for s in validation_scores(rows, max_days)}
     days = {name: s["median_days"] for name, s in scores.items()}
-    nine = {name: geometric_mean(v for c, v in d.items() if c not in PAPER)
+    nine = {name: gmean([v for c, v in d.items() if c not in PAPER])
             for name, d in days.items()}
-    paper = {name: geometric_mean(d[c] for c in PAPER) for name, d in days.items()}
+    paper = {name: gmean([d[c] for c in PAPER]) for name, d in days.items()}
     tumbles = {name: s["tumbles"] for name, s in scores.items()}
     passed = tumbles["candidate"] <= tumbles["generalist39"] and \
         nine["candidate"] <= TOLERANCE * nine["generalist39"] and \
@@ -104,36 +78,9 @@ def others() -> tuple[list[str], bool | None]:
 
 
 def heldout() -> list[str]:
-    out = []
-    for seed in (0, 1):
-        flown = r30.runs_of(*sorted(HERE.glob(f"heldout/heldout_s{seed}_d{ROUND}_*")))
-        if not flown:
-            continue
-        numbers = sorted({r["case"].split()[-1] for r in flown})
-        shipped = r30.runs_of(*(ROUND39 / "heldout" / f"heldout_s{seed}_d39_{n}"
-                                for n in numbers))
-        sweeps = [r for r in r30.runs_of(*r30.SWEEP_FOLDERS)
-                  if r["case"].split()[-1] in numbers] if seed == 0 else []
-        rows = shipped + sweeps + flown
-        columns = ("ratio to generalist39's shipped flight",) + (
-            ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
-             "strategy 2's best stable chi", "no later than 1 % after strategy 2",
-             "switch binds: 10 % sooner and a lower p95 peak") if seed == 0 else ())
-        out += [f"## Held-out designs, seed {seed}'s 32 starts (365 d)", ""] + \
-            r30.header(columns)
-        for case in r30.by_design({r["case"] for r in flown}):
-            policy = next(r["policy"] for r in flown if r["case"] == case)
-            g39 = next(r["policy"] for r in shipped if r["case"] == case)
-            if seed == 0:
-                best = best_stable_chi(rows, case)["best"]
-                text = r30.line(rows, case, policy, (g39, best, "rigid"))
-                text = text[:-1] + f"| {r30.best_chi_text(rows, case)} | " \
-                    f"{r36c.aims(rows, case, policy, best)} |"
-            else:
-                text = r30.line(rows, case, policy, (g39,))
-            out += [text, r30.line(rows, case, g39, ("-",) * len(columns))]
-        out.append("")
-    return out
+    """Round 39's held-out tables for this round's flights against generalist39's."""
+    r39.HERE, r39.ROUND = HERE, ROUND
+    return r39.heldout()
 
 
 def main():

@@ -9,19 +9,16 @@ generalist's flight for it, as round 39's heldout.py flies them (its flight and 
 and, first on lane 2, the default campaign's cases on the paper's system (K = 16, seed 0,
 365 d; paired with the default campaign's references, `edt-gym evaluate`).
 """
-import importlib.util
 import sys
 from pathlib import Path
 
 from campaigns import CampaignSpec, run_campaign
 from campaigns.designs import design_case, heldout_designs
+from campaigns.round_scripts import load_round_script
 from campaigns.starts import Case
 
 HERE = Path(__file__).parent
-_spec = importlib.util.spec_from_file_location("heldout39", HERE.parent / "imitation_r39" /
-                                               "heldout.py")
-r39 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r39)
+r39 = load_round_script(HERE.parent / "imitation_r39" / "heldout.py")
 
 
 PAPER_FLIGHT = "equator:45:shield:45"

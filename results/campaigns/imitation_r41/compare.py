@@ -9,14 +9,12 @@ The candidate's flights are in sources/val41_* (flown by imitation_r30/validate.
 ROUND=41); generalist39's are round 39's val39_*.
 """
 
-import importlib.util
 from pathlib import Path
 
+from campaigns.round_scripts import load_round_script
+
 HERE = Path(__file__).parent
-_spec = importlib.util.spec_from_file_location("compare40", HERE.parent / "imitation_r40" /
-                                               "compare.py")
-r40 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r40)
+r40 = load_round_script(HERE.parent / "imitation_r40" / "compare.py")
 r40.HERE, r40.ROUND = HERE, "41"
 r40.TITLE = "# Round 41: round 40's lesson in the wide residual frame"
 

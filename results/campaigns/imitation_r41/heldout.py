@@ -3,15 +3,13 @@ round 40's heldout.py flies them, from the repository root, single-threaded:
 
     python results/campaigns/imitation_r41/heldout.py LANE     # LANE 1 or 2
 """
-import importlib.util
 import sys
 from pathlib import Path
 
+from campaigns.round_scripts import load_round_script
+
 HERE = Path(__file__).parent
-_spec = importlib.util.spec_from_file_location("heldout40", HERE.parent / "imitation_r40" /
-                                               "heldout.py")
-r40 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r40)
+r40 = load_round_script(HERE.parent / "imitation_r40" / "heldout.py")
 
 if __name__ == "__main__":
     r40.main(sys.argv, "results/agents/candidates/ppo-dagger41r1-seed0", "41", HERE)

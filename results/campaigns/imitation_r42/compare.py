@@ -11,15 +11,13 @@ seed 0), copied to paper/default_20261223; generalist39's flight of the same sta
 round 39's paper/paper39.
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location("compare40", CAMPAIGNS / "imitation_r40" /
-                                               "compare.py")
-r40 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r40)
+r40 = load_round_script(CAMPAIGNS / "imitation_r40" / "compare.py")
 r40.HERE, r40.ROUND = HERE, "42"
 r30 = r40.r30
 DEFAULT = HERE / "paper" / "default_20261223"

@@ -4,15 +4,13 @@ paper's system behind the switch at chi 45 without the training's caps
 
     python results/campaigns/imitation_r42/heldout.py LANE     # LANE 1 or 2
 """
-import importlib.util
 import sys
 from pathlib import Path
 
+from campaigns.round_scripts import load_round_script
+
 HERE = Path(__file__).parent
-_spec = importlib.util.spec_from_file_location("heldout40", HERE.parent / "imitation_r40" /
-                                               "heldout.py")
-r40 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r40)
+r40 = load_round_script(HERE.parent / "imitation_r40" / "heldout.py")
 PAPER_FLIGHT = "cap:89:shield:45"
 
 if __name__ == "__main__":

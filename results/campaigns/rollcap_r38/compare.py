@@ -7,12 +7,12 @@ Ratios: the mean over the starts both reached of the paired ratio of days, with 
 bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
-import importlib.util
 import math
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
@@ -21,15 +21,8 @@ R36 = CAMPAIGNS / "caps_r36"
 HORIZON = 200.0
 
 
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-flights = _load("flights38", HERE / "flights.py")  # margins, caps, designs
-r36c = _load("compare36", R36 / "compare.py")  # aims; its r30: runs_of, line, header
+flights = load_round_script(HERE / "flights.py")  # margins, caps, designs
+r36c = load_round_script(R36 / "compare.py")  # aims; its r30: runs_of, line, header
 r30 = r36c.r30
 
 

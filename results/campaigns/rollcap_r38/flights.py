@@ -11,27 +11,20 @@ Validation and round 36's test designs as in round 36 (its flights.py); the new 
 designs are drawn with round 36's `keep` from seed 2046 (never drawn before), seed 7's 16
 starts, 365 d.
 """
-import importlib.util
 import math
 import sys
 from pathlib import Path
 
 from campaigns.designs import design_case, draw_designs, heldout_designs, select_designs
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 from edt_gym.core.libration import pitch_amplitude_of_roll_deg
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
 
 
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-r36 = _load("flights36", CAMPAIGNS / "caps_r36" / "flights.py")  # keep, fly, cases, sweeps
+r36 = load_round_script(CAMPAIGNS / "caps_r36" / "flights.py")  # keep, fly, cases, sweeps
 MARGINS_DEG = (0.5, 1.0, 1.5, 2.0)
 ROUND36_OFFSET_DEG = 2.0
 TEST_SEED = 2046

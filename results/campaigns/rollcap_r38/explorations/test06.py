@@ -4,15 +4,13 @@
 
     python results/campaigns/rollcap_r38/explorations/test06.py
 """
-import importlib.util
 from pathlib import Path
 
 from campaigns.designs import design_case
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
-spec = importlib.util.spec_from_file_location("flights38", HERE.parent / "flights.py")
-flights = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(flights)
+flights = load_round_script(HERE.parent / "flights.py")
 
 if __name__ == "__main__":
     (d06,) = [d for d in flights.test_designs() if d["name"] == "polar test 06"]

@@ -1,0 +1,22 @@
+"""Loading one round's committed script from another's (results/campaigns is a folder of
+rounds, not a package): a later round reuses an earlier round's rule, tables or flights by
+loading its script as a module and setting the module-level names it documents."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+from types import ModuleType
+
+
+def load_round_script(path, name: str | None = None) -> ModuleType:
+    """The script at path run as a fresh module (its ``__main__`` block not run), named
+    name (default: the round folder and the script's stem, e.g. "imitation_r39.compare")."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"round script {path} does not exist")
+    spec = importlib.util.spec_from_file_location(
+        name or f"{path.parent.name}.{path.stem}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
