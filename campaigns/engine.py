@@ -143,12 +143,14 @@ def read_runs(path) -> list[dict]:
     """The rows of a campaign's runs.parquet (None read back as NaN for metrics)."""
     import pyarrow.parquet as pq
 
-    rows = pq.read_table(path).to_pylist()
-    for r in rows:
-        for k, v in r.items():
-            if v is None and k not in ("error", "policy_summary", "parameter"):
-                r[k] = float("nan")
-    return rows
+    return [_nan_for_null(r) for r in pq.read_table(path).to_pylist()]
+
+
+def _nan_for_null(row: dict) -> dict:
+    """A stored row with its metrics' nulls read back as NaN (the text fields keep None)."""
+    return {k: (float("nan") if v is None and k not in ("error", "policy_summary",
+                                                        "parameter") else v)
+            for k, v in row.items()}
 
 
 def start_ray(address: str | None = None):
@@ -179,11 +181,14 @@ def _resumable(out_dir: Path, spec: CampaignSpec, tasks: list[dict]):
     """(rows to keep, tasks still to run) of a campaign folder killed part-way: the tasks
     whose every run is recorded as ok are not run again. The folder's campaign may differ
     in its policies and cases (a run is kept where this campaign has the same one), not in
-    what defines a run otherwise: the start distribution, the seed, the day limit."""
+    what defines a run otherwise: the start distribution, the seed, the day limit. The rows
+    are runs.jsonl's, or runs.parquet's where runs.jsonl is gone (a finished campaign as
+    committed: its folder resumes with nothing to run)."""
     from edt_gym.io import read_json
 
     saved = out_dir / "campaign.json"
-    if not saved.exists() or not (out_dir / "runs.jsonl").exists():
+    jsonl, parquet = out_dir / "runs.jsonl", out_dir / "runs.parquet"
+    if not saved.exists() or not (jsonl.exists() or parquet.exists()):
         return [], tasks
     old = read_json(saved, "campaign description")
     new = json_safe(spec.as_dict())
@@ -194,13 +199,11 @@ def _resumable(out_dir: Path, spec: CampaignSpec, tasks: list[dict]):
         raise ValueError(f"{out_dir} holds another campaign (another start distribution, "
                          "seed, day limit or case definition); use a new --out (or --name) "
                          "or delete it")
-    rows = []
-    for line in (out_dir / "runs.jsonl").read_text().splitlines():
-        if line.strip():
-            r = json.loads(line)
-            rows.append({k: (float("nan") if v is None and k not in
-                             ("error", "policy_summary", "parameter") else v)
-                         for k, v in r.items()})
+    if jsonl.exists():
+        rows = [_nan_for_null(json.loads(line))
+                for line in jsonl.read_text().splitlines() if line.strip()]
+    else:
+        rows = read_runs(parquet)
     done = {(r["policy"], r["case"], r["start"]) for r in rows if r["status"] == "ok"}
     todo, keep_keys = [], set()
     for t in tasks:

@@ -507,6 +507,15 @@ def test_a_killed_campaign_resumes(tmp_path):
     again = run_campaign(spec, tmp_path, executor="inline", progress=False, figures=False,
                          resume=True)
     assert _table(again.rows) == _table(full.rows)
+    # A finished campaign as committed (runs.jsonl deleted) resumes from runs.parquet with
+    # nothing to run: its rows are kept as they were, wall times included (a run again
+    # would time itself anew).
+    (tmp_path / "runs.jsonl").unlink()
+    finished = run_campaign(spec, tmp_path, executor="inline", progress=False,
+                            figures=False, resume=True)
+    assert _table(finished.rows) == _table(full.rows)
+    assert all(r["task_wall_seconds"] == o["task_wall_seconds"]
+               for r, o in zip(finished.rows, again.rows))
     # Fewer policies: the kept runs serve; another day limit defines other runs.
     fewer = CampaignSpec(["rigid"], [Case(44.0)], starts=4, max_days=0.2, chunk_size=2,
                          name="r")
