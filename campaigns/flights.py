@@ -30,7 +30,13 @@ from edt_gym.core.libration import ROLL_OF_PITCH_SEPARATRIX_DEG, pitch_amplitude
 from edt_gym.observation import AUTHORITY_FADE
 from edt_gym.params import TetherSystem, check_range
 
-SHIPPED_GENERALIST = "results/agents/generalist39"
+SHIPPED_GENERALIST = "results/agents/generalist42"
+PAPER_SYSTEM_FLIGHT = "cap:89:shield:45"
+"""The flight on the paper's system: the switch at chi 45 with the training's caps lifted
+(the cap at 89 deg, which no flight short of a tumble reaches). Round 42 chose it for
+generalist42, which reverses where the hinge 40 specialist does (rounds 40-41): behind it
+that network flies the paper's validation cases at hinge 40's peak, where behind the caps
+it was cut 6.5-8.1 % of the time (generalist39 behind it rides 15 deg higher)."""
 STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[1]
 """C_u I_max from which the switch's high-authority cap is whole (2)."""
 POLAR_CAP_MARGIN_DEG = 1.0
@@ -82,7 +88,9 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
                              f"[{POLAR_PEAK_RANGE_DEG[0]:g}, {POLAR_PEAK_RANGE_DEG[1]:g}) deg "
                              "(edt-gym limits RUNS --range 8 45 prints it)")
         return f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
-    if authority >= STRONG_CURRENT_AUTHORITY or is_paper_system(design):
+    if is_paper_system(design):
+        return f"{PAPER_SYSTEM_FLIGHT}:{agent}"
+    if authority >= STRONG_CURRENT_AUTHORITY:
         return f"equator:45:shield:45:{agent}"
     if limit_deg is None:
         low, high = FLIGHT_LIMIT_RANGE_DEG

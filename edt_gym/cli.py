@@ -25,27 +25,26 @@ REPO = Path(__file__).resolve().parents[1]
 
 SHIPPED_AGENTS = ("results/agents/ppo_hinge20", "results/agents/ppo_hinge30",
                   "results/agents/ppo_hinge40",
-                  "equator:45:shield:45:results/agents/generalist39")
+                  "cap:89:shield:45:results/agents/generalist42")
 """The shipped agents the default campaign evaluates (relative to the source tree; a spec
 may be ``shield:CHI:PATH``): of each specialist configuration, the seed that
 agents.sweep.SELECTION_RULE chose from the training evaluations; the generalist, the one
-the latest imitation round's rule chose and shipped: round 39's student ppo-dagger39r1-seed0
-(results/campaigns/imitation_r39/PROTOCOL.md), after rounds 14, 19, 22, 25 and 31 had put
-generalist19, 23, 25 and 31 first. generalist39 is generalist31's network (generalist25's
-fitted to the receding-horizon planner's currents, planner:35:30, on near-polar
-moderate-current systems) fitted again to generalist25's own actions on the equatorial
-strong-current class, with its own elsewhere, in a DAgger round (agents.imitation); it
-keeps generalist23's training switch (limits of 8-45 deg), so it
-flies the paper's system behind 45, as it was validated there, and with its cap at 45 near
-the equator (on the paper's system, C_u I_max 0.88, that cap is its training one)."""
+the latest imitation round's rule chose and shipped: round 41's student ppo-dagger41r1-seed0
+with round 42's flight on the paper's system (results/campaigns/imitation_r42/PROTOCOL.md),
+after rounds 14, 19, 22, 25, 31 and 39 had put generalist19, 23, 25, 31 and 39 first.
+generalist42 is generalist39's network moved to the tilt_wide frame and fitted to the hinge
+40 specialist's currents on the paper's system (reversals included) in a DAgger round, the
+other classes kept as anchors (agents.imitation); it keeps generalist23's training switch
+(limits of 8-45 deg), and flies the paper's system behind 45 with the training's caps lifted
+(campaigns.flights.PAPER_SYSTEM_FLIGHT), as it was chosen there."""
 DEFAULT_AGENTS = ("results/agents/ppo_hinge30", "results/agents/ppo_hinge40",
-                  "equator:45:shield:45:results/agents/generalist39")
+                  "cap:89:shield:45:results/agents/generalist42")
 """The shipped agents of the default campaign: all but hinge 20, the slowest (it is in the
 README's campaigns). With the others the default took 3.7-4.6 minutes on 2 cores with
 generalist19 (220 and 274 s wall, nothing else running); with generalist23, 377 s on a day
 the same machine took 310 s with generalist19; with generalist25 (generalist23's network
 shape), 391 s on 2026-12-22, nothing else running; with generalist31 (the same shape), 282 s
-on 2026-12-23, nothing else running (README, Speed); generalist39 has the same shape."""
+on 2026-12-23, nothing else running (README, Speed); generalist42 has the same shape."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 

@@ -406,13 +406,16 @@ def test_a_run_trained_behind_the_high_authority_cap_flies_behind_it(generalist_
 
 
 @pytest.mark.parametrize("shipped", ["generalist18", "generalist19", "generalist23",
-                                     "generalist25", "generalist31", "generalist39"])
+                                     "generalist25", "generalist31", "generalist39",
+                                     "generalist42"])
 def test_a_shipped_generalist_flies_behind_its_training_switch_on_any_limit_in_range(shipped):
     """results/agents/generalist18 (validation round 12's pick), generalist19 (round 14's),
     generalist23 (round 22's), generalist25 (round 25's, generalist23's network fitted to
     the planner, its training switch kept), generalist31 (round 31's, generalist25's
-    fitted to planner:35:30 on the polar class) and generalist39 (round 39's, generalist31's
-    fitted to generalist25's actions on the equatorial class) were trained behind limits in
+    fitted to planner:35:30 on the polar class), generalist39 (round 39's, generalist31's
+    fitted to generalist25's actions on the equatorial class) and generalist42 (round 42's,
+    generalist39's in the tilt_wide frame fitted to hinge 40 on the paper's system) were
+    trained behind limits in
     8-45 deg and the cap at 30 deg from C_u I_max 2, 60 at or below 1: a shield at 45 keeps
     that cap, its label says so, and one flight task behind chi 45 on the paper's system runs
     to a finite result (0.02 d)."""

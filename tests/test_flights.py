@@ -58,10 +58,12 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
 
 
 def test_the_papers_system_flies_the_default_campaigns_spec_and_bad_input_is_named():
-    """The paper's system (C_u I_max 0.88) flies behind 45 as the default campaign does; a
-    limit outside the training range and a design without an inclination are errors."""
+    """The paper's system (C_u I_max 0.88) flies behind 45 with the caps lifted, as the
+    default campaign does; a limit outside the training range and a design without an
+    inclination are errors."""
     paper = {**asdict(TetherSystem()), "inclination_deg": 65.0}
     assert generalist_flight(paper) in DEFAULT_AGENTS
+    assert generalist_flight(paper) == f"cap:89:shield:45:{SHIPPED_GENERALIST}"
     off_paper = {**paper, "sub_mass": 5.0}
     assert generalist_flight(off_paper, 20) == f"equator:45:shield:20:{SHIPPED_GENERALIST}"
     with pytest.raises(ValueError, match=r"limit_deg = 60 is outside .* \[8.0, 45.0\]"):
