@@ -1,6 +1,7 @@
 """campaigns.flights: the shipped generalist's flight per design, checked against the specs
-the committed held-out campaigns flew (round 39's, whose polar class flies behind round 38's
-cap, which follows strategy 2's p95 peak on the design)."""
+the committed held-out campaigns flew (round 42's, whose polar class flies behind round 38's
+cap, which follows strategy 2's p95 peak on the design, and whose paper's system flies
+behind the switch alone)."""
 
 import json
 from dataclasses import asdict
@@ -30,19 +31,19 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
     """Strong-current designs (04, 05, 08, 10) need no limit; the polar class (07) takes
     strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
     sweep) and flies behind the cap at a roll's energy of 36.1 deg (asin(sqrt(4/3) sin 36.1
-    deg) = 42.9), as round 39's held-out 07 was flown; the
+    deg) = 42.9), as round 42's held-out 07 was flown; the
     rest take strategy 2's fastest stable chi, as the held-out campaigns were flown with
     it, and without it the error names limit_deg and its range."""
     for design in heldout_designs():
         n = design["name"][-2:]
-        flown = flown_spec(RESULTS / "imitation_r39" / "heldout" / f"heldout_s0_d39_{n}")
+        flown = flown_spec(RESULTS / "imitation_r42" / "heldout" / f"heldout_s0_d42_{n}")
         if n == "07":
             sweep = RESULTS / "designs32" / "sources" / "designs32_s2fine07" / "runs.parquet"
             peak = best_chi_peak(read_runs(sweep), "design 07")
             assert peak == 37.1
             for seed in (0, 1):
-                flown = flown_spec(RESULTS / "imitation_r39" / "heldout" /
-                                   f"heldout_s{seed}_d39_07")
+                flown = flown_spec(RESULTS / "imitation_r42" / "heldout" /
+                                   f"heldout_s{seed}_d42_07")
                 assert flown == f"cap:42.9:shield:45:{SHIPPED_GENERALIST}"
                 assert generalist_flight(design, strategy2_peak_deg=peak) == flown
             with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\[1, 61\)"):
@@ -59,11 +60,13 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
 
 def test_the_papers_system_flies_the_default_campaigns_spec_and_bad_input_is_named():
     """The paper's system (C_u I_max 0.88) flies behind 45 with the caps lifted, as the
-    default campaign does; a limit outside the training range and a design without an
-    inclination are errors."""
+    default campaign does and round 42's shipping flight on it did; a limit outside the
+    training range and a design without an inclination are errors."""
     paper = {**asdict(TetherSystem()), "inclination_deg": 65.0}
     assert generalist_flight(paper) in DEFAULT_AGENTS
     assert generalist_flight(paper) == f"cap:89:shield:45:{SHIPPED_GENERALIST}"
+    assert generalist_flight(paper) == flown_spec(RESULTS / "imitation_r42" / "paper" /
+                                                  "paper42")
     off_paper = {**paper, "sub_mass": 5.0}
     assert generalist_flight(off_paper, 20) == f"equator:45:shield:20:{SHIPPED_GENERALIST}"
     with pytest.raises(ValueError, match=r"limit_deg = 60 is outside .* \[8.0, 45.0\]"):
@@ -121,7 +124,7 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     assert len(printed) == 12
     for design in heldout_designs():
         n = design["name"][-2:]
-        folder = RESULTS / "imitation_r39" / "heldout" / f"heldout_s0_d39_{n}"
+        folder = RESULTS / "imitation_r42" / "heldout" / f"heldout_s0_d42_{n}"
         assert printed[design["name"]] == flown_spec(folder), n
     assert main(["limits", *folders, "--generalist", "--range", "8", "30"]) == 2
     assert "--generalist reads the limits in the generalist's training range, --range 8 45" \

@@ -2,6 +2,10 @@
 round 40's heldout.py flies them, from the repository root, single-threaded:
 
     python results/campaigns/imitation_r41/heldout.py LANE     # LANE 1 or 2
+
+The candidate was shipped by round 42 and moved to results/agents/generalist42 (a byte
+copy): to fly these again, name that path below (the folders here name the old one, so
+their runs would not be kept by a resume).
 """
 import sys
 from pathlib import Path

@@ -3,6 +3,10 @@ paper's system behind the switch at chi 45 without the training's caps
 (cap:89:shield:45), from the repository root, single-threaded:
 
     python results/campaigns/imitation_r42/heldout.py LANE     # LANE 1 or 2
+
+The candidate was shipped by round 42 and moved to results/agents/generalist42 (a byte
+copy): to fly these again, name that path below (the folders here name the old one, so
+their runs would not be kept by a resume).
 """
 import sys
 from pathlib import Path
