@@ -8,18 +8,16 @@ Ratios: the mean over the starts both reached of the paired ratio of days, with 
 bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import ratio_cell
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location("compare32", CAMPAIGNS / "limits_r32" /
-                                               "compare.py")
-r32 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r32)  # round 32's helpers: short, finished, geometric_mean
+# round 32's helpers: short, finished, geometric_mean
+r32 = load_round_script(CAMPAIGNS / "limits_r32" / "compare.py", "compare32")
 UNCAPPED = CAMPAIGNS / "imitation_r31" / "sources" / "val31_polar"
 HELDOUT31 = CAMPAIGNS / "imitation_r31" / "heldout"
 CAPS = (30.0, 35.0, 40.0, 45.0)

@@ -8,18 +8,15 @@ Ratios: the mean over the starts both reached of the paired ratio of days, with 
 bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
-import importlib.util
 import math
 from pathlib import Path
 
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location("compare30", CAMPAIGNS / "imitation_r30" /
-                                               "compare.py")
-r30 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r30)  # runs_of
+r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py", "compare30")  # runs_of
 CAPS = (45, 50, 55, 60)
 SEEDS = (1, 3)
 HORIZON = 200.0

@@ -21,18 +21,15 @@ Ratios as in `tilt_r20/compare.py` (mean paired ratio of days over the starts bo
     python results/campaigns/imitation_r25/compare.py
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location("tilt_r20_compare",
-                                               CAMPAIGNS / "tilt_r20" / "compare.py")
-tilt_r20 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(tilt_r20)
+tilt_r20 = load_round_script(CAMPAIGNS / "tilt_r20" / "compare.py", "tilt_r20_compare")
 round10 = tilt_r20.round10
 
 SWEEPS = CAMPAIGNS / "designs32" / "sources"

@@ -16,20 +16,18 @@ Ratios: the mean over the starts both reached of the paired ratio of days, with 
 bootstrap interval (`campaigns.analysis.ratio_cell`).
 """
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
 
 from campaigns.analysis import best_stable_chi
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location("compare30", CAMPAIGNS / "imitation_r30" /
-                                               "compare.py")
-r30 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r30)  # round 30's tables and statistics, its ROUND 30 unused here
+# round 30's tables and statistics, its ROUND 30 unused here
+r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py", "compare30")
 SOURCES = HERE / "sources"
 ROUND31 = CAMPAIGNS / "imitation_r31"
 SHARE_OF_STRATEGY2 = 0.90

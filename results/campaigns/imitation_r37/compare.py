@@ -8,18 +8,16 @@ The candidate's flights are in sources/val37_* (flown by imitation_r30/validate.
 ROUND=37), generalist31's are round 31's val31_* (the same network, byte for byte).
 """
 
-import importlib.util
 import math
 from pathlib import Path
 
 from agents.validation import load_validation_runs, validation_scores
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location("compare30", CAMPAIGNS / "imitation_r30" /
-                                               "compare.py")
-r30 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(r30)  # runs_of, geometric_mean_days, eleven_cases, rule_verdict
+# runs_of, geometric_mean_days, eleven_cases, rule_verdict
+r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py", "compare30")
 r30.TOLERANCE_B = 1.0  # this round's (b): at most generalist31's geometric mean
 ROUND31 = CAMPAIGNS / "imitation_r31" / "sources"
 TOLERANCE_A = 1.005

@@ -17,18 +17,16 @@ repository root:
     python results/campaigns/tilt_r20/compare.py
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parent
-_spec = importlib.util.spec_from_file_location(
-    "round10_compare", CAMPAIGNS / "validation_g16" / "explorations" / "compare.py")
-round10 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(round10)
+round10 = load_round_script(CAMPAIGNS / "validation_g16" / "explorations" / "compare.py",
+                            "round10_compare")
 
 STRONG = ("04", "05", "08", "10")
 """Held-out designs with C_u I_max >= 2: the shipped generalist flies them wide (round 19)."""

@@ -11,16 +11,14 @@ than strategy 2 at a lower peak. From the repository root, single-threaded:
 ``capped`` flies the planner behind the design's round-36 cap (P + 2) instead of its own
 switch's cap at 45: bound 32 and target 27 on lane 1, 35 and 30 on lane 2.
 """
-import importlib.util
 import sys
 from pathlib import Path
 
 from campaigns import CampaignSpec, run_campaign
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
-_spec = importlib.util.spec_from_file_location("flights36", HERE.parent / "flights.py")
-flights = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(flights)
+flights = load_round_script(HERE.parent / "flights.py", "flights36")
 DESIGNS = ("exploration 8", "exploration 12", "exploration 14")
 PLANNERS = {1: ["planner:35:30", "planner:32:27"], 2: ["planner:38:33"]}
 CAPPED = {1: "planner:32:27", 2: "planner:35:30"}

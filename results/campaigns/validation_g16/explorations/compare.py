@@ -14,19 +14,16 @@ repository root:
     python results/campaigns/validation_g16/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.analysis import best_stable_chi, mean_paired_ratio
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
-_spec = importlib.util.spec_from_file_location("limits_g12_compare",
-                                               CAMPAIGNS / "limits_g12" / "compare.py")
-_limits_g12 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(_limits_g12)
+_limits_g12 = load_round_script(CAMPAIGNS / "limits_g12" / "compare.py", "limits_g12_compare")
 rows_of = _limits_g12.rows_of
 """The committed runs of folders, their first 32 starts, with the specialists' specs
 (flown from another checkout) reduced to their run folder's name."""

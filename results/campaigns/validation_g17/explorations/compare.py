@@ -5,17 +5,16 @@ script (`validation_g16/explorations/compare.py`). From the repository root:
     python results/campaigns/validation_g17/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 ROUND_10 = HERE.parents[1] / "validation_g16" / "explorations" / "compare.py"
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
     round10.explorations(HERE, "generalist17: explorations",
                          {"generalist17 seed 2 (chosen)": "paper32_g17s2_*",
                           "generalist17 seed 1": "paper32_g17s1_*"},

@@ -8,8 +8,9 @@ generalist12 behind the same limit (`limits_g12`). From the repository root:
     python results/campaigns/validation_g18/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -19,9 +20,7 @@ LIMITS_G12_10 = CAMPAIGNS / "limits_g12" / "sources" / "limits_g12_10"
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
     round10.explorations(
         HERE, "generalist18: explorations",
         {"generalist18 seed 0 (shipped) behind 45": "paper32_g18s0_chi45_*",

@@ -16,8 +16,9 @@ repository root:
     python results/campaigns/validation_g19/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -28,9 +29,7 @@ CHOSEN = "generalist19 seed 2 (chosen)"
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
 
     def paper_references(rows, runs):
         return (*(f"ppo-hinge30-seed{s}" for s in range(3)),

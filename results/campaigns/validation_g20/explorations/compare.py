@@ -13,8 +13,9 @@ repository root:
     python results/campaigns/validation_g20/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -26,9 +27,7 @@ CHOSEN = 2
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
 
     def shipped(rows, runs):
         return round10.same_limit(rows, runs, "generalist19")

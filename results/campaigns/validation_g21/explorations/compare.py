@@ -11,8 +11,9 @@ repository root:
     python results/campaigns/validation_g21/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -21,9 +22,7 @@ SHIPPED = CAMPAIGNS / "validation_r14" / "explorations"
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
 
     def references(rows, runs):
         case = runs[0]["case"]

@@ -20,11 +20,11 @@ repository root:
     python results/campaigns/validation_r14/explorations/compare.py
 """
 
-import importlib.util
 import math
 from pathlib import Path
 
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 from campaigns.stats import policy_summary
 
 HERE = Path(__file__).parent
@@ -36,9 +36,7 @@ SHIPPED = "generalist19 seed 4 (shipped)"
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
 
     def seed2(rows, runs):
         return round10.same_limit(rows, runs, "ppo-generalist19-seed2")

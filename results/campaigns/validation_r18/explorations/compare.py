@@ -14,10 +14,10 @@ repository root:
     python results/campaigns/validation_r18/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -27,9 +27,7 @@ DESIGNS = ("04", "05", "08", "10")
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
 
     def per_design(rows, case):
         return next(r["policy"] for r in rows if r["case"] == case and

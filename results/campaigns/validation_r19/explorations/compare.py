@@ -12,8 +12,9 @@ repository root:
     python results/campaigns/validation_r19/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -24,9 +25,7 @@ DESIGNS = ("04", "05", "08", "10")
 
 
 def main():
-    spec = importlib.util.spec_from_file_location("round10_compare", ROUND_10)
-    round10 = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(round10)
+    round10 = load_round_script(ROUND_10, "round10_compare")
 
     def flight_of(rows, case, head):
         return next(r["policy"] for r in rows if r["case"] == case and

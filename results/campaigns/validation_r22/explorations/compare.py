@@ -8,17 +8,15 @@ shipping flights they became part of. From the repository root:
     python results/campaigns/validation_r22/explorations/compare.py
 """
 
-import importlib.util
 from pathlib import Path
+
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
 FLOWN = HERE.parent / "heldout"
 DESIGNS = ("01", "04", "05", "07", "08", "10")
-_spec = importlib.util.spec_from_file_location("tilt_r20_compare",
-                                               CAMPAIGNS / "tilt_r20" / "compare.py")
-tilt_r20 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(tilt_r20)
+tilt_r20 = load_round_script(CAMPAIGNS / "tilt_r20" / "compare.py", "tilt_r20_compare")
 
 
 def main():

@@ -13,17 +13,14 @@ repository root:
     python results/campaigns/validation_r22/heldout/compare.py
 """
 
-import importlib.util
 from pathlib import Path
 
 from campaigns.engine import read_runs
+from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
-_spec = importlib.util.spec_from_file_location("tilt_r20_compare",
-                                               CAMPAIGNS / "tilt_r20" / "compare.py")
-tilt_r20 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(tilt_r20)
+tilt_r20 = load_round_script(CAMPAIGNS / "tilt_r20" / "compare.py", "tilt_r20_compare")
 round10 = tilt_r20.round10
 
 G19_SEED1 = (*(CAMPAIGNS / "validation_r19" / "explorations" / f"heldout_s1_g19wq45_{d}"
