@@ -136,7 +136,8 @@ TEACHER_CLASSES = {
 near-polar moderate-current designs taught by round 29's, round 25's designs taught by
 round 25's own student (generalist25, whose labels the tilt frame holds exactly), and the
 paper's system taught by the shipped PPO hinge 40 specialist (round 40) over whole
-deorbits behind the generalist's flight there, a sample every fourth control period."""
+deorbits behind generalist39's flight there (round 40's; generalist42 flies the paper's
+system behind the switch alone), a sample every fourth control period."""
 ALTITUDE_TO_GO = obs_layout.INDEX["altitude_to_go"]
 ALTITUDE_TO_GO_SPAN = (0.0, 1.05)
 """The altitude to go (over the drop) that a teacher sample is given in a fit: a deorbit's

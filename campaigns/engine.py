@@ -254,7 +254,8 @@ def run_campaign(spec: CampaignSpec, out_dir, executor: str = "ray",
     write_json(out_dir / "summary.json",
                {"campaign": spec.as_dict(), "executor": executor,
                 "address": address or os.environ.get("RAY_ADDRESS"), "wall_seconds": wall,
-                "runs": len(rows), "failed": result.failed, "provenance": provenance(),
+                "runs": len(rows), "kept_runs": len(kept), "failed": result.failed,
+                "provenance": provenance(),
                 "statistics": result.summary})
     if figures:
         from campaigns.figures import campaign_figures

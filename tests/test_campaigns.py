@@ -516,6 +516,8 @@ def test_a_killed_campaign_resumes(tmp_path):
     assert _table(finished.rows) == _table(full.rows)
     assert all(r["task_wall_seconds"] == o["task_wall_seconds"]
                for r, o in zip(finished.rows, again.rows))
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["runs"] == summary["kept_runs"] == 8  # its wall_seconds is this call's
     # Fewer policies: the kept runs serve; another day limit defines other runs.
     fewer = CampaignSpec(["rigid"], [Case(44.0)], starts=4, max_days=0.2, chunk_size=2,
                          name="r")

@@ -81,7 +81,10 @@ def test_round_40s_teacher_flies_hinge40_behind_the_generalists_paper_flight():
     assert [t["design"]["name"] for t in teach] == ["teacher 01", "teacher 02"]
     assert all(t["teacher"] == HINGE40_SPEC and t["days"] == PAPER_TEACHER_DAYS and
                t["record_every"] == 4 for t in teach)
-    assert {t["switch"] for t in teach} == {generalist_flight(teach[0]["design"], agent=BASE)}
+    # Round 40 flew hinge 40 behind generalist39's flight on the paper's system as it then
+    # was; since round 42 the shipped generalist flies it behind the switch alone.
+    assert {t["switch"] for t in teach} == {f"equator:45:shield:45:{BASE}"}
+    assert generalist_flight(teach[0]["design"], agent=BASE) == f"cap:89:shield:45:{BASE}"
     anchors = [t for t in tasks if t["kind"] == "anchor"]
     assert len(anchors) == 4 and all("switch" not in t and t["days"] == 3.0 for t in anchors)
     assert not any(is_paper_system(d) for d in anchor_designs(8, "paper40"))
