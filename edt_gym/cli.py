@@ -44,7 +44,8 @@ README's campaigns). With the others the default took 3.7-4.6 minutes on 2 cores
 generalist19 (220 and 274 s wall, nothing else running); with generalist23, 377 s on a day
 the same machine took 310 s with generalist19; with generalist25 (generalist23's network
 shape), 391 s on 2026-12-22, nothing else running; with generalist31 (the same shape), 282 s
-on 2026-12-23, nothing else running (README, Speed); generalist42 has the same shape."""
+on 2026-12-23, nothing else running (README, Speed); with generalist42 (the same shape), 436
+s on 2026-12-24, nothing else running, a day the baselines' runs took 1.6 times as long."""
 DEFAULT_BASELINES = ("strategy1:18", "strategy2:18", "strategy2:25", "rigid")
 
 
