@@ -1,0 +1,77 @@
+"""Round 43's flights (PROTOCOL.md): the shipped generalist42 on six designs drawn after it
+shipped, against strategy 2 swept on each and the rigid tether. From the repository root,
+single-threaded:
+
+    python results/campaigns/fresh_r43/flights.py designs       # writes designs.json
+    python results/campaigns/fresh_r43/flights.py sweep LANE    # LANE 1 or 2
+    python results/campaigns/fresh_r43/flights.py generalist LANE
+
+The designs are ``campaigns.designs.draw_designs(6, FRESH_SEED)`` (the held-out set's draw,
+a seed never drawn before), named "fresh 01-06". Each design is flown from seed 0's 16
+starts for 365 d: strategy 2 at chi 8-45 (the generalist's training limits) and the rigid
+tether first, then generalist42 behind ``campaigns.flights.generalist_flight``'s flight for
+it, read from that sweep as ``edt-gym limits --generalist`` reads it (``flight_limit``
+over 8-45 deg).
+"""
+import json
+import sys
+from pathlib import Path
+
+from campaigns import CampaignSpec, run_campaign
+from campaigns.analysis import flight_limit
+from campaigns.designs import design_case, draw_designs
+from campaigns.engine import read_runs
+from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST, generalist_flight
+
+HERE = Path(__file__).parent
+FRESH_SEED = 2072
+COUNT = 6
+STARTS, START_SEED, MAX_DAYS = 16, 0, 365.0
+SWEEP = "strategy2:8,12,16,20,25,30,35,40,45"
+LANES = {1: ("01", "02", "06"), 2: ("03", "04", "05")}
+"""Two lanes of about equal work: 02 and 04 are the long deorbits (rigid estimates 147 and
+136 d)."""
+
+
+def fresh_designs() -> list[dict]:
+    designs = draw_designs(COUNT, FRESH_SEED)
+    for d in designs:
+        d["name"] = "fresh " + d["name"].split()[-1]
+    return designs
+
+
+def folder(kind: str, design: dict) -> Path:
+    return HERE / kind / f"{kind}43_{design['name'].split()[-1]}"
+
+
+def fly(policies, design, out):
+    spec = CampaignSpec(policies, [design_case(design)], starts=STARTS, seed=START_SEED,
+                        max_days=MAX_DAYS, chunk_size=8, name=out.name)
+    print(out.name, policies, flush=True)
+    run_campaign(spec, out, executor="inline", progress=False, figures=False, resume=True)
+
+
+def flight(design) -> str:
+    rows = read_runs(folder("sweep", design) / "runs.parquet")
+    limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
+    return generalist_flight(design, limit["chi_deg"], SHIPPED_GENERALIST,
+                             limit["peak_p95_deg"])
+
+
+def main(argv):
+    if argv[1:] == ["designs"]:
+        (HERE / "designs.json").write_text(json.dumps(fresh_designs(), indent=1) + "\n")
+        return
+    if len(argv) != 3 or argv[1] not in ("sweep", "generalist") or argv[2] not in ("1", "2"):
+        sys.exit("usage: flights.py designs, or flights.py sweep|generalist LANE; LANE 1 or 2")
+    designs = {d["name"][-2:]: d for d in fresh_designs()}
+    for n in LANES[int(argv[2])]:
+        d = designs[n]
+        if argv[1] == "sweep":
+            fly([SWEEP, "rigid"], d, folder("sweep", d))
+        else:
+            fly([flight(d)], d, folder("generalist", d))
+
+
+if __name__ == "__main__":
+    main(sys.argv)
