@@ -3,15 +3,15 @@ shipped, against strategy 2 swept on each and the rigid tether. From the reposit
 single-threaded:
 
     python results/campaigns/fresh_r43/flights.py designs       # writes designs.json
-    python results/campaigns/fresh_r43/flights.py sweep LANE    # LANE 1 or 2
-    python results/campaigns/fresh_r43/flights.py generalist LANE
+    python results/campaigns/fresh_r43/flights.py sweep LANE [SEED]    # LANE 1 or 2
+    python results/campaigns/fresh_r43/flights.py generalist LANE [SEED]
 
-The designs are ``campaigns.designs.draw_designs(6, FRESH_SEED)`` (the held-out set's draw,
-a seed never drawn before), named "fresh 01-06". Each design is flown from seed 0's 16
-starts for 365 d: strategy 2 at chi 8-45 (the generalist's training limits) and the rigid
-tether first, then generalist42 behind ``campaigns.flights.generalist_flight``'s flight for
-it, read from that sweep as ``edt-gym limits --generalist`` reads it (``flight_limit``
-over 8-45 deg).
+The designs are ``campaigns.designs.draw_designs(6, FRESH_SEED)`` (the held-out set's
+draw, a seed never drawn before), named "fresh 01-06". Each design is flown from seed 0's
+16 starts (SEED 1: seed 1's 16, the protocol's addendum) for 365 d: strategy 2 at chi 8-45
+(the generalist's training limits) and the rigid tether first, then generalist42 behind
+``campaigns.flights.generalist_flight``'s flight for it, read from that sweep as ``edt-gym
+limits --generalist`` reads it (``flight_limit`` over 8-45 deg).
 """
 import json
 import sys
@@ -40,19 +40,22 @@ def fresh_designs() -> list[dict]:
     return designs
 
 
-def folder(kind: str, design: dict) -> Path:
-    return HERE / kind / f"{kind}43_{design['name'].split()[-1]}"
+def folder(kind: str, design: dict, seed: int = START_SEED) -> Path:
+    """The campaign folder of a design's sweep or generalist flight from seed's starts."""
+    tag = "" if seed == START_SEED else f"s{seed}_"
+    return HERE / kind / f"{kind}43_{tag}{design['name'].split()[-1]}"
 
 
-def fly(policies, design, out):
-    spec = CampaignSpec(policies, [design_case(design)], starts=STARTS, seed=START_SEED,
+def fly(policies, design, out, seed):
+    spec = CampaignSpec(policies, [design_case(design)], starts=STARTS, seed=seed,
                         max_days=MAX_DAYS, chunk_size=8, name=out.name)
     print(out.name, policies, flush=True)
     run_campaign(spec, out, executor="inline", progress=False, figures=False, resume=True)
 
 
-def flight(design) -> str:
-    rows = read_runs(folder("sweep", design) / "runs.parquet")
+def flight(design, seed: int = START_SEED) -> str:
+    """The shipped flight on the design, read from its sweep from seed's starts."""
+    rows = read_runs(folder("sweep", design, seed) / "runs.parquet")
     limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
     return generalist_flight(design, limit["chi_deg"], SHIPPED_GENERALIST,
                              limit["peak_p95_deg"])
@@ -62,15 +65,18 @@ def main(argv):
     if argv[1:] == ["designs"]:
         (HERE / "designs.json").write_text(json.dumps(fresh_designs(), indent=1) + "\n")
         return
-    if len(argv) != 3 or argv[1] not in ("sweep", "generalist") or argv[2] not in ("1", "2"):
-        sys.exit("usage: flights.py designs, or flights.py sweep|generalist LANE; LANE 1 or 2")
+    if len(argv) not in (3, 4) or argv[1] not in ("sweep", "generalist") or \
+            argv[2] not in ("1", "2") or argv[3:] not in ([], ["0"], ["1"]):
+        sys.exit("usage: flights.py designs, or flights.py sweep|generalist LANE [SEED]; "
+                 "LANE 1 or 2, SEED 0 (the default) or 1")
+    seed = int(argv[3]) if argv[3:] else START_SEED
     designs = {d["name"][-2:]: d for d in fresh_designs()}
     for n in LANES[int(argv[2])]:
         d = designs[n]
         if argv[1] == "sweep":
-            fly([SWEEP, "rigid"], d, folder("sweep", d))
+            fly([SWEEP, "rigid"], d, folder("sweep", d, seed), seed)
         else:
-            fly([flight(d)], d, folder("generalist", d))
+            fly([flight(d, seed)], d, folder("generalist", d, seed), seed)
 
 
 if __name__ == "__main__":
