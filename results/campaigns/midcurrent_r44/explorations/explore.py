@@ -80,7 +80,7 @@ def compare():
 if __name__ == "__main__":
     if sys.argv[1:] == ["compare"]:
         compare()
-    elif len(sys.argv) == 3 and sys.argv[1] in ("sweep", "fly") and sys.argv[2] in "12":
+    elif len(sys.argv) == 3 and sys.argv[1] in ("sweep", "fly") and sys.argv[2] in ("1", "2"):
         by_number = {d["name"][-2:]: d for d in designs()}
         for n in LANES[int(sys.argv[2])]:
             d = by_number[n]
