@@ -28,6 +28,8 @@ SEED, STARTS, START_SEED, MAX_DAYS = 2073, 8, 5, 365.0
 SWEEP = "strategy2:8,12,16,20,25,30,35,40,45"
 STRONG = f"equator:45:shield:45:{SHIPPED_GENERALIST}"
 LANES = {1: ("01", "04"), 2: ("02", "03")}
+TITLE = ("# Exploration after round 43 (chooses nothing): generalist42 just below the "
+         "strong-current rule")
 
 
 def designs() -> list[dict]:
@@ -60,8 +62,7 @@ def compare():
     drawn = designs()
     rows = r30.runs_of(*(folder(k, d) for k in ("sweep", "fly") for d in drawn))
     cases = [d["name"] for d in drawn if any(r["case"] == d["name"] for r in rows)]
-    out = ["# Exploration after round 43: generalist42 just below the strong-current rule", "",
-           f"Seed {START_SEED}'s {STARTS} starts, {MAX_DAYS:g} d. Chooses nothing.", ""]
+    out = [TITLE, "", f"Seed {START_SEED}'s {STARTS} starts, {MAX_DAYS:g} d.", ""]
     out += r36c.design_lines(drawn) + [""] + r36c.sweep_table(rows, cases)
     out += r30.header(("ratio to strategy 2 at best chi", "ratio to the shipped flight",
                        "strategy 2's best stable chi"))
@@ -77,16 +78,22 @@ def compare():
     print("\n".join(out))
 
 
-if __name__ == "__main__":
-    if sys.argv[1:] == ["compare"]:
+def main(argv):
+    """sweep LANE, fly LANE or compare (round 44's test.py sets this module's designs,
+    seeds and folder first)."""
+    if argv[1:] == ["compare"]:
         compare()
-    elif len(sys.argv) == 3 and sys.argv[1] in ("sweep", "fly") and sys.argv[2] in ("1", "2"):
+    elif len(argv) == 3 and argv[1] in ("sweep", "fly") and argv[2] in ("1", "2"):
         by_number = {d["name"][-2:]: d for d in designs()}
-        for n in LANES[int(sys.argv[2])]:
+        for n in LANES[int(argv[2])]:
             d = by_number[n]
-            if sys.argv[1] == "sweep":
+            if argv[1] == "sweep":
                 fly([SWEEP, "rigid"], d, folder("sweep", d))
             else:
                 fly(sorted({shipped(d), STRONG}), d, folder("fly", d))
     else:
         sys.exit("usage: explore.py sweep|fly LANE (1 or 2), or explore.py compare")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
