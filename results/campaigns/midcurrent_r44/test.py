@@ -29,6 +29,56 @@ def test_designs() -> list[dict]:
 
 explore.designs = test_designs
 
+
+def verdict() -> list[str]:
+    """PROTOCOL.md's rule over the test designs: the strong-current flight (i) has no
+    tumble, (ii) a geometric mean of median days below the shipped flight's, and (iii) is
+    no later than 1 % after strategy 2 at its best stable chi (ratio of medians) on every
+    design that has one."""
+    from scipy.stats import gmean
+
+    from campaigns.analysis import best_stable_chi
+    from campaigns.stats import policy_summary
+
+    r30 = load_round_script(HERE.parent / "imitation_r30" / "compare.py")
+    drawn = test_designs()
+    rows = r30.runs_of(*(explore.folder(k, d) for k in ("sweep", "fly") for d in drawn))
+
+    def summary(case, policy):
+        return policy_summary([r for r in rows if r["case"] == case and r["policy"] == policy])
+
+    strong, shipped, late, tumbles = [], [], [], 0
+    for d in drawn:
+        case = d["name"]
+        flown = {r["policy"] for r in rows if r["case"] == case and
+                 r["policy"].endswith("generalist42")}
+        if explore.STRONG not in flown or len(flown) != 2:
+            return [f"{case}: its flights are not complete; no verdict yet"]
+        (other,) = flown - {explore.STRONG}
+        s, o = summary(case, explore.STRONG), summary(case, other)
+        tumbles += s["tumbles"]
+        strong.append(s["days_osculating_median"] or float("inf"))
+        shipped.append(o["days_osculating_median"] or float("inf"))
+        best = best_stable_chi(rows, case)["best"]
+        if best is not None:
+            ratio = strong[-1] / summary(case, best)["days_osculating_median"]
+            if ratio > 1.01:
+                late.append(f"{case} {ratio:.3f}")
+    g_strong, g_shipped = gmean(strong), gmean(shipped)
+    passed = tumbles == 0 and g_strong < g_shipped and not late
+    return ["## The rule", "",
+            f"(i) tumbles behind the strong-current flight: {tumbles}; (ii) geometric mean of "
+            f"median days {g_strong:.2f} against the shipped flight's {g_shipped:.2f}; (iii) "
+            "later than 1 % after strategy 2 at its best chi: "
+            f"{', '.join(late) or 'none'}. The rule is "
+            + ("**adopted**." if passed else "**not adopted**."), ""]
+
+
 if __name__ == "__main__":
     explore.HERE.mkdir(exist_ok=True)
     explore.main(sys.argv)
+    if sys.argv[1:] == ["compare"]:
+        text = "\n".join(verdict())
+        with open(explore.HERE / "results.md", "a") as f:
+            f.write("\n" + text + "\n")
+        print(text)
