@@ -52,9 +52,9 @@ def verdict() -> list[str]:
         case = d["name"]
         flown = {r["policy"] for r in rows if r["case"] == case and
                  r["policy"].endswith("generalist42")}
-        if explore.STRONG not in flown or len(flown) != 2:
+        other = explore.shipped(d)  # the strong-current flight itself where chi is 45
+        if not {explore.STRONG, other} <= flown:
             return [f"{case}: its flights are not complete; no verdict yet"]
-        (other,) = flown - {explore.STRONG}
         s, o = summary(case, explore.STRONG), summary(case, other)
         tumbles += s["tumbles"]
         strong.append(s["days_osculating_median"] or float("inf"))
