@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 
+from campaigns.analysis import flight_limit
 from campaigns.designs import SYSTEM_KEYS, control_authority, is_polar_moderate_current
 from edt_gym.core.libration import ROLL_OF_PITCH_SEPARATRIX_DEG, pitch_amplitude_of_roll_deg
 from edt_gym.observation import AUTHORITY_FADE
@@ -101,3 +102,11 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
                          f"(edt-gym limits RUNS --range {low:g} {high:g})")
     check_range("limit_deg", limit_deg, *FLIGHT_LIMIT_RANGE_DEG)
     return f"equator:45:shield:{limit_deg:g}:{agent}"
+
+
+def sweep_flight(design: dict, rows, agent: str = SHIPPED_GENERALIST) -> str:
+    """``generalist_flight`` on a design (named as its case), with the limit and the peak
+    that ``campaigns.analysis.flight_limit`` reads from strategy 2's sweep rows on it over
+    the training range of limits, as ``edt-gym limits SWEEP --generalist`` reads them."""
+    limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
+    return generalist_flight(design, limit["chi_deg"], agent, limit["peak_p95_deg"])

@@ -129,3 +129,18 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     assert main(["limits", *folders, "--generalist", "--range", "8", "30"]) == 2
     assert "--generalist reads the limits in the generalist's training range, --range 8 45" \
         in capsys.readouterr().err
+
+
+def test_sweep_flight_reads_the_flight_each_held_out_campaign_flew_from_the_sweep():
+    """campaigns.flights.sweep_flight (flight_limit over 8-45 deg on strategy 2's committed
+    held-out sweeps, then generalist_flight) gives, on every held-out design, the spec
+    round 42's held-out campaign flew (its agent path cut to the shipped one)."""
+    from campaigns.flights import sweep_flight
+
+    sweeps = RESULTS / "designs32" / "sources"
+    rows = [r for f in ("designs32_baselines", "designs32_s2wide", "designs32_s2fine07")
+            for r in read_runs(sweeps / f / "runs.parquet")]
+    for design in heldout_designs():
+        n = design["name"][-2:]
+        assert sweep_flight(design, rows) == \
+            flown_spec(RESULTS / "imitation_r42" / "heldout" / f"heldout_s0_d42_{n}"), n

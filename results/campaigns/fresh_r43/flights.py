@@ -18,10 +18,9 @@ import sys
 from pathlib import Path
 
 from campaigns import CampaignSpec, run_campaign
-from campaigns.analysis import flight_limit
 from campaigns.designs import design_case, draw_designs
 from campaigns.engine import read_runs
-from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST, generalist_flight
+from campaigns.flights import sweep_flight
 
 HERE = Path(__file__).parent
 FRESH_SEED = 2072
@@ -55,10 +54,7 @@ def fly(policies, design, out, seed):
 
 def flight(design, seed: int = START_SEED) -> str:
     """The shipped flight on the design, read from its sweep from seed's starts."""
-    rows = read_runs(folder("sweep", design, seed) / "runs.parquet")
-    limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
-    return generalist_flight(design, limit["chi_deg"], SHIPPED_GENERALIST,
-                             limit["peak_p95_deg"])
+    return sweep_flight(design, read_runs(folder("sweep", design, seed) / "runs.parquet"))
 
 
 def main(argv):

@@ -14,10 +14,9 @@ import sys
 from pathlib import Path
 
 from campaigns import CampaignSpec, run_campaign
-from campaigns.analysis import flight_limit
 from campaigns.designs import design_case, heldout_designs
 from campaigns.engine import read_runs
-from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, generalist_flight
+from campaigns.flights import sweep_flight
 
 HERE = Path(__file__).parent
 SWEEPS = HERE.parent / "designs32" / "sources"
@@ -36,8 +35,7 @@ def sweep_rows() -> list[dict]:
 
 
 def flight(design, rows) -> str:
-    lim = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
-    return generalist_flight(design, lim["chi_deg"], CANDIDATE, lim["peak_p95_deg"])
+    return sweep_flight(design, rows, CANDIDATE)
 
 
 if __name__ == "__main__":

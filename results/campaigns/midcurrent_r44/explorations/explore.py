@@ -17,10 +17,10 @@ import sys
 from pathlib import Path
 
 from campaigns import CampaignSpec, run_campaign
-from campaigns.analysis import best_stable_chi, flight_limit
+from campaigns.analysis import best_stable_chi
 from campaigns.designs import design_case, draw_designs
 from campaigns.engine import read_runs
-from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST, generalist_flight
+from campaigns.flights import SHIPPED_GENERALIST, sweep_flight
 from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
@@ -51,9 +51,7 @@ def fly(policies, d, out):
 
 
 def shipped(d) -> str:
-    rows = read_runs(folder("sweep", d) / "runs.parquet")
-    limit = flight_limit(rows, d["name"], *FLIGHT_LIMIT_RANGE_DEG)
-    return generalist_flight(d, limit["chi_deg"], SHIPPED_GENERALIST, limit["peak_p95_deg"])
+    return sweep_flight(d, read_runs(folder("sweep", d) / "runs.parquet"))
 
 
 def compare():
