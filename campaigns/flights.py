@@ -2,10 +2,10 @@
 
 Each rule was fixed before the held-out flights that followed it:
 
-- C_u I_max >= ``STRONG_CURRENT_AUTHORITY`` (the switch's cap at 30 deg is then the
-  training's high-authority one), and the paper's own system, where it was validated so
-  (validation rounds 14-19): behind chi 45, with the cap at 45 within 30 deg of the
-  equator, ``equator:45:shield:45:AGENT``;
+- C_u I_max >= ``STRONG_CURRENT_AUTHORITY`` (1, where the training's high-authority cap
+  begins to fade in; 2, where it is whole, until round 44,
+  ``results/campaigns/midcurrent_r44/PROTOCOL.md``): behind chi 45, with the cap at 45
+  within 30 deg of the equator, ``equator:45:shield:45:AGENT``;
 - the near-polar moderate-current class (``campaigns.designs.is_polar_moderate_current``):
   behind chi 45 with the energy cap at a pure roll's energy of amplitude P -
   ``POLAR_CAP_MARGIN_DEG``, P strategy 2's p95 peak libration on the design (the peak of its
@@ -15,6 +15,9 @@ Each rule was fixed before the held-out flights that followed it:
   behind a cap the roll rides at the cap's energy. Round 34's fixed cap at 35 kept the peak
   low and cost the time where strategy 2 flies wider (held-out 07: 1.153 of its time), and
   round 36's P + 2 left the peak 1.5-4 deg below strategy 2's where P is large;
+- the paper's own system (C_u I_max 0.88): behind chi 45 with the training's caps lifted,
+  ``PAPER_SYSTEM_FLIGHT`` (round 42; behind chi 45 and the equator cap from validation
+  rounds 14-19 to round 42);
 - elsewhere: behind strategy 2's fastest stable chi on the design within the agent's
   training range of limits (``FLIGHT_LIMIT_RANGE_DEG``; round 4, and round 28 on a sweep
   widened until that chi is bracketed), which ``edt-gym limits RUNS --range 8 45`` reads
@@ -37,8 +40,11 @@ PAPER_SYSTEM_FLIGHT = "cap:89:shield:45"
 generalist42, which reverses where the hinge 40 specialist does (rounds 40-41): behind it
 that network flies the paper's validation cases at hinge 40's peak, where behind the caps
 it was cut 6.5-8.1 % of the time (generalist39 behind it rides 15 deg higher)."""
-STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[1]
-"""C_u I_max from which the switch's high-authority cap is whole (2)."""
+STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[0]
+"""C_u I_max from which the strong-current flight is flown (1: where the switch's
+high-authority cap begins to fade in). Round 44 moved it from 2 (where that cap is whole):
+on designs with C_u I_max in [1, 2) behind strategy 2's own chi the generalist only matched
+strategy 2 (round 43's fresh 02) or was later (the midcurrent exploration's 01, 1.070)."""
 POLAR_CAP_MARGIN_DEG = 1.0
 """[deg] the polar class's cap is a roll's energy this far below strategy 2's p95 peak: the
 smallest margin of 0.5-2 at which generalist31's p95 peak stayed below strategy 2's on all

@@ -129,3 +129,23 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     assert main(["limits", *folders, "--generalist", "--range", "8", "30"]) == 2
     assert "--generalist reads the limits in the generalist's training range, --range 8 45" \
         in capsys.readouterr().err
+
+
+def test_designs_from_c_u_i_max_1_fly_the_strong_current_flight_without_a_limit():
+    """Round 44's rule: from C_u I_max 1 (not 2) the strong-current flight, which needs no
+    limit; below it (and off the paper's system and the polar class) a limit is needed. The
+    designs are the midcurrent exploration's (C_u I_max 1.02-1.89) and one with its current
+    scaled to C_u I_max 0.95 (C_u I_max is proportional to I_max)."""
+    from campaigns.designs import control_authority, draw_designs
+    from campaigns.flights import STRONG_CURRENT_AUTHORITY
+
+    assert STRONG_CURRENT_AUTHORITY == 1.0
+    drawn = draw_designs(4, 2073, keep=lambda d: 1.0 <= d["control_authority"] < 2.0)
+    for design in drawn:
+        assert generalist_flight(design) == f"equator:45:shield:45:{SHIPPED_GENERALIST}"
+    below = dict(drawn[0])
+    below["max_current"] *= 0.95 / control_authority(below)
+    assert control_authority(below) == pytest.approx(0.95)
+    with pytest.raises(ValueError, match=r"C_u I_max 0.95, below 1,"):
+        generalist_flight(below)
+    assert generalist_flight(below, 20) == f"equator:45:shield:20:{SHIPPED_GENERALIST}"
