@@ -3,8 +3,8 @@
 Each rule was fixed before the held-out flights that followed it:
 
 - C_u I_max >= ``STRONG_CURRENT_AUTHORITY`` (1, where the training's high-authority cap
-  begins to fade in; 2, where it is whole, until round 44,
-  ``results/campaigns/midcurrent_r44/PROTOCOL.md``): behind chi 45, with the cap at 45
+  begins to fade in, from round 45, ``results/campaigns/midcurrent_r45/PROTOCOL.md``; 2,
+  where it is whole, until then): behind chi 45, with the cap at 45
   within 30 deg of the equator, ``equator:45:shield:45:AGENT``;
 - the near-polar moderate-current class (``campaigns.designs.is_polar_moderate_current``):
   behind chi 45 with the energy cap at a pure roll's energy of amplitude P -
@@ -43,9 +43,12 @@ that network flies the paper's validation cases at hinge 40's peak, where behind
 it was cut 6.5-8.1 % of the time (generalist39 behind it rides 15 deg higher)."""
 STRONG_CURRENT_AUTHORITY = AUTHORITY_FADE[0]
 """C_u I_max from which the strong-current flight is flown (1: where the switch's
-high-authority cap begins to fade in). Round 44 moved it from 2 (where that cap is whole):
+high-authority cap begins to fade in). Round 45 moved it from 2 (where that cap is whole):
 on designs with C_u I_max in [1, 2) behind strategy 2's own chi the generalist only matched
-strategy 2 (round 43's fresh 02) or was later (the midcurrent exploration's 01, 1.070)."""
+strategy 2 (round 43's fresh 02) or was later (round 44's test 01, 1.170)."""
+STRONG_CURRENT_AUTHORITY_TO_ROUND_44 = AUTHORITY_FADE[1]
+"""The threshold rounds 4-44 flew by (2), which the scripts of rounds 43-45 pass to
+``generalist_flight`` so that their committed campaigns keep the flight they flew."""
 POLAR_CAP_MARGIN_DEG = 1.0
 """[deg] the polar class's cap is a roll's energy this far below strategy 2's p95 peak: the
 smallest margin of 0.5-2 at which generalist31's p95 peak stayed below strategy 2's on all
@@ -74,17 +77,21 @@ def polar_cap_deg(strategy2_peak_deg: float) -> float:
 
 def generalist_flight(design: dict, limit_deg: float | None = None,
                       agent: str = SHIPPED_GENERALIST,
-                      strategy2_peak_deg: float | None = None) -> str:
+                      strategy2_peak_deg: float | None = None,
+                      strong_current_authority: float = STRONG_CURRENT_AUTHORITY) -> str:
     """The spec to fly ``agent`` (the shipped generalist) behind on ``design`` (a dict with
     ``SYSTEM_KEYS`` and ``inclination_deg``, as ``campaigns.designs`` draws them).
     ``limit_deg``, strategy 2's fastest stable chi on the design, is needed (and only
     used) where neither the strong-current nor the polar rule applies;
     ``strategy2_peak_deg``, the p95 peak libration of strategy 2 at that chi, on the polar
-    class only."""
+    class only; ``strong_current_authority``, the C_u I_max from which the strong-current
+    flight is flown (a round that ran under an earlier rule passes that rule's)."""
     missing = [k for k in (*SYSTEM_KEYS, "inclination_deg") if k not in design]
     if missing:
         raise ValueError(f"design lacks {', '.join(missing)}; valid: a dict with "
                          f"{', '.join(SYSTEM_KEYS)} and inclination_deg")
+    check_range("strong_current_authority", strong_current_authority, AUTHORITY_FADE[0],
+                AUTHORITY_FADE[1])
     authority = control_authority(design)
     if is_polar_moderate_current({**design, "control_authority": authority}):
         if strategy2_peak_deg is None:
@@ -97,12 +104,12 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
         return f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
     if is_paper_system(design):
         return f"{PAPER_SYSTEM_FLIGHT}:{agent}"
-    if authority >= STRONG_CURRENT_AUTHORITY:
+    if authority >= strong_current_authority:
         return f"equator:45:shield:45:{agent}"
     if limit_deg is None:
         low, high = FLIGHT_LIMIT_RANGE_DEG
         raise ValueError(f"limit_deg is needed on this design (C_u I_max {authority:.3g}, "
-                         f"below {STRONG_CURRENT_AUTHORITY:g}, inclination "
+                         f"below {strong_current_authority:g}, inclination "
                          f"{design['inclination_deg']:g} deg, not the polar class): strategy "
                          f"2's fastest stable chi on it, in [{low:g}, {high:g}] deg "
                          f"(edt-gym limits RUNS --range {low:g} {high:g})")
@@ -110,9 +117,11 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
     return f"equator:45:shield:{limit_deg:g}:{agent}"
 
 
-def sweep_flight(design: dict, rows, agent: str = SHIPPED_GENERALIST) -> str:
+def sweep_flight(design: dict, rows, agent: str = SHIPPED_GENERALIST,
+                 strong_current_authority: float = STRONG_CURRENT_AUTHORITY) -> str:
     """``generalist_flight`` on a design (named as its case), with the limit and the peak
     that ``campaigns.analysis.flight_limit`` reads from strategy 2's sweep rows on it over
     the training range of limits, as ``edt-gym limits SWEEP --generalist`` reads them."""
     limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
-    return generalist_flight(design, limit["chi_deg"], agent, limit["peak_p95_deg"])
+    return generalist_flight(design, limit["chi_deg"], agent, limit["peak_p95_deg"],
+                             strong_current_authority)

@@ -164,3 +164,38 @@ def test_designs_from_c_u_i_max_1_fly_the_strong_current_flight_without_a_limit(
     with pytest.raises(ValueError, match=r"C_u I_max 0.95, below 1,"):
         generalist_flight(below)
     assert generalist_flight(below, 20) == f"equator:45:shield:20:{SHIPPED_GENERALIST}"
+
+
+def test_rounds_43_and_44_scripts_keep_the_flights_their_committed_campaigns_flew():
+    """The scripts of rounds 43-45 read the shipped flight with the strong-current rule of
+    their time (from C_u I_max 2, ``STRONG_CURRENT_AUTHORITY_TO_ROUND_44``): on every design
+    of round 43 (both seeds' sweeps) and of round 44 (exploration and test) it is the flight
+    the committed campaign flew; fresh 02 (C_u I_max 1.89) flew behind strategy 2's chi 8,
+    which today's rule replaces by the strong-current flight."""
+    from campaigns.flights import STRONG_CURRENT_AUTHORITY_TO_ROUND_44
+    from campaigns.round_scripts import load_round_script
+
+    r43 = load_round_script(RESULTS / "fresh_r43" / "flights.py")
+    for seed in (0, 1):
+        for design in r43.fresh_designs():
+            flown = json.loads((r43.folder("generalist", design, seed) / "campaign.json")
+                               .read_text())["policies"]
+            assert [r43.flight(design, seed)] == flown, (design["name"], seed)
+            if design["name"] == "fresh 02":
+                assert flown == [f"equator:45:shield:8:{SHIPPED_GENERALIST}"]
+                assert generalist_flight(design, 8) == \
+                    f"equator:45:shield:45:{SHIPPED_GENERALIST}"
+    for script in ("explorations/explore.py", "test.py"):
+        module = load_round_script(RESULTS / "midcurrent_r44" / script)
+        explore = getattr(module, "explore", module)
+        for design in explore.designs():
+            flown = json.loads((explore.folder("fly", design) / "campaign.json")
+                               .read_text())["policies"]
+            assert sorted({explore.shipped(design), explore.STRONG}) == flown, design["name"]
+    design = r43.fresh_designs()[1]
+    assert generalist_flight(design, 8, strong_current_authority=2) == \
+        f"equator:45:shield:8:{SHIPPED_GENERALIST}"
+    assert STRONG_CURRENT_AUTHORITY_TO_ROUND_44 == 2.0
+    with pytest.raises(ValueError, match=r"strong_current_authority = 0.5 is outside the "
+                                         r"valid range \[1.0, 2.0\]"):
+        generalist_flight(design, 8, strong_current_authority=0.5)
