@@ -166,12 +166,12 @@ def test_designs_from_c_u_i_max_1_fly_the_strong_current_flight_without_a_limit(
     assert generalist_flight(below, 20) == f"equator:45:shield:20:{SHIPPED_GENERALIST}"
 
 
-def test_rounds_43_and_44_scripts_keep_the_flights_their_committed_campaigns_flew():
+def test_rounds_43_to_45_scripts_keep_the_flights_their_committed_campaigns_flew():
     """The scripts of rounds 43-45 read the shipped flight with the strong-current rule of
     their time (from C_u I_max 2, ``STRONG_CURRENT_AUTHORITY_TO_ROUND_44``): on every design
-    of round 43 (both seeds' sweeps) and of round 44 (exploration and test) it is the flight
-    the committed campaign flew; fresh 02 (C_u I_max 1.89) flew behind strategy 2's chi 8,
-    which today's rule replaces by the strong-current flight."""
+    of round 43 (both seeds' sweeps), round 44 (exploration and test) and round 45's test
+    it is the flight the committed campaign flew; fresh 02 (C_u I_max 1.89) flew behind
+    strategy 2's chi 8, which today's rule replaces by the strong-current flight."""
     from campaigns.flights import STRONG_CURRENT_AUTHORITY_TO_ROUND_44
     from campaigns.round_scripts import load_round_script
 
@@ -185,8 +185,9 @@ def test_rounds_43_and_44_scripts_keep_the_flights_their_committed_campaigns_fle
                 assert flown == [f"equator:45:shield:8:{SHIPPED_GENERALIST}"]
                 assert generalist_flight(design, 8) == \
                     f"equator:45:shield:45:{SHIPPED_GENERALIST}"
-    for script in ("explorations/explore.py", "test.py"):
-        module = load_round_script(RESULTS / "midcurrent_r44" / script)
+    for script in ("midcurrent_r44/explorations/explore.py", "midcurrent_r44/test.py",
+                   "midcurrent_r45/test.py"):
+        module = load_round_script(RESULTS / script)
         explore = getattr(module, "explore", module)
         for design in explore.designs():
             flown = json.loads((explore.folder("fly", design) / "campaign.json")
