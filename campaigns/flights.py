@@ -4,8 +4,12 @@ Each rule was fixed before the held-out flights that followed it:
 
 - C_u I_max >= ``STRONG_CURRENT_AUTHORITY`` (1, where the training's high-authority cap
   begins to fade in, from round 45, ``results/campaigns/midcurrent_r45/PROTOCOL.md``; 2,
-  where it is whole, until then): behind chi 45, with the cap at 45
-  within 30 deg of the equator, ``equator:45:shield:45:AGENT``;
+  where it is whole, until then), where strategy 2 has a fastest stable chi on the design
+  with p95 peak P: behind chi 45 with the energy cap at P - ``PEAK_CAP_MARGIN_DEG``
+  everywhere, ``cap:C:shield:45:AGENT`` (round 46,
+  ``results/campaigns/peakcap_r46/PROTOCOL.md``); where it has none, and everywhere with
+  C_u I_max >= 1 until round 46, the strong-current flight: behind chi 45, with the cap at
+  45 within 30 deg of the equator, ``equator:45:shield:45:AGENT``;
 - the near-polar moderate-current class (``campaigns.designs.is_polar_moderate_current``):
   behind chi 45 with the energy cap at a pure roll's energy of amplitude P -
   ``POLAR_CAP_MARGIN_DEG``, P strategy 2's p95 peak libration on the design (the peak of its
@@ -47,8 +51,16 @@ high-authority cap begins to fade in). Round 45 moved it from 2 (where that cap 
 on designs with C_u I_max in [1, 2) behind strategy 2's own chi the generalist only matched
 strategy 2 (round 43's fresh 02) or was later (round 44's test 01, 1.170)."""
 STRONG_CURRENT_AUTHORITY_TO_ROUND_44 = AUTHORITY_FADE[1]
-"""The threshold rounds 4-44 flew by (2), which the scripts of rounds 43-45 pass to
-``generalist_flight`` so that their committed campaigns keep the flight they flew."""
+"""The threshold rounds 4-44 flew by (2)."""
+PEAK_CAP_MARGIN_DEG = 3.0
+"""[deg] from round 46 a strong-current design with a stable chi flies behind the energy cap
+this far below strategy 2's p95 peak P there: on round 46's exploration the smallest of 3, 6
+and 12, and the fastest, with every p95 peak below strategy 2's."""
+RULES_ROUND = 46
+"""The round of the latest rules. ``generalist_flight(..., rules_round=R)`` applies the rules
+as they stood in round R (42, when generalist42 shipped, to this): a committed round script
+passes its own round, so that its campaigns keep the flights they flew."""
+RULES_ROUND_RANGE = (42, RULES_ROUND)
 POLAR_CAP_MARGIN_DEG = 1.0
 """[deg] the polar class's cap is a roll's energy this far below strategy 2's p95 peak: the
 smallest margin of 0.5-2 at which generalist31's p95 peak stayed below strategy 2's on all
@@ -75,23 +87,39 @@ def polar_cap_deg(strategy2_peak_deg: float) -> float:
     return round(pitch_amplitude_of_roll_deg(strategy2_peak_deg - POLAR_CAP_MARGIN_DEG), 1)
 
 
+PEAK_CAP_RANGE_DEG = (PEAK_CAP_MARGIN_DEG + 5.0, 90.0)
+"""[deg] strategy 2's p95 peaks the strong-current cap is defined for (a cap of 5-87 deg)."""
+
+
+def peak_cap_deg(strategy2_peak_deg: float) -> float:
+    """[deg, to 0.1] the strong-current cap for strategy 2's p95 peak on the design (round
+    46): that peak less ``PEAK_CAP_MARGIN_DEG``."""
+    check_range("strategy2_peak_deg", strategy2_peak_deg, *PEAK_CAP_RANGE_DEG)
+    return round(strategy2_peak_deg - PEAK_CAP_MARGIN_DEG, 1)
+
+
 def generalist_flight(design: dict, limit_deg: float | None = None,
                       agent: str = SHIPPED_GENERALIST,
                       strategy2_peak_deg: float | None = None,
-                      strong_current_authority: float = STRONG_CURRENT_AUTHORITY) -> str:
+                      rules_round: int = RULES_ROUND) -> str:
     """The spec to fly ``agent`` (the shipped generalist) behind on ``design`` (a dict with
     ``SYSTEM_KEYS`` and ``inclination_deg``, as ``campaigns.designs`` draws them).
     ``limit_deg``, strategy 2's fastest stable chi on the design, is needed (and only
     used) where neither the strong-current nor the polar rule applies;
     ``strategy2_peak_deg``, the p95 peak libration of strategy 2 at that chi, on the polar
-    class only; ``strong_current_authority``, the C_u I_max from which the strong-current
-    flight is flown (a round that ran under an earlier rule passes that rule's)."""
+    class and (from round 46) the strong-current designs, where None says that strategy 2
+    has no stable chi on the design; ``rules_round``, the round whose rules to apply
+    (``RULES_ROUND_RANGE``)."""
     missing = [k for k in (*SYSTEM_KEYS, "inclination_deg") if k not in design]
     if missing:
         raise ValueError(f"design lacks {', '.join(missing)}; valid: a dict with "
                          f"{', '.join(SYSTEM_KEYS)} and inclination_deg")
-    check_range("strong_current_authority", strong_current_authority, AUTHORITY_FADE[0],
-                AUTHORITY_FADE[1])
+    low_round, high_round = RULES_ROUND_RANGE
+    if not isinstance(rules_round, int) or not low_round <= rules_round <= high_round:
+        raise ValueError(f"rules_round = {rules_round!r} is outside the valid range "
+                         f"[{low_round}, {high_round}] (the rounds since generalist42 shipped)")
+    strong_current_authority = (STRONG_CURRENT_AUTHORITY if rules_round >= 45
+                                else STRONG_CURRENT_AUTHORITY_TO_ROUND_44)
     authority = control_authority(design)
     if is_polar_moderate_current({**design, "control_authority": authority}):
         if strategy2_peak_deg is None:
@@ -105,6 +133,8 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
     if is_paper_system(design):
         return f"{PAPER_SYSTEM_FLIGHT}:{agent}"
     if authority >= strong_current_authority:
+        if rules_round >= 46 and strategy2_peak_deg is not None:
+            return f"cap:{peak_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
         return f"equator:45:shield:45:{agent}"
     if limit_deg is None:
         low, high = FLIGHT_LIMIT_RANGE_DEG
@@ -118,10 +148,10 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
 
 
 def sweep_flight(design: dict, rows, agent: str = SHIPPED_GENERALIST,
-                 strong_current_authority: float = STRONG_CURRENT_AUTHORITY) -> str:
+                 rules_round: int = RULES_ROUND) -> str:
     """``generalist_flight`` on a design (named as its case), with the limit and the peak
     that ``campaigns.analysis.flight_limit`` reads from strategy 2's sweep rows on it over
     the training range of limits, as ``edt-gym limits SWEEP --generalist`` reads them."""
     limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
     return generalist_flight(design, limit["chi_deg"], agent, limit["peak_p95_deg"],
-                             strong_current_authority)
+                             rules_round)

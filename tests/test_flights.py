@@ -20,6 +20,14 @@ ROUND38_AGENT = "results/agents/generalist31"
 """The agent round 38's validation and test campaigns flew."""
 
 
+def shipping_campaign(n: str, seed: int = 0):
+    """The held-out campaign that flew design n behind today's rules: round 46's for 10
+    (the one its cap at strategy 2's peak changed), round 42's for the others."""
+    if n == "10":
+        return RESULTS / "peakcap_r46" / "heldout" / f"heldout_s{seed}_d46_10"
+    return RESULTS / "imitation_r42" / "heldout" / f"heldout_s{seed}_d42_{n}"
+
+
 def flown_spec(folder) -> str:
     """The one policy of a committed campaign, its agent path cut to the shipped one."""
     (policy,) = json.loads((folder / "campaign.json").read_text())["policies"]
@@ -28,7 +36,10 @@ def flown_spec(folder) -> str:
 
 
 def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
-    """Strong-current designs (04, 05, 08, 10) need no limit; the polar class (07) takes
+    """Strong-current designs where strategy 2 has no stable chi (04, 05, 08) need no limit
+    or peak; 10, where it has one (chi 8 on the committed sweeps, p95 peak 69.7 deg), flies
+    behind the cap 3 deg below that peak as round 46 flew it, and by round 45's rules behind
+    the equator cap as round 42 did; the polar class (07) takes
     strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
     sweep) and flies behind the cap at a roll's energy of 36.1 deg (asin(sqrt(4/3) sin 36.1
     deg) = 42.9), as round 42's held-out 07 was flown; the
@@ -36,7 +47,16 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
     it, and without it the error names limit_deg and its range."""
     for design in heldout_designs():
         n = design["name"][-2:]
-        flown = flown_spec(RESULTS / "imitation_r42" / "heldout" / f"heldout_s0_d42_{n}")
+        flown = flown_spec(shipping_campaign(n))
+        if n == "10":
+            for seed in (0, 1):
+                assert flown_spec(shipping_campaign(n, seed)) == \
+                    f"cap:66.7:shield:45:{SHIPPED_GENERALIST}"
+            assert generalist_flight(design, strategy2_peak_deg=69.7) == flown
+            assert generalist_flight(design, strategy2_peak_deg=69.7, rules_round=45) == \
+                flown_spec(RESULTS / "imitation_r42" / "heldout" / "heldout_s0_d42_10") == \
+                f"equator:45:shield:45:{SHIPPED_GENERALIST}"
+            continue
         if n == "07":
             sweep = RESULTS / "designs32" / "sources" / "designs32_s2fine07" / "runs.parquet"
             peak = best_chi_peak(read_runs(sweep), "design 07")
@@ -49,7 +69,7 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
             with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\[1, 61\)"):
                 generalist_flight(design)
             continue
-        if n in ("04", "05", "08", "10"):
+        if n in ("04", "05", "08"):
             assert generalist_flight(design) == flown
             continue
         limit = float(flown.split(":")[3])
@@ -124,8 +144,7 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     assert len(printed) == 12
     for design in heldout_designs():
         n = design["name"][-2:]
-        folder = RESULTS / "imitation_r42" / "heldout" / f"heldout_s0_d42_{n}"
-        assert printed[design["name"]] == flown_spec(folder), n
+        assert printed[design["name"]] == flown_spec(shipping_campaign(n)), n
     assert main(["limits", *folders, "--generalist", "--range", "8", "30"]) == 2
     assert "--generalist reads the limits in the generalist's training range, --range 8 45" \
         in capsys.readouterr().err
@@ -134,7 +153,7 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
 def test_sweep_flight_reads_the_flight_each_held_out_campaign_flew_from_the_sweep():
     """campaigns.flights.sweep_flight (flight_limit over 8-45 deg on strategy 2's committed
     held-out sweeps, then generalist_flight) gives, on every held-out design, the spec
-    round 42's held-out campaign flew (its agent path cut to the shipped one)."""
+    held-out campaign flew behind today's rules (its agent path cut to the shipped one)."""
     from campaigns.flights import sweep_flight
 
     sweeps = RESULTS / "designs32" / "sources"
@@ -142,8 +161,7 @@ def test_sweep_flight_reads_the_flight_each_held_out_campaign_flew_from_the_swee
             for r in read_runs(sweeps / f / "runs.parquet")]
     for design in heldout_designs():
         n = design["name"][-2:]
-        assert sweep_flight(design, rows) == \
-            flown_spec(RESULTS / "imitation_r42" / "heldout" / f"heldout_s0_d42_{n}"), n
+        assert sweep_flight(design, rows) == flown_spec(shipping_campaign(n)), n
 
 
 def test_designs_from_c_u_i_max_1_fly_the_strong_current_flight_without_a_limit():
@@ -167,12 +185,11 @@ def test_designs_from_c_u_i_max_1_fly_the_strong_current_flight_without_a_limit(
 
 
 def test_rounds_43_to_45_scripts_keep_the_flights_their_committed_campaigns_flew():
-    """The scripts of rounds 43-45 read the shipped flight with the strong-current rule of
-    their time (from C_u I_max 2, ``STRONG_CURRENT_AUTHORITY_TO_ROUND_44``): on every design
+    """The scripts of rounds 43-45 read the shipped flight by the rules of their time
+    (``rules_round``; until round 44 the strong-current flight from C_u I_max 2): on every design
     of round 43 (both seeds' sweeps), round 44 (exploration and test) and round 45's test
     it is the flight the committed campaign flew; fresh 02 (C_u I_max 1.89) flew behind
     strategy 2's chi 8, which today's rule replaces by the strong-current flight."""
-    from campaigns.flights import STRONG_CURRENT_AUTHORITY_TO_ROUND_44
     from campaigns.round_scripts import load_round_script
 
     r43 = load_round_script(RESULTS / "fresh_r43" / "flights.py")
@@ -194,9 +211,39 @@ def test_rounds_43_to_45_scripts_keep_the_flights_their_committed_campaigns_flew
                                .read_text())["policies"]
             assert sorted({explore.shipped(design), explore.STRONG}) == flown, design["name"]
     design = r43.fresh_designs()[1]
-    assert generalist_flight(design, 8, strong_current_authority=2) == \
+    assert generalist_flight(design, 8, rules_round=44) == \
         f"equator:45:shield:8:{SHIPPED_GENERALIST}"
-    assert STRONG_CURRENT_AUTHORITY_TO_ROUND_44 == 2.0
-    with pytest.raises(ValueError, match=r"strong_current_authority = 0.5 is outside the "
-                                         r"valid range \[1.0, 2.0\]"):
-        generalist_flight(design, 8, strong_current_authority=0.5)
+    for bad in (41, 47, 45.0):
+        with pytest.raises(ValueError, match=r"rules_round = .* is outside the valid range "
+                                             r"\[42, 46\]"):
+            generalist_flight(design, 8, rules_round=bad)
+
+
+def test_strong_current_designs_with_a_stable_chi_fly_the_cap_round_46_tested():
+    """Round 46's rule: on each of its test designs (C_u I_max 1.0-3.9) the flight read from
+    strategy 2's committed sweep is the cap 3 deg below strategy 2's p95 peak where the
+    sweep has a stable chi, as the test flew it, and the strong-current flight where it has
+    none; a peak that would put the cap outside 5-87 deg is refused by name."""
+    from campaigns.flights import PEAK_CAP_MARGIN_DEG, peak_cap_deg, sweep_flight
+    from campaigns.round_scripts import load_round_script
+
+    assert PEAK_CAP_MARGIN_DEG == 3.0
+    r46 = load_round_script(RESULTS / "peakcap_r46" / "test.py")
+    explore = r46.explore
+    capped = 0
+    for design in r46.test_designs():
+        rows = read_runs(explore.folder("sweep", design) / "runs.parquet")
+        flown = json.loads((explore.folder("fly", design) / "campaign.json")
+                           .read_text())["policies"]
+        flight = sweep_flight(design, rows)
+        assert flight in flown, design["name"]
+        assert sweep_flight(design, rows, rules_round=45) == explore.STRONG
+        if flight != explore.STRONG:
+            capped += 1
+            assert flight == explore.peak_caps(design)[0]
+            peak = best_chi_peak(rows, design["name"])
+            assert flight == f"cap:{peak_cap_deg(peak):g}:shield:45:{SHIPPED_GENERALIST}"
+    assert capped >= 1
+    for bad in (7.9, 90.5, float("nan")):
+        with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[8.0, 90.0\]"):
+            peak_cap_deg(bad)

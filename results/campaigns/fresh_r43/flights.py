@@ -20,7 +20,7 @@ from pathlib import Path
 from campaigns import CampaignSpec, run_campaign
 from campaigns.designs import design_case, draw_designs
 from campaigns.engine import read_runs
-from campaigns.flights import STRONG_CURRENT_AUTHORITY_TO_ROUND_44, sweep_flight
+from campaigns.flights import sweep_flight
 
 HERE = Path(__file__).parent
 FRESH_SEED = 2072
@@ -53,10 +53,10 @@ def fly(policies, design, out, seed):
 
 
 def flight(design, seed: int = START_SEED) -> str:
-    """The flight shipped when round 43 ran (the strong-current rule from C_u I_max 2), read
-    from the design's sweep from seed's starts."""
+    """The flight shipped when round 43 ran (its rules), read from the design's sweep from
+    seed's starts."""
     return sweep_flight(design, read_runs(folder("sweep", design, seed) / "runs.parquet"),
-                        strong_current_authority=STRONG_CURRENT_AUTHORITY_TO_ROUND_44)
+                        rules_round=43)
 
 
 def main(argv):

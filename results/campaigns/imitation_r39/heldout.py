@@ -35,7 +35,9 @@ def sweep_rows() -> list[dict]:
 
 
 def flight(design, rows) -> str:
-    return sweep_flight(design, rows, CANDIDATE)
+    """The flight its held-out campaigns flew: by the rules of round 42, the earliest that
+    ``campaigns.flights`` keeps, which fly each held-out design as round 39's did."""
+    return sweep_flight(design, rows, CANDIDATE, rules_round=42)
 
 
 if __name__ == "__main__":

@@ -20,7 +20,7 @@ from campaigns import CampaignSpec, run_campaign
 from campaigns.analysis import best_stable_chi
 from campaigns.designs import design_case, draw_designs
 from campaigns.engine import read_runs
-from campaigns.flights import SHIPPED_GENERALIST, STRONG_CURRENT_AUTHORITY_TO_ROUND_44, sweep_flight
+from campaigns.flights import SHIPPED_GENERALIST, sweep_flight
 from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
@@ -51,10 +51,9 @@ def fly(policies, d, out):
 
 
 def shipped(d) -> str:
-    """The flight shipped when rounds 44 and 45 ran (the strong-current rule from C_u I_max
-    2), read from the design's sweep."""
-    return sweep_flight(d, read_runs(folder("sweep", d) / "runs.parquet"),
-                        strong_current_authority=STRONG_CURRENT_AUTHORITY_TO_ROUND_44)
+    """The flight shipped when rounds 44 and 45 ran (round 44's rules: the strong-current
+    flight from C_u I_max 2), read from the design's sweep."""
+    return sweep_flight(d, read_runs(folder("sweep", d) / "runs.parquet"), rules_round=44)
 
 
 def compare():
