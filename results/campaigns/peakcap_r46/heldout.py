@@ -49,7 +49,9 @@ def compare():
     case = design()["name"]
     out = ["# Round 46's held-out flights: held-out 10 behind the cap at strategy 2's peak", "",
            "Written by heldout.py from the committed run tables; K = 32 paired starts from "
-           "each seed, 365 d. Strategy 2's sweeps are seed 0's only.", ""]
+           "each seed, 365 d. Strategy 2's sweeps are seed 0's only. Round 42's flight names "
+           "the candidate path it flew, ppo-dagger41r1-seed0, of which "
+           "results/agents/generalist42 is a byte copy.", ""]
     for seed in (0, 1):
         rows = r30.runs_of(*([*r30.SWEEP_FOLDERS] if seed == 0 else []), round42(seed),
                            folder(seed))
