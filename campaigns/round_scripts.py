@@ -20,3 +20,17 @@ def load_round_script(path, name: str | None = None) -> ModuleType:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def run_round_test(argv, explore: ModuleType, verdict) -> str | None:
+    """A round test's command line (rounds 44-46): ``explore.main(argv)`` (sweep LANE, fly
+    LANE or compare, into ``explore.HERE``); after compare, the lines of ``verdict()``
+    appended to the results.md that compare wrote, and returned as one text to print."""
+    Path(explore.HERE).mkdir(exist_ok=True)
+    explore.main(argv)
+    if argv[1:] != ["compare"]:
+        return None
+    text = "\n".join(verdict())
+    with open(Path(explore.HERE) / "results.md", "a") as f:
+        f.write("\n" + text + "\n")
+    return text

@@ -19,3 +19,26 @@ def test_a_round_script_loads_as_a_module_without_running_its_main(tmp_path):
     assert load_round_script(script, "other").__name__ == "other"
     with pytest.raises(ValueError, match="round script .*missing.py does not exist"):
         load_round_script(round_dir / "missing.py")
+
+
+def test_a_round_test_appends_its_verdict_to_the_results_compare_wrote(tmp_path):
+    """run_round_test: the exploration's main runs on every command; only after compare
+    are the verdict's lines appended to results.md (after a blank line) and returned."""
+    from types import SimpleNamespace
+
+    from campaigns.round_scripts import run_round_test
+
+    calls = []
+
+    def main(argv):
+        calls.append(argv[1:])
+        if argv[1:] == ["compare"]:
+            (explore.HERE / "results.md").write_text("# table\n")
+
+    explore = SimpleNamespace(HERE=tmp_path / "test", main=main)
+    assert run_round_test(["test.py", "sweep", "1"], explore, lambda: ["never"]) is None
+    assert (tmp_path / "test").is_dir() and not (tmp_path / "test" / "results.md").exists()
+    text = run_round_test(["test.py", "compare"], explore, lambda: ["## The rule", "adopted"])
+    assert text == "## The rule\nadopted"
+    assert (tmp_path / "test" / "results.md").read_text() == "# table\n\n## The rule\nadopted\n"
+    assert calls == [["sweep", "1"], ["compare"]]

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from campaigns.designs import draw_designs
-from campaigns.round_scripts import load_round_script
+from campaigns.round_scripts import load_round_script, run_round_test
 
 HERE = Path(__file__).parent
 explore = load_round_script(HERE / "explorations" / "explore.py")
@@ -75,10 +75,6 @@ def verdict() -> list[str]:
 
 
 if __name__ == "__main__":
-    explore.HERE.mkdir(exist_ok=True)
-    explore.main(sys.argv)
-    if sys.argv[1:] == ["compare"]:
-        text = "\n".join(verdict())
-        with open(explore.HERE / "results.md", "a") as f:
-            f.write("\n" + text + "\n")
-        print(text)
+    verdict_text = run_round_test(sys.argv, explore, verdict)
+    if verdict_text:
+        print(verdict_text)
