@@ -6,8 +6,9 @@ Each rule was fixed before the held-out flights that followed it:
   begins to fade in, from round 45, ``results/campaigns/midcurrent_r45/PROTOCOL.md``; 2,
   where it is whole, until then), where strategy 2 has a fastest stable chi on the design
   with p95 peak P: behind chi 45 with the energy cap at P - ``PEAK_CAP_MARGIN_DEG``
-  everywhere, ``cap:C:shield:45:AGENT`` (round 46,
-  ``results/campaigns/peakcap_r46/PROTOCOL.md``); where it has none, and everywhere with
+  everywhere, no higher than ``PEAK_CAP_CEILING_DEG``, ``cap:C:shield:45:AGENT`` (round 46,
+  ``results/campaigns/peakcap_r46/PROTOCOL.md``, and its ceiling from round 47,
+  ``results/campaigns/peakceiling_r47/PROTOCOL.md``); where it has none, and everywhere with
   C_u I_max >= 1 until round 46, the strong-current flight: behind chi 45, with the cap at
   45 within 30 deg of the equator, ``equator:45:shield:45:AGENT``;
 - the near-polar moderate-current class (``campaigns.designs.is_polar_moderate_current``):
@@ -56,7 +57,11 @@ PEAK_CAP_MARGIN_DEG = 3.0
 """[deg] from round 46 a strong-current design with a stable chi flies behind the energy cap
 this far below strategy 2's p95 peak P there: on round 46's exploration the smallest of 3, 6
 and 12, and the fastest, with every p95 peak below strategy 2's."""
-RULES_ROUND = 46
+PEAK_CAP_CEILING_DEG = 58.0
+"""[deg] from round 47 the strong-current cap is no higher than this: on round 47's
+exploration the cap at P - 3 = 68.1 tumbled in 8 of 8 starts (P 71.1), at 58 none did, and
+caps from 57 up gave the same days where P was near 70."""
+RULES_ROUND = 47
 """The round of the latest rules. ``generalist_flight(..., rules_round=R)`` applies the rules
 as they stood in round R (42, when generalist42 shipped, to this): a committed round script
 passes its own round, so that its campaigns keep the flights they flew."""
@@ -91,11 +96,13 @@ PEAK_CAP_RANGE_DEG = (PEAK_CAP_MARGIN_DEG + 5.0, 90.0)
 """[deg] strategy 2's p95 peaks the strong-current cap is defined for (a cap of 5-87 deg)."""
 
 
-def peak_cap_deg(strategy2_peak_deg: float) -> float:
-    """[deg, to 0.1] the strong-current cap for strategy 2's p95 peak on the design (round
-    46): that peak less ``PEAK_CAP_MARGIN_DEG``."""
+def peak_cap_deg(strategy2_peak_deg: float, rules_round: int = RULES_ROUND) -> float:
+    """[deg, to 0.1] the strong-current cap for strategy 2's p95 peak on the design: that
+    peak less ``PEAK_CAP_MARGIN_DEG`` (round 46), no higher than ``PEAK_CAP_CEILING_DEG``
+    (from round 47)."""
     check_range("strategy2_peak_deg", strategy2_peak_deg, *PEAK_CAP_RANGE_DEG)
-    return round(strategy2_peak_deg - PEAK_CAP_MARGIN_DEG, 1)
+    cap = round(strategy2_peak_deg - PEAK_CAP_MARGIN_DEG, 1)
+    return min(cap, PEAK_CAP_CEILING_DEG) if rules_round >= 47 else cap
 
 
 def generalist_flight(design: dict, limit_deg: float | None = None,
@@ -134,7 +141,7 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
         return f"{PAPER_SYSTEM_FLIGHT}:{agent}"
     if authority >= strong_current_authority:
         if rules_round >= 46 and strategy2_peak_deg is not None:
-            return f"cap:{peak_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
+            return f"cap:{peak_cap_deg(strategy2_peak_deg, rules_round):g}:shield:45:{agent}"
         return f"equator:45:shield:45:{agent}"
     if limit_deg is None:
         low, high = FLIGHT_LIMIT_RANGE_DEG

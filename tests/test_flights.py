@@ -21,10 +21,10 @@ ROUND38_AGENT = "results/agents/generalist31"
 
 
 def shipping_campaign(n: str, seed: int = 0):
-    """The held-out campaign that flew design n behind today's rules: round 46's for 10
-    (the one its cap at strategy 2's peak changed), round 42's for the others."""
+    """The held-out campaign that flew design n behind today's rules: round 47's for 10
+    (the one that rounds 46 and 47's caps changed), round 42's for the others."""
     if n == "10":
-        return RESULTS / "peakcap_r46" / "heldout" / f"heldout_s{seed}_d46_10"
+        return RESULTS / "peakceiling_r47" / "heldout" / f"heldout_s{seed}_d47_10"
     return RESULTS / "imitation_r42" / "heldout" / f"heldout_s{seed}_d42_{n}"
 
 
@@ -38,8 +38,9 @@ def flown_spec(folder) -> str:
 def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
     """Strong-current designs where strategy 2 has no stable chi (04, 05, 08) need no limit
     or peak; 10, where it has one (chi 8 on the committed sweeps, p95 peak 69.7 deg), flies
-    behind the cap 3 deg below that peak as round 46 flew it, and by round 45's rules behind
-    the equator cap as round 42 did; the polar class (07) takes
+    behind the cap at its ceiling, 58, as round 47 flew it, by round 46's rules behind the
+    cap 3 deg below that peak as round 46 flew it, and by round 45's behind the equator cap
+    as round 42 did; the polar class (07) takes
     strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
     sweep) and flies behind the cap at a roll's energy of 36.1 deg (asin(sqrt(4/3) sin 36.1
     deg) = 42.9), as round 42's held-out 07 was flown; the
@@ -51,6 +52,10 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
         if n == "10":
             for seed in (0, 1):
                 assert flown_spec(shipping_campaign(n, seed)) == \
+                    f"cap:58:shield:45:{SHIPPED_GENERALIST}"
+                assert flown_spec(RESULTS / "peakcap_r46" / "heldout" /
+                                  f"heldout_s{seed}_d46_10") == \
+                    generalist_flight(design, strategy2_peak_deg=69.7, rules_round=46) == \
                     f"cap:66.7:shield:45:{SHIPPED_GENERALIST}"
             assert generalist_flight(design, strategy2_peak_deg=69.7) == flown
             assert generalist_flight(design, strategy2_peak_deg=69.7, rules_round=45) == \
@@ -213,9 +218,9 @@ def test_rounds_43_to_45_scripts_keep_the_flights_their_committed_campaigns_flew
     design = r43.fresh_designs()[1]
     assert generalist_flight(design, 8, rules_round=44) == \
         f"equator:45:shield:8:{SHIPPED_GENERALIST}"
-    for bad in (41, 47, 45.0):
+    for bad in (41, 48, 45.0):
         with pytest.raises(ValueError, match=r"rules_round = .* is outside the valid range "
-                                             r"\[42, 46\]"):
+                                             r"\[42, 47\]"):
             generalist_flight(design, 8, rules_round=bad)
 
 
@@ -247,3 +252,28 @@ def test_strong_current_designs_with_a_stable_chi_fly_the_cap_round_46_tested():
     for bad in (7.9, 90.5, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[8.0, 90.0\]"):
             peak_cap_deg(bad)
+
+
+def test_the_cap_has_its_ceiling_where_round_46s_tumbled():
+    """Round 47's ceiling: on its exploration's ceiling 05 (strategy 2's p95 peak 71.1 deg)
+    the flight read from the sweep is the cap at 58, which flew there without a tumble;
+    round 46's rules give the cap at 68.1, which tumbled in all 8 starts. Below the ceiling
+    the cap is P - 3 under both rules."""
+    from campaigns.flights import PEAK_CAP_CEILING_DEG, peak_cap_deg, sweep_flight
+    from campaigns.round_scripts import load_round_script
+    from campaigns.stats import policy_summary
+
+    assert PEAK_CAP_CEILING_DEG == 58.0
+    explore = load_round_script(RESULTS / "peakceiling_r47" / "explorations" / "explore.py")
+    (design,) = [d for d in explore.designs() if d["name"] == "ceiling 05"]
+    rows = read_runs(explore.folder("sweep", design) / "runs.parquet")
+    flown = read_runs(explore.folder("fly", design) / "runs.parquet")
+    assert best_chi_peak(rows, "ceiling 05") == 71.1
+    today, before = sweep_flight(design, rows), sweep_flight(design, rows, rules_round=46)
+    assert (today, before) == (f"cap:58:shield:45:{SHIPPED_GENERALIST}",
+                               f"cap:68.1:shield:45:{SHIPPED_GENERALIST}")
+    tumbles = {p: policy_summary([r for r in flown if r["policy"] == p])["tumbles"]
+               for p in (today, before)}
+    assert tumbles == {today: 0, before: 8}
+    assert peak_cap_deg(55.0) == peak_cap_deg(55.0, rules_round=46) == 52.0
+    assert peak_cap_deg(61.5) == 58.0 and peak_cap_deg(61.5, rules_round=46) == 58.5

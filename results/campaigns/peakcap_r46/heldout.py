@@ -22,10 +22,13 @@ CAMPAIGNS = HERE.parent
 r39 = load_round_script(CAMPAIGNS / "imitation_r39" / "heldout.py")  # the sweeps' rows
 r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py")
 r36c = load_round_script(CAMPAIGNS / "caps_r36" / "compare.py")
-COLUMNS = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
-           "ratio to round 42's flight", "strategy 2's best stable chi",
-           "no later than 1 % after strategy 2 (medians)",
-           "switch binds: 10 % sooner and a lower p95 peak")
+ROUND = 46
+RULES_ROUND = 46
+"""The rules its flight follows (round 47's heldout.py sets both, and the reference)."""
+TITLE = "# Round 46's held-out flights: held-out 10 behind the cap at strategy 2's peak"
+REFERENCE = "round 42's flight"
+NOTE = ("Round 42's flight names the candidate path it flew, ppo-dagger41r1-seed0, of which "
+        "results/agents/generalist42 is a byte copy.")
 
 
 def design() -> dict:
@@ -34,35 +37,40 @@ def design() -> dict:
 
 
 def folder(seed: int) -> Path:
-    return HERE / "heldout" / f"heldout_s{seed}_d46_10"
+    return HERE / "heldout" / f"heldout_s{seed}_d{ROUND}_10"
 
 
-def round42(seed: int) -> Path:
+def reference(seed: int) -> Path:
+    """The campaign of the flight it replaced, from the same starts."""
     return CAMPAIGNS / "imitation_r42" / "heldout" / f"heldout_s{seed}_d42_10"
 
 
 def flight() -> str:
-    return sweep_flight(design(), r39.sweep_rows(), SHIPPED_GENERALIST)
+    """The flight on held-out 10 by round RULES_ROUND's rules (46: the cap at P - 3 without
+    a ceiling)."""
+    return sweep_flight(design(), r39.sweep_rows(), SHIPPED_GENERALIST,
+                        rules_round=RULES_ROUND)
 
 
 def compare():
     case = design()["name"]
-    out = ["# Round 46's held-out flights: held-out 10 behind the cap at strategy 2's peak", "",
-           "Written by heldout.py from the committed run tables; K = 32 paired starts from "
-           "each seed, 365 d. Strategy 2's sweeps are seed 0's only. Round 42's flight names "
-           "the candidate path it flew, ppo-dagger41r1-seed0, of which "
-           "results/agents/generalist42 is a byte copy.", ""]
+    columns = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
+               f"ratio to {REFERENCE}", "strategy 2's best stable chi",
+               "no later than 1 % after strategy 2 (medians)",
+               "switch binds: 10 % sooner and a lower p95 peak")
+    out = [TITLE, "", "Written by heldout.py from the committed run tables; K = 32 paired "
+           "starts from each seed, 365 d. Strategy 2's sweeps are seed 0's only. " + NOTE, ""]
     for seed in (0, 1):
-        rows = r30.runs_of(*([*r30.SWEEP_FOLDERS] if seed == 0 else []), round42(seed),
+        rows = r30.runs_of(*([*r30.SWEEP_FOLDERS] if seed == 0 else []), reference(seed),
                            folder(seed))
         new = flight()
         if not any(r["policy"] == new for r in rows):
             continue
-        (old,) = {r["policy"] for r in r30.runs_of(round42(seed))}
+        (old,) = {r["policy"] for r in r30.runs_of(reference(seed))}
         best = best_stable_chi(rows, case)["best"] if seed == 0 else None
-        out += [f"## Seed {seed}'s starts", "", *r30.header(COLUMNS)]
-        for policy, reference in ((new, old), (old, "-")):
-            refs = (best, "rigid", reference) if seed == 0 else ("-", "-", reference)
+        out += [f"## Seed {seed}'s starts", "", *r30.header(columns)]
+        for policy, replaced in ((new, old), (old, "-")):
+            refs = (best, "rigid", replaced) if seed == 0 else ("-", "-", replaced)
             text = r30.line(rows, case, policy, refs)
             out.append(text[:-1] + f"| {r30.best_chi_text(rows, case) if seed == 0 else '-'}"
                        f" | {r36c.aims(rows, case, policy, best)} |")

@@ -43,7 +43,7 @@ def flights(d) -> list[str]:
     strong-current flight is not flown: neither rule flies it where strategy 2 has a
     stable chi, and both fly it where it has none)."""
     return [p for p in explore.flights(d) if p != r46.STRONG or
-            p == explore.sweep_flight(d, explore.read_runs(folder("sweep", d) / "runs.parquet"))]
+            p == explore.shipped(d, explore.read_runs(folder("sweep", d) / "runs.parquet"))]
 
 
 explore.designs = r46.designs = test_designs
@@ -96,7 +96,7 @@ def verdict() -> list[str]:
         flown = {r["policy"] for r in rows if r["case"] == case}
         if not flown or not set(flights(d)) <= flown:
             return [f"{case}: its flights are not complete; no verdict yet"]
-        old = explore.sweep_flight(d, explore.read_runs(folder("sweep", d) / "runs.parquet"))
+        old = explore.shipped(d, explore.read_runs(folder("sweep", d) / "runs.parquet"))
         (capped,) = [p for p in flights(d) if p != old] or [None]
         if capped is None:
             lines.append(f"- {case}: the rules fly the same ({old.rsplit(':', 1)[0]})")

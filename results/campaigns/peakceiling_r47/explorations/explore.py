@@ -53,13 +53,19 @@ def folder(kind, d) -> Path:
     return HERE / f"{kind}47_{d['name'].split()[-1]}"
 
 
+def shipped(d, rows) -> str:
+    """The flight shipped when round 47 ran: round 46's rules (the cap at P - 3, no
+    ceiling), read from strategy 2's sweep rows on the design."""
+    return sweep_flight(d, rows, rules_round=46)
+
+
 def flights(d) -> list[str]:
     """The shipped flight, the strong-current one, and the ceilings below P - 3."""
     rows = read_runs(folder("sweep", d) / "runs.parquet")
     peak = flight_limit(rows, d["name"], *FLIGHT_LIMIT_RANGE_DEG)["peak_p95_deg"]
     ceilings = [] if peak is None else [c for c in CEILINGS_DEG
                                         if c < round(peak - PEAK_CAP_MARGIN_DEG, 1)]
-    return sorted({sweep_flight(d, rows), r46.STRONG,
+    return sorted({shipped(d, rows), r46.STRONG,
                    *(f"cap:{c:g}:shield:45:{SHIPPED_GENERALIST}" for c in ceilings)})
 
 
