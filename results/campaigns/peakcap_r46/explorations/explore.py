@@ -74,7 +74,7 @@ def compare():
     for case in cases:
         best = best_stable_chi(rows, case)["best"]
         flown = sorted({r["policy"] for r in rows if r["case"] == case and
-                        r["policy"].endswith("generalist42")}, key=lambda p: p != STRONG)
+                        r["policy"].endswith("generalist42")}, key=lambda p: (p != STRONG, p))
         for policy in flown:
             ref = "-" if policy == STRONG else STRONG
             out.append(r30.line(rows, case, policy, (best, ref))[:-1] +
