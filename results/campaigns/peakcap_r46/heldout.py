@@ -59,7 +59,8 @@ def compare():
                "no later than 1 % after strategy 2 (medians)",
                "switch binds: 10 % sooner and a lower p95 peak")
     out = [TITLE, "", "Written by heldout.py from the committed run tables; K = 32 paired "
-           "starts from each seed, 365 d. Strategy 2's sweeps are seed 0's only. " + NOTE, ""]
+           "starts from each seed, 365 d. Strategy 2's sweeps are seed 0's only."
+           + (f" {NOTE}" if NOTE else ""), ""]
     for seed in (0, 1):
         rows = r30.runs_of(*([*r30.SWEEP_FOLDERS] if seed == 0 else []), reference(seed),
                            folder(seed))
