@@ -96,10 +96,20 @@ PEAK_CAP_RANGE_DEG = (PEAK_CAP_MARGIN_DEG + 5.0, 90.0)
 """[deg] strategy 2's p95 peaks the strong-current cap is defined for (a cap of 5-87 deg)."""
 
 
+def check_rules_round(rules_round) -> int:
+    """Raise ``ValueError`` unless ``rules_round`` is an int in ``RULES_ROUND_RANGE``."""
+    low, high = RULES_ROUND_RANGE
+    if not isinstance(rules_round, int) or not low <= rules_round <= high:
+        raise ValueError(f"rules_round = {rules_round!r} is outside the valid range "
+                         f"[{low}, {high}] (the rounds since generalist42 shipped)")
+    return rules_round
+
+
 def peak_cap_deg(strategy2_peak_deg: float, rules_round: int = RULES_ROUND) -> float:
     """[deg, to 0.1] the strong-current cap for strategy 2's p95 peak on the design: that
     peak less ``PEAK_CAP_MARGIN_DEG`` (round 46), no higher than ``PEAK_CAP_CEILING_DEG``
     (from round 47)."""
+    check_rules_round(rules_round)
     check_range("strategy2_peak_deg", strategy2_peak_deg, *PEAK_CAP_RANGE_DEG)
     cap = round(strategy2_peak_deg - PEAK_CAP_MARGIN_DEG, 1)
     return min(cap, PEAK_CAP_CEILING_DEG) if rules_round >= 47 else cap
@@ -121,10 +131,7 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
     if missing:
         raise ValueError(f"design lacks {', '.join(missing)}; valid: a dict with "
                          f"{', '.join(SYSTEM_KEYS)} and inclination_deg")
-    low_round, high_round = RULES_ROUND_RANGE
-    if not isinstance(rules_round, int) or not low_round <= rules_round <= high_round:
-        raise ValueError(f"rules_round = {rules_round!r} is outside the valid range "
-                         f"[{low_round}, {high_round}] (the rounds since generalist42 shipped)")
+    check_rules_round(rules_round)
     strong_current_authority = (STRONG_CURRENT_AUTHORITY if rules_round >= 45
                                 else STRONG_CURRENT_AUTHORITY_TO_ROUND_44)
     authority = control_authority(design)

@@ -23,7 +23,7 @@ def load_round_script(path, name: str | None = None) -> ModuleType:
 
 
 def run_round_test(argv, explore: ModuleType, verdict) -> str | None:
-    """A round test's command line (rounds 44-46): ``explore.main(argv)`` (sweep LANE, fly
+    """A round test's command line (rounds 44-47): ``explore.main(argv)`` (sweep LANE, fly
     LANE or compare, into ``explore.HERE``); after compare, the lines of ``verdict()``
     appended to the results.md that compare wrote, and returned as one text to print."""
     Path(explore.HERE).mkdir(exist_ok=True)

@@ -170,10 +170,11 @@ def test_sweep_flight_reads_the_flight_each_held_out_campaign_flew_from_the_swee
 
 
 def test_designs_from_c_u_i_max_1_fly_the_strong_current_flight_without_a_limit():
-    """Round 44's rule: from C_u I_max 1 (not 2) the strong-current flight, which needs no
-    limit; below it (and off the paper's system and the polar class) a limit is needed. The
-    designs are the midcurrent exploration's (C_u I_max 1.02-1.89) and one with its current
-    scaled to C_u I_max 0.95 (C_u I_max is proportional to I_max)."""
+    """Round 45's rule (round 44's candidate): from C_u I_max 1 (not 2) the strong-current
+    flight, which needs no limit (nor, where strategy 2 has no stable chi, a peak); below it
+    (and off the paper's system and the polar class) a limit is needed. The designs are the
+    midcurrent exploration's (C_u I_max 1.02-1.89) and one with its current scaled to C_u
+    I_max 0.95 (C_u I_max is proportional to I_max)."""
     from campaigns.designs import control_authority, draw_designs
     from campaigns.flights import STRONG_CURRENT_AUTHORITY
 
@@ -252,6 +253,8 @@ def test_strong_current_designs_with_a_stable_chi_fly_the_cap_round_46_tested():
     for bad in (7.9, 90.5, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[8.0, 90.0\]"):
             peak_cap_deg(bad)
+    with pytest.raises(ValueError, match=r"rules_round = 48 is outside the valid range"):
+        peak_cap_deg(60.0, rules_round=48)
 
 
 def test_the_cap_has_its_ceiling_where_round_46s_tumbled():

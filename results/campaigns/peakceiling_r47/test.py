@@ -41,9 +41,9 @@ def folder(kind, d) -> Path:
 def flights(d) -> list[str]:
     """Round 46's flight and, where P - 3 is above the ceiling, the cap at the ceiling (the
     strong-current flight is not flown: neither rule flies it where strategy 2 has a
-    stable chi, and both fly it where it has none)."""
-    return [p for p in explore.flights(d) if p != r46.STRONG or
-            p == explore.shipped(d, explore.read_runs(folder("sweep", d) / "runs.parquet"))]
+    stable chi, and both fly it, alone, where it has none)."""
+    flown = explore.flights(d)
+    return [p for p in flown if p != r46.STRONG] or flown
 
 
 explore.designs = r46.designs = test_designs

@@ -24,8 +24,8 @@ from campaigns.designs import draw_designs
 from campaigns.engine import read_runs
 from campaigns.flights import (
     FLIGHT_LIMIT_RANGE_DEG,
-    PEAK_CAP_MARGIN_DEG,
     SHIPPED_GENERALIST,
+    peak_cap_deg,
     sweep_flight,
 )
 from campaigns.round_scripts import load_round_script
@@ -64,7 +64,7 @@ def flights(d) -> list[str]:
     rows = read_runs(folder("sweep", d) / "runs.parquet")
     peak = flight_limit(rows, d["name"], *FLIGHT_LIMIT_RANGE_DEG)["peak_p95_deg"]
     ceilings = [] if peak is None else [c for c in CEILINGS_DEG
-                                        if c < round(peak - PEAK_CAP_MARGIN_DEG, 1)]
+                                        if c < peak_cap_deg(peak, rules_round=46)]
     return sorted({shipped(d, rows), r46.STRONG,
                    *(f"cap:{c:g}:shield:45:{SHIPPED_GENERALIST}" for c in ceilings)})
 
