@@ -27,35 +27,56 @@ COLUMNS = ("ratio to strategy 2 at best chi", "ratio to the rigid tether",
            "switch binds: 10 % sooner and a lower p95 peak")
 
 
+TITLE = "# Round 45's follow-up: round 43's fresh 02 behind the strong-current flight"
+SCRIPT = "fresh02.py"
+OUT = HERE / "fresh02"
+"""Where the flights and results.md go (round 47's fresh.py sets these, the designs, the
+folders and the flight)."""
+
+
 def design() -> dict:
     (fresh02,) = [d for d in r43.fresh_designs() if d["name"] == "fresh 02"]
     return fresh02
 
 
-def folder(seed: int) -> Path:
-    return HERE / "fresh02" / f"fresh02_s{seed}"
+def designs() -> list[dict]:
+    return [design()]
+
+
+def folder(d, seed: int) -> Path:
+    return OUT / f"fresh02_s{seed}"
+
+
+def flight(d, seed: int) -> str:
+    """The flight flown on the design from seed's starts."""
+    return STRONG
+
+
+def seed_rows(d, seed: int) -> list[str]:
+    """The design's rows of the seed's table (none where its flight is not flown yet)."""
+    rows = r30.runs_of(r43.folder("sweep", d, seed), r43.folder("generalist", d, seed),
+                       folder(d, seed))
+    new, old = flight(d, seed), r43.flight(d, seed)
+    if not any(r["policy"] == new for r in rows):
+        return []
+    best = best_stable_chi(rows, d["name"])["best"]
+    out = []
+    for policy, replaced in ((new, old), (old, "-")):
+        text = r30.line(rows, d["name"], policy, (best, "rigid", replaced))
+        out.append(text[:-1] + f"| {r30.best_chi_text(rows, d['name'])} | "
+                   f"{r36c.aims(rows, d['name'], policy, best)} |")
+    return out + [r30.line(rows, d["name"], best, ("-",) * 3) + " - | - | - |"]
 
 
 def compare():
-    d = design()
-    out = ["# Round 45's follow-up: round 43's fresh 02 behind the strong-current flight", "",
-           "Written by fresh02.py from the committed run tables; K = "
+    out = [TITLE, "", f"Written by {SCRIPT} from the committed run tables; K = "
            f"{r43.STARTS} paired starts from each seed (round 43's), {r43.MAX_DAYS:g} d.", "",
-           *r36c.design_lines([d]), ""]
+           *r36c.design_lines(designs()), ""]
     for seed in (0, 1):
-        rows = r30.runs_of(r43.folder("sweep", d, seed), r43.folder("generalist", d, seed),
-                           folder(seed))
-        old = r43.flight(d, seed)
-        if not any(r["policy"] == STRONG for r in rows):
-            continue
-        best = best_stable_chi(rows, d["name"])["best"]
-        out += [f"## Seed {seed}'s starts", "", *r30.header(COLUMNS)]
-        for policy, reference in ((STRONG, old), (old, "-")):
-            text = r30.line(rows, d["name"], policy, (best, "rigid", reference))
-            out.append(text[:-1] + f"| {r30.best_chi_text(rows, d['name'])} | "
-                       f"{r36c.aims(rows, d['name'], policy, best)} |")
-        out += [r30.line(rows, d["name"], best, ("-",) * 3) + " - | - | - |", ""]
-    (HERE / "fresh02" / "results.md").write_text("\n".join(out))
+        lines = [line for d in designs() for line in seed_rows(d, seed)]
+        if lines:
+            out += [f"## Seed {seed}'s starts", "", *r30.header(COLUMNS), *lines, ""]
+    (OUT / "results.md").write_text("\n".join(out))
     print("\n".join(out))
 
 
@@ -64,10 +85,11 @@ def main(argv):
         compare()
     elif len(argv) == 3 and argv[1] == "fly" and argv[2] in ("0", "1"):
         seed = int(argv[2])
-        folder(seed).parent.mkdir(exist_ok=True)
-        r43.fly([STRONG], design(), folder(seed), seed)
+        OUT.mkdir(exist_ok=True)
+        for d in sorted(designs(), key=lambda d: d["estimated_rigid_days"]):  # short first
+            r43.fly([flight(d, seed)], d, folder(d, seed), seed)
     else:
-        sys.exit("usage: fresh02.py fly SEED (0 or 1), or fresh02.py compare")
+        sys.exit(f"usage: {SCRIPT} fly SEED (0 or 1), or {SCRIPT} compare")
 
 
 if __name__ == "__main__":
