@@ -38,6 +38,7 @@ from edt_gym.actions import (
     drag_fractions,
     energy_switch,
     inclination_energy_cap,
+    pitch_capped_energy_switch,
     split_energy_switch,
 )
 from edt_gym.core.libration import pitch_amplitude_energy
@@ -56,7 +57,7 @@ class SwitchShield:
     def __init__(self, agent, chi_deg: float, name: str | None = None,
                  energy_cap_deg: float = 0.0, cap_high_authority: bool = False,
                  low_authority_cap_deg: float = 0.0, low_inclination_cap_deg: float = 0.0,
-                 roll_chi_deg: float = 0.0):
+                 roll_chi_deg: float = 0.0, pitch_cap_deg: float = 0.0):
         self.agent = agent
         self.chi_deg = check_range("shield chi_deg", chi_deg, 0.0, 90.0, low_open=True,
                                    high_open=True)
@@ -90,6 +91,13 @@ class SwitchShield:
                                         high_open=True)
         """[deg] a limit of the roll's own (0: none): the switch is then
         ``edt_gym.actions.split_energy_switch``, chi_deg the pitch's limit."""
+        self.pitch_cap_deg = check_range("shield pitch_cap_deg", pitch_cap_deg, 0.0, 89.0)
+        """[deg] a cap on the pitch's own energy, as a pure pitch amplitude (0: none;
+        ``edt_gym.actions.pitch_capped_energy_switch``)."""
+        if self.pitch_cap_deg and (self.cap_high_authority or self.roll_chi_deg):
+            raise ValueError("shield pitch_cap_deg > 0 goes with a plain energy cap (or none): "
+                             "not with cap_high_authority or roll_chi_deg")
+        self._pitch_cap = pitch_amplitude_energy(self.pitch_cap_deg)
         self.tells_chi = bool(getattr(agent, "observes_switch_chi", False))
         """The agent observes the limit (its last entry): the shield appends it to the
         observations it is given, which are the env's without it."""
@@ -145,6 +153,10 @@ class SwitchShield:
                                           np.full(batch.shape[0],
                                                   math.radians(self.roll_chi_deg)),
                                           self._energy_caps(batch))
+        elif self.pitch_cap_deg:
+            allowed = pitch_capped_energy_switch(candidates, batch, chis,
+                                                 self._energy_caps(batch),
+                                                 np.full(batch.shape[0], self._pitch_cap))
         else:
             allowed = energy_switch(candidates, batch, chis, self._energy_caps(batch))
         self.decisions += int(np.count_nonzero(candidates))
@@ -172,6 +184,8 @@ class SwitchShield:
             summary["shield_roll_chi_deg"] = self.roll_chi_deg
         if self.energy_cap_deg:
             summary["shield_energy_cap_deg"] = self.energy_cap_deg
+        if self.pitch_cap_deg:
+            summary["shield_pitch_cap_deg"] = self.pitch_cap_deg
         if self.cap_high_authority:
             summary["shield_energy_cap_high_authority"] = True
         if self.low_authority_cap_deg:

@@ -47,6 +47,10 @@ in any worker, and the families they belong to (for fronts and sweeps).
   the shield's chi, the roll within DEG, each angle beyond its limit passing only the
   currents that take energy out of it (``edt_gym.actions.split_energy_switch``), in the
   family '... (roll limit DEG)'.
+- ``pitch:DEG:SHIELDED``: a shielded agent or strategy 2 (``pitch:DEG:strategy2:CHI``), with
+  or behind a plain energy cap (``cap:...``), whose switch also caps the pitch's own energy
+  at that of a pure pitch libration of DEG (``edt_gym.actions.pitch_capped_energy_switch``),
+  in the family '... (pitch cap DEG)'.
 
 Every policy acts through one interface: ``control_row()`` (the compiled loop),
 a Python policy ``policy(simulator) -> currents`` (strategy 3), or ``predict`` on the
@@ -121,17 +125,22 @@ def split_roll(spec: str) -> tuple[str, str] | None:
     return _split_wrapper(spec, "roll")
 
 
+def split_pitch(spec: str) -> tuple[str, str] | None:
+    """(DEG text, SHIELDED spec) of a ``pitch:DEG:SHIELDED`` spec; None for any other."""
+    return _split_wrapper(spec, "pitch")
+
+
 def split_equator(spec: str) -> tuple[str, str] | None:
     """(DEG text, SHIELDED spec) of an ``equator:DEG:SHIELDED`` spec; None for any other."""
     return _split_wrapper(spec, "equator")
 
 
 def unwrap(spec: str) -> tuple[str, str]:
-    """(the ``roll:DEG:``, ``cap:DEG:`` and ``equator:DEG:`` prefixes of a spec, the spec
-    they wrap): ('', spec) for a spec without them."""
+    """(the ``pitch:DEG:``, ``roll:DEG:``, ``cap:DEG:`` and ``equator:DEG:`` prefixes of a
+    spec, the spec they wrap): ('', spec) for a spec without them."""
     prefix, inner = "", str(spec)
     while True:
-        for head in ("roll", "cap", "equator"):
+        for head in ("pitch", "roll", "cap", "equator"):
             wrapped = _split_wrapper(inner, head)
             if wrapped:
                 prefix, inner = f"{prefix}{head}:{wrapped[0]}:", wrapped[1]
@@ -172,9 +181,9 @@ def describe(spec: str) -> PolicySpec:
         return _describe_switched_law(head, rest, s, spec)
     if head == "oracle":
         return _describe_oracle(rest, s, spec)
-    if head in ("cap", "equator", "roll"):
+    if head in ("cap", "equator", "roll", "pitch"):
         return {"cap": _describe_cap, "equator": _describe_equator,
-                "roll": _describe_roll}[head](s, spec)
+                "roll": _describe_roll, "pitch": _describe_pitch}[head](s, spec)
     if head == "shield":
         chi_text, agent = split_shield(s)
         if not agent:
@@ -334,6 +343,25 @@ def _describe_roll(s: str, spec: str) -> PolicySpec:
                       f"{inner.label}, roll limit {deg:g}")
 
 
+def _describe_pitch(s: str, spec: str) -> PolicySpec:
+    """A ``pitch:DEG:SHIELDED`` spec: the shielded agent's or strategy 2's switch with a cap
+    on the pitch's own energy."""
+    deg_text, inner_spec = split_pitch(s)
+    deg = check_range("pitch cap", _number(deg_text, spec), 0.0, 89.0, low_open=True)
+    head = inner_spec.partition(":")[0] if inner_spec else ""
+    inner = describe(inner_spec) if head in ("cap", "shield", "strategy2") or \
+        (head and head not in (*LAWS, "pitch", "roll", "equator")) else None
+    core = unwrap(inner_spec)[1] if inner else ""
+    if inner is None or "(high authority" in inner.label or not (
+            core.startswith("strategy2:") or "(shield)" in inner.family) or \
+            inner.family.endswith("(physical)"):
+        raise ValueError(f"policy {spec!r}: the pitch cap is a switch's; write "
+                         "pitch:DEG:strategy2:CHI, pitch:DEG:shield:CHI:AGENT or either behind "
+                         "cap:DEG: (a plain cap, not an agent's high-authority one)")
+    return PolicySpec(s, f"{inner.family} (pitch cap {deg:g})", inner.parameter,
+                      f"{inner.label}, pitch cap {deg:g}")
+
+
 def _describe_run(s: str, spec: str) -> tuple[PolicySpec, float | tuple, str]:
     """A trained agent's spec, the switch chi it was trained behind (0: none; a (low, high)
     range for a run that observes it), and ', energy cap DEG' if its switch was capped
@@ -421,39 +449,8 @@ def build(spec: str, max_current: float = 0.1):
         bound, target = _planner_angles(rest, s)
         return SwitchShield(PeriodicPlanner(bound, energy_target_deg=target), SWITCH_CHI_DEG,
                             desc.label, SWITCH_ENERGY_CAP_DEG)
-    if head == "cap":
-        from agents.shield import SwitchShield
-
-        deg_text, inner_spec = split_cap(s)
-        inner_head = inner_spec.partition(":")[0]
-        if inner_head in DIRECT:
-            from baselines.direct import FullCandidate
-
-            frame = "current" if inner_head == "strategy1" else "emf"
-            return SwitchShield(FullCandidate(frame), desc.parameter, desc.label,
-                                float(deg_text))
-        inner = build(inner_spec, max_current)
-        return SwitchShield(inner.agent, inner.chi_deg, desc.label, float(deg_text))
-    if head == "equator":
-        from agents.shield import SwitchShield
-
-        deg_text, inner_spec = split_equator(s)
-        inner = build(inner_spec, max_current)
-        return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
-                            True, inner.low_authority_cap_deg, float(deg_text))
-    if head == "roll":
-        from agents.shield import SwitchShield
-
-        deg_text, inner_spec = split_roll(s)
-        if inner_spec.startswith("strategy2:"):
-            from baselines.direct import FullCandidate
-
-            return SwitchShield(FullCandidate("emf"), desc.parameter, desc.label,
-                                roll_chi_deg=float(deg_text))
-        inner = build(inner_spec, max_current)
-        return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
-                            inner.cap_high_authority, inner.low_authority_cap_deg,
-                            inner.low_inclination_cap_deg, float(deg_text))
+    if head in ("cap", "pitch", "equator", "roll"):
+        return _build_wrapped(head, s, desc, max_current)
     if head == "shield":
         from agents.shield import SwitchShield
 
@@ -472,6 +469,34 @@ def build(spec: str, max_current: float = 0.1):
                             agent.training_low_authority_cap_deg,
                             agent.training_low_inclination_cap_deg)
     return agent
+
+
+def _build_wrapped(head: str, s: str, desc: PolicySpec, max_current: float):
+    """The shield of a ``cap:``, ``pitch:``, ``equator:`` or ``roll:`` spec."""
+    from agents.shield import SwitchShield
+    from baselines.direct import FullCandidate
+
+    number, inner_spec = _split_wrapper(s, head)
+    inner_head = inner_spec.partition(":")[0]
+    if head == "cap" and inner_head in DIRECT:
+        frame = "current" if inner_head == "strategy1" else "emf"
+        return SwitchShield(FullCandidate(frame), desc.parameter, desc.label, float(number))
+    if head in ("pitch", "roll") and inner_head == "strategy2":
+        return SwitchShield(FullCandidate("emf"), desc.parameter, desc.label,
+                            roll_chi_deg=float(number) if head == "roll" else 0.0,
+                            pitch_cap_deg=float(number) if head == "pitch" else 0.0)
+    inner = build(inner_spec, max_current)
+    if head == "cap":
+        return SwitchShield(inner.agent, inner.chi_deg, desc.label, float(number))
+    if head == "pitch":
+        return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
+                            pitch_cap_deg=float(number))
+    if head == "equator":
+        return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
+                            True, inner.low_authority_cap_deg, float(number))
+    return SwitchShield(inner.agent, inner.chi_deg, desc.label, inner.energy_cap_deg,
+                        inner.cap_high_authority, inner.low_authority_cap_deg,
+                        inner.low_inclination_cap_deg, float(number))
 
 
 def _load_agent(s: str, label: str):

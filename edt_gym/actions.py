@@ -218,10 +218,11 @@ def action_currents(actions, max_currents, emf, frame: str, obs=None) -> np.ndar
 
 
 @nb.njit(cache=True)
-def _switch_passes(c, o, chi, roll_chi, cap):
+def _switch_passes(c, o, chi, roll_chi, cap, pitch_cap):
     """One row of the switch: whether candidate c passes on observation o with the limit
-    chi [rad] (the pitch's, where roll_chi > 0 gives the roll a limit of its own) and the
-    energy cap (0: none). See energy_switch and split_energy_switch."""
+    chi [rad] (the pitch's, where roll_chi > 0 gives the roll a limit of its own), the
+    energy cap (0: none) and the pitch's own energy cap (0: none). See energy_switch,
+    split_energy_switch and pitch_capped_energy_switch."""
     if c == 0.0 or chi <= 0.0:
         return True
     # obs entries are float32: promoted exactly, as observation.physical does.
@@ -241,7 +242,9 @@ def _switch_passes(c, o, chi, roll_chi, cap):
     # The cap: no torque that adds energy to a libration at or above it.
     return passes and not (
         cap > 0.0 and c * (b_theta * theta_rate + b_phi * phi_rate) >= 0.0 and
-        libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= cap)
+        libration_energy(theta, phi, theta_rate, phi_rate, 1.0) >= cap) and not (
+        pitch_cap > 0.0 and c * b_theta * theta_rate >= 0.0 and
+        libration_energy(theta, 0.0, theta_rate, 0.0, 1.0) >= pitch_cap)
 
 
 @nb.njit(cache=True)
@@ -263,7 +266,8 @@ def energy_switch(candidates, obs, chis, energy_caps):
     (eccentricity, J2), not from the current."""
     allowed = np.empty(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
-        allowed[j] = _switch_passes(candidates[j], obs[j], chis[j], 0.0, energy_caps[j])
+        allowed[j] = _switch_passes(candidates[j], obs[j], chis[j], 0.0, energy_caps[j],
+                                    0.0)
     return allowed
 
 
@@ -281,5 +285,24 @@ def split_energy_switch(candidates, obs, pitch_chis, roll_chis, energy_caps):
     allowed = np.empty(candidates.shape[0], dtype=np.bool_)
     for j in range(candidates.shape[0]):
         allowed[j] = _switch_passes(candidates[j], obs[j], pitch_chis[j], roll_chis[j],
-                                    energy_caps[j])
+                                    energy_caps[j], 0.0)
+    return allowed
+
+
+@nb.njit(cache=True)
+def pitch_capped_energy_switch(candidates, obs, chis, energy_caps, pitch_caps):
+    """(N,) bool: ``energy_switch`` with a second cap on the pitch's own energy: while
+    h_pitch = theta_dot^2 / 2 + 1.5 sin^2 theta (rates over omega_O; the libration's energy
+    were the roll at rest in the vertical) is at or above pitch_caps (N,) (each row's; 0:
+    none), every current whose Lorentz torque adds energy to the pitch (c b_theta theta_dot
+    >= 0) is withheld, inside chi too.
+
+    Why: on near-polar orbits the field lies nearly in the orbit plane, so the EMF, and the
+    work, come from the roll, and the pitch only costs (round 26). Behind the whole
+    libration's cap, the pitch takes its share of the capped energy; held low by a cap of
+    its own, it leaves the roll the rest."""
+    allowed = np.empty(candidates.shape[0], dtype=np.bool_)
+    for j in range(candidates.shape[0]):
+        allowed[j] = _switch_passes(candidates[j], obs[j], chis[j], 0.0, energy_caps[j],
+                                    pitch_caps[j])
     return allowed
