@@ -16,8 +16,9 @@ The designs: ``draw_designs(4, 2083)`` of the near-polar moderate-current class
 (``campaigns.designs.is_polar_moderate_current``), named "pitchcap 01-04"; seed 14's 8
 starts, 365 d; strategy 2 over chi 8-45 and the rigid tether first, then generalist42
 behind today's flight (``campaigns.flights.sweep_flight``: the roll cap C at strategy 2's
-p95 peak less 1 deg) and behind it with pitch caps of 15 and 20 deg, and strategy 2 at chi
-45 behind the same cap C with and without those pitch caps.
+p95 peak less 1 deg) and behind it with pitch caps of 10, 15 and 20 deg (10 added after
+the first flights), and strategy 2 at chi 45 behind the same cap C with and without those
+pitch caps.
 """
 import statistics
 import sys
@@ -35,7 +36,7 @@ CAMPAIGNS = HERE.parents[1]
 r44 = load_round_script(CAMPAIGNS / "midcurrent_r44" / "explorations" / "explore.py")
 SEED, STARTS, START_SEED = 2083, 8, 14
 r44.STARTS, r44.START_SEED = STARTS, START_SEED  # its fly() reads them
-PITCH_CAPS_DEG = (15, 20)
+PITCH_CAPS_DEG = (10, 15, 20)
 LANES = {1: ("01", "04"), 2: ("02", "03")}
 TITLE = ("# Exploration after round 47 (chooses nothing): a cap on the pitch's own energy "
          "on the polar class")
