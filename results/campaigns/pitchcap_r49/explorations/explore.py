@@ -56,7 +56,7 @@ def folder(kind, d) -> Path:
 def flights(d) -> list[str]:
     """Today's flight of generalist42 and strategy 2 at chi 45 behind its cap, each alone
     and with the pitch caps."""
-    today = sweep_flight(d, read_runs(folder("sweep", d) / "runs.parquet"))
+    today = sweep_flight(d, read_runs(folder("sweep", d) / "runs.parquet"), rules_round=47)
     law = f"cap:{split_cap(today)[0]}:strategy2:45"
     return [today, law, *(f"pitch:{q}:{p}" for p in (today, law) for q in PITCH_CAPS_DEG)]
 
