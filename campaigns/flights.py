@@ -19,7 +19,11 @@ Each rule was fixed before the held-out flights that followed it:
   ``results/campaigns/rollcap_r38/PROTOCOL.md``). There the roll carries the libration, and
   behind a cap the roll rides at the cap's energy. Round 34's fixed cap at 35 kept the peak
   low and cost the time where strategy 2 flies wider (held-out 07: 1.153 of its time), and
-  round 36's P + 2 left the peak 1.5-4 deg below strategy 2's where P is large;
+  round 36's P + 2 left the peak 1.5-4 deg below strategy 2's where P is large. From round
+  49 the pitch's own energy is capped too, at a pure pitch's of ``POLAR_PITCH_CAP_DEG``,
+  ``pitch:20:cap:C:shield:45:AGENT`` (``results/campaigns/pitchcap_r49/PROTOCOL.md``): the
+  roll cap C, in a pitch's degrees, is above P, and let a pitch that carries the libration
+  ride past strategy 2's peak;
 - the paper's own system (C_u I_max 0.88): behind chi 45 with the training's caps lifted,
   ``PAPER_SYSTEM_FLIGHT`` (round 42; behind chi 45 and the equator cap from validation
   rounds 14-19 to round 42);
@@ -61,7 +65,7 @@ PEAK_CAP_CEILING_DEG = 58.0
 """[deg] from round 47 the strong-current cap is no higher than this: on round 47's
 exploration the cap at P - 3 = 68.1 tumbled in 8 of 8 starts (P 71.1), at 58 none did, and
 caps from 57 up gave the same days where P was near 70."""
-RULES_ROUND = 47
+RULES_ROUND = 49
 """The round of the latest rules. ``generalist_flight(..., rules_round=R)`` applies the rules
 as they stood in round R (42, when generalist42 shipped, to this): a committed round script
 passes its own round, so that its campaigns keep the flights they flew."""
@@ -70,6 +74,12 @@ POLAR_CAP_MARGIN_DEG = 1.0
 """[deg] the polar class's cap is a roll's energy this far below strategy 2's p95 peak: the
 smallest margin of 0.5-2 at which generalist31's p95 peak stayed below strategy 2's on all
 eight of round 38's validation designs."""
+POLAR_PITCH_CAP_DEG = 20.0
+"""[deg] from round 49 the polar class also flies behind a cap on the pitch's own energy at a
+pure pitch's of this amplitude: on round 49's explorations the one of 10, 15 and 20 that cost
+no time on eight designs like held-out 07 (0.999-1.003 of the flight's without it), and that
+held a pitch riding to 48.7 deg at 28.5, below the roll, so the p95 peak fell below strategy
+2's there (pitchcap 02)."""
 FLIGHT_LIMIT_RANGE_DEG = (8.0, 45.0)
 
 
@@ -143,7 +153,8 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
                              "libration at its fastest stable chi on the design, in "
                              f"[{POLAR_PEAK_RANGE_DEG[0]:g}, {POLAR_PEAK_RANGE_DEG[1]:g}) deg "
                              "(edt-gym limits RUNS --range 8 45 prints it)")
-        return f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
+        flight = f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
+        return f"pitch:{POLAR_PITCH_CAP_DEG:g}:{flight}" if rules_round >= 49 else flight
     if is_paper_system(design):
         return f"{PAPER_SYSTEM_FLIGHT}:{agent}"
     if authority >= strong_current_authority:

@@ -60,7 +60,7 @@ def flights(d) -> list[str]:
     low, high = POLAR_PEAK_RANGE_DEG
     roll = [] if peak is None or not low <= peak < high else \
         [f"cap:{polar_cap_deg(peak):g}:shield:45:{SHIPPED_GENERALIST}"]
-    return sorted({sweep_flight(d, rows), r46.STRONG, *roll})
+    return sorted({sweep_flight(d, rows, rules_round=47), r46.STRONG, *roll})
 
 
 r46.designs, r46.folder = designs, folder
