@@ -22,9 +22,12 @@ ROUND38_AGENT = "results/agents/generalist31"
 
 def shipping_campaign(n: str, seed: int = 0):
     """The held-out campaign that flew design n behind today's rules: round 47's for 10
-    (the one that rounds 46 and 47's caps changed), round 42's for the others."""
+    (the one that rounds 46 and 47's caps changed), round 49's for 07 (the polar class's,
+    which its pitch cap changed), round 42's for the others."""
     if n == "10":
         return RESULTS / "peakceiling_r47" / "heldout" / f"heldout_s{seed}_d47_10"
+    if n == "07":
+        return RESULTS / "pitchcap_r49" / "heldout" / f"heldout_s{seed}_d49_07"
     return RESULTS / "imitation_r42" / "heldout" / f"heldout_s{seed}_d42_{n}"
 
 
@@ -43,7 +46,8 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
     as round 42 did; the polar class (07) takes
     strategy 2's p95 peak at its fastest stable chi (37.1 deg, from the committed fine
     sweep) and flies behind the cap at a roll's energy of 36.1 deg (asin(sqrt(4/3) sin 36.1
-    deg) = 42.9), as round 42's held-out 07 was flown; the
+    deg) = 42.9) and, from round 49, a pitch cap of 20, as round 49 flew it (round 47's
+    rules: the roll cap alone, as round 42's held-out 07 was flown); the
     rest take strategy 2's fastest stable chi, as the held-out campaigns were flown with
     it, and without it the error names limit_deg and its range."""
     for design in heldout_designs():
@@ -67,10 +71,14 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
             peak = best_chi_peak(read_runs(sweep), "design 07")
             assert peak == 37.1
             for seed in (0, 1):
-                flown = flown_spec(RESULTS / "imitation_r42" / "heldout" /
-                                   f"heldout_s{seed}_d42_07")
-                assert flown == f"cap:42.9:shield:45:{SHIPPED_GENERALIST}"
+                flown = flown_spec(shipping_campaign(n, seed))
+                assert flown == f"pitch:20:cap:42.9:shield:45:{SHIPPED_GENERALIST}"
                 assert generalist_flight(design, strategy2_peak_deg=peak) == flown
+                before = flown_spec(RESULTS / "imitation_r42" / "heldout" /
+                                    f"heldout_s{seed}_d42_07")
+                assert before == f"cap:42.9:shield:45:{SHIPPED_GENERALIST}"
+                assert generalist_flight(design, strategy2_peak_deg=peak,
+                                         rules_round=47) == before
             with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\[1, 61\)"):
                 generalist_flight(design)
             continue
@@ -253,8 +261,8 @@ def test_strong_current_designs_with_a_stable_chi_fly_the_cap_round_46_tested():
     for bad in (7.9, 90.5, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[8.0, 90.0\]"):
             peak_cap_deg(bad)
-    with pytest.raises(ValueError, match=r"rules_round = 48 is outside the valid range"):
-        peak_cap_deg(60.0, rules_round=48)
+    with pytest.raises(ValueError, match=r"rules_round = 50 is outside the valid range"):
+        peak_cap_deg(60.0, rules_round=50)
 
 
 def test_the_cap_has_its_ceiling_where_round_46s_tumbled():
@@ -280,3 +288,33 @@ def test_the_cap_has_its_ceiling_where_round_46s_tumbled():
     assert tumbles == {today: 0, before: 8}
     assert peak_cap_deg(55.0) == peak_cap_deg(55.0, rules_round=46) == 52.0
     assert peak_cap_deg(61.5) == 58.0 and peak_cap_deg(61.5, rules_round=46) == 58.5
+
+
+def test_the_polar_class_flies_behind_the_pitch_cap_from_round_49():
+    """Round 49's rule: on its test designs (six of the polar class) the two generalist
+    flights its campaigns flew are generalist_flight's by round 47's rules (the roll cap at
+    strategy 2's p95 peak less 1 deg) and by today's (that and a pitch cap of 20), read from
+    each design's sweep; on its exploration's pitchcap 02, where the pitch carried the
+    libration behind the roll cap alone (a p95 peak of 53.0 deg against strategy 2's 45.9),
+    the pitch cap brought it below strategy 2's."""
+    from campaigns.flights import POLAR_PITCH_CAP_DEG, sweep_flight
+    from campaigns.round_scripts import load_round_script
+    from campaigns.stats import policy_summary
+
+    assert POLAR_PITCH_CAP_DEG == 20.0
+    test = load_round_script(RESULTS / "pitchcap_r49" / "test.py")
+    for design in test.test_designs():
+        rows = read_runs(test.folder("sweep", design) / "runs.parquet")
+        flown = json.loads((test.folder("fly", design) / "campaign.json").read_text())
+        today, before = sweep_flight(design, rows), sweep_flight(design, rows, rules_round=47)
+        assert flown["policies"][:2] == [before, today]
+        assert today == f"pitch:20:{before}" and before.startswith("cap:")
+    explore = load_round_script(RESULTS / "pitchcap_r49" / "explorations" / "explore.py")
+    (d02,) = [d for d in explore.designs() if d["name"] == "pitchcap 02"]
+    rows = read_runs(explore.folder("sweep", d02) / "runs.parquet")
+    flown = read_runs(explore.folder("fly", d02) / "runs.parquet")
+    today, before = sweep_flight(d02, rows), sweep_flight(d02, rows, rules_round=47)
+    peaks = {p: policy_summary([r for r in flown if r["policy"] == p])["peak_libration_p95"]
+             for p in (today, before)}
+    p = best_chi_peak(rows, "pitchcap 02")
+    assert p == 45.9 and peaks[before] > p > peaks[today]
