@@ -112,8 +112,9 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
     """On each of round 38's validation designs the flight behind the roll cap at strategy
     2's peak less 1 deg (the rule's margin) is one the campaign flew, and on its test designs
     (its own four and round 36's) the first flight is generalist_flight's for the design and
-    strategy 2's peak from the test sweep (round 38 flew generalist31, the rule is the same
-    for any agent); a peak outside [1, 61) deg is refused by name."""
+    strategy 2's peak from the test sweep, by the rules before round 49's pitch cap (round
+    38 flew generalist31, the rule is the same for any agent); a peak outside [1, 61) deg is
+    refused by name."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location(
@@ -133,8 +134,8 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
             peak = best_chi_peak(read_runs(sweep / "runs.parquet"), design["name"])
             folder = RESULTS / "rollcap_r38" / "test" / f"test38_{name}"
             first = json.loads((folder / "campaign.json").read_text())["policies"][0]
-            assert generalist_flight(design, agent=ROUND38_AGENT,
-                                     strategy2_peak_deg=peak) == first
+            assert generalist_flight(design, agent=ROUND38_AGENT, strategy2_peak_deg=peak,
+                                     rules_round=47) == first
     (d07,) = select_designs(heldout_designs(), ["07"])
     for bad in (0.5, 61.0, 95.0, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[1.0, 61.0\)"):
@@ -227,9 +228,9 @@ def test_rounds_43_to_45_scripts_keep_the_flights_their_committed_campaigns_flew
     design = r43.fresh_designs()[1]
     assert generalist_flight(design, 8, rules_round=44) == \
         f"equator:45:shield:8:{SHIPPED_GENERALIST}"
-    for bad in (41, 48, 45.0):
+    for bad in (41, 50, 45.0):
         with pytest.raises(ValueError, match=r"rules_round = .* is outside the valid range "
-                                             r"\[42, 47\]"):
+                                             r"\[42, 49\]"):
             generalist_flight(design, 8, rules_round=bad)
 
 
