@@ -349,8 +349,8 @@ def _describe_pitch(s: str, spec: str) -> PolicySpec:
     deg_text, inner_spec = split_pitch(s)
     deg = check_range("pitch cap", _number(deg_text, spec), 0.0, 89.0, low_open=True)
     head = inner_spec.partition(":")[0] if inner_spec else ""
-    inner = describe(inner_spec) if head in ("cap", "shield", "strategy2") or \
-        (head and head not in (*LAWS, "pitch", "roll", "equator")) else None
+    inner = describe(inner_spec) if head not in ("", "pitch", "roll", "equator", *LAWS) or \
+        head == "strategy2" else None
     core = unwrap(inner_spec)[1] if inner else ""
     if inner is None or "(high authority" in inner.label or not (
             core.startswith("strategy2:") or "(shield)" in inner.family) or \
