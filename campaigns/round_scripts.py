@@ -5,6 +5,7 @@ loading its script as a module and setting the module-level names it documents."
 from __future__ import annotations
 
 import importlib.util
+import sys
 from pathlib import Path
 from types import ModuleType
 
@@ -20,6 +21,19 @@ def load_round_script(path, name: str | None = None) -> ModuleType:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def lane_command(argv, lanes: dict, designs, script: str) -> tuple[str, list[dict]] | None:
+    """A round script's ``sweep LANE``, ``fly LANE`` or ``compare`` command line (rounds
+    44-49): ('sweep' or 'fly', the designs of that lane, in ``lanes[LANE]``'s order of
+    design numbers, the last two characters of each name that ``designs()`` gives), or
+    None for compare. Any other command line exits with the usage of ``script``."""
+    if argv[1:] == ["compare"]:
+        return None
+    if len(argv) == 3 and argv[1] in ("sweep", "fly") and argv[2] in ("1", "2"):
+        by_number = {d["name"][-2:]: d for d in designs()}
+        return argv[1], [by_number[n] for n in lanes[int(argv[2])]]
+    sys.exit(f"usage: {script} sweep|fly LANE (1 or 2), or {script} compare")
 
 
 def run_round_test(argv, explore: ModuleType, verdict) -> str | None:

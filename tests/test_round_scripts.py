@@ -42,3 +42,22 @@ def test_a_round_test_appends_its_verdict_to_the_results_compare_wrote(tmp_path)
     assert text == "## The rule\nadopted"
     assert (tmp_path / "test" / "results.md").read_text() == "# table\n\n## The rule\nadopted\n"
     assert calls == [["sweep", "1"], ["compare"]]
+
+
+def test_a_lane_command_gives_the_lanes_designs_in_order_or_none_for_compare():
+    """lane_command: `sweep LANE` and `fly LANE` give the kind and the lane's designs in the
+    lane's order (by the last two characters of their names); `compare` gives None; any
+    other command line exits with the script's usage."""
+    from campaigns.round_scripts import lane_command
+
+    drawn = [{"name": f"test {k:02d}"} for k in (1, 2, 3)]
+    lanes = {1: ("03", "01"), 2: ("02",)}
+    assert lane_command(["t.py", "sweep", "1"], lanes, lambda: drawn, "t.py") == \
+        ("sweep", [drawn[2], drawn[0]])
+    assert lane_command(["t.py", "fly", "2"], lanes, lambda: drawn, "t.py") == \
+        ("fly", [drawn[1]])
+    assert lane_command(["t.py", "compare"], lanes, lambda: drawn, "t.py") is None
+    for bad in (["t.py"], ["t.py", "fly", "3"], ["t.py", "run", "1"], ["t.py", "fly"]):
+        with pytest.raises(SystemExit, match=r"usage: t.py sweep\|fly LANE \(1 or 2\), or "
+                                             r"t.py compare"):
+            lane_command(bad, lanes, lambda: drawn, "t.py")

@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from campaigns.designs import draw_designs
-from campaigns.round_scripts import load_round_script, run_round_test
+from campaigns.round_scripts import lane_command, load_round_script, run_round_test
 
 HERE = Path(__file__).parent
 explore = load_round_script(HERE / "explorations" / "explore.py")
@@ -52,18 +52,13 @@ explore.folder = r46.folder = folder
 
 def main(argv):
     """sweep LANE, fly LANE (the flights of ``flights``) or compare (round 46's tables)."""
-    if argv[1:] == ["compare"]:
-        r46.compare()
-    elif len(argv) == 3 and argv[1] in ("sweep", "fly") and argv[2] in ("1", "2"):
-        by_number = {d["name"][-2:]: d for d in test_designs()}
-        for n in r46.LANES[int(argv[2])]:
-            d = by_number[n]
-            if argv[1] == "sweep":
-                r46.r44.fly([r46.r44.SWEEP, "rigid"], d, folder("sweep", d))
-            else:
-                r46.r44.fly(flights(d), d, folder("fly", d))
-    else:
-        sys.exit("usage: test.py sweep|fly LANE (1 or 2), or test.py compare")
+    command = lane_command(argv, r46.LANES, test_designs, "test.py")
+    if command is None:
+        return r46.compare()
+    kind, drawn = command
+    for d in drawn:
+        r46.r44.fly([r46.r44.SWEEP, "rigid"] if kind == "sweep" else flights(d), d,
+                    folder(kind, d))
 
 
 r46.main = main

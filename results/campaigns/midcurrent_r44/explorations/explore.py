@@ -21,7 +21,7 @@ from campaigns.analysis import best_stable_chi
 from campaigns.designs import design_case, draw_designs
 from campaigns.engine import read_runs
 from campaigns.flights import SHIPPED_GENERALIST, sweep_flight
-from campaigns.round_scripts import load_round_script
+from campaigns.round_scripts import lane_command, load_round_script
 
 HERE = Path(__file__).parent
 SEED, STARTS, START_SEED, MAX_DAYS = 2073, 8, 5, 365.0
@@ -81,18 +81,13 @@ def compare():
 def main(argv):
     """sweep LANE, fly LANE or compare (round 44's test.py sets this module's designs,
     seeds and folder first)."""
-    if argv[1:] == ["compare"]:
-        compare()
-    elif len(argv) == 3 and argv[1] in ("sweep", "fly") and argv[2] in ("1", "2"):
-        by_number = {d["name"][-2:]: d for d in designs()}
-        for n in LANES[int(argv[2])]:
-            d = by_number[n]
-            if argv[1] == "sweep":
-                fly([SWEEP, "rigid"], d, folder("sweep", d))
-            else:
-                fly(sorted({shipped(d), STRONG}), d, folder("fly", d))
-    else:
-        sys.exit("usage: explore.py sweep|fly LANE (1 or 2), or explore.py compare")
+    command = lane_command(argv, LANES, designs, "explore.py")
+    if command is None:
+        return compare()
+    kind, drawn = command
+    for d in drawn:
+        fly([SWEEP, "rigid"] if kind == "sweep" else sorted({shipped(d), STRONG}), d,
+            folder(kind, d))
 
 
 if __name__ == "__main__":

@@ -22,7 +22,7 @@ from campaigns.analysis import best_stable_chi, flight_limit
 from campaigns.designs import draw_designs
 from campaigns.engine import read_runs
 from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST
-from campaigns.round_scripts import load_round_script
+from campaigns.round_scripts import lane_command, load_round_script
 
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
@@ -86,18 +86,13 @@ def compare():
 
 def main(argv):
     """sweep LANE, fly LANE or compare."""
-    if argv[1:] == ["compare"]:
-        compare()
-    elif len(argv) == 3 and argv[1] in ("sweep", "fly") and argv[2] in ("1", "2"):
-        by_number = {d["name"][-2:]: d for d in designs()}
-        for n in LANES[int(argv[2])]:
-            d = by_number[n]
-            if argv[1] == "sweep":
-                r44.fly([r44.SWEEP, "rigid"], d, folder("sweep", d))
-            else:
-                r44.fly([STRONG, *peak_caps(d)], d, folder("fly", d))
-    else:
-        sys.exit("usage: explore.py sweep|fly LANE (1 or 2), or explore.py compare")
+    command = lane_command(argv, LANES, designs, "explore.py")
+    if command is None:
+        return compare()
+    kind, drawn = command
+    for d in drawn:
+        r44.fly([r44.SWEEP, "rigid"] if kind == "sweep" else [STRONG, *peak_caps(d)], d,
+                folder(kind, d))
 
 
 if __name__ == "__main__":
