@@ -8,7 +8,8 @@ pitchcap 03). So this asks whether a higher roll cap, or none, makes up the time
 - E1 and E3, the roll cap at strategy 2's p95 peak P plus 1 and 3 deg (today's is at P - 1):
   ``pitch:20:cap:C':shield:45:AGENT``, C' the pitch amplitude with a P + 1 or P + 3 deg
   roll's energy (``edt_gym.core.libration.pitch_amplitude_of_roll_deg``);
-- F, no roll cap (the agent's training caps), the pitch cap kept: ``pitch:20:shield:45:AGENT``.
+- F, no roll cap (the cap at 89 deg, which lifts the training's caps as on the paper's
+  system), the pitch cap kept: ``pitch:20:cap:89:shield:45:AGENT``.
 
 From the repository root, single-threaded:
 
@@ -34,7 +35,7 @@ def flights(case, sweep_rows) -> list[str]:
     today = explore_flights(case, sweep_rows)[0]
     return [today, *(f"pitch:20:cap:{round(pitch_amplitude_of_roll_deg(peak + m), 1):g}:"
                      f"shield:45:{SHIPPED_GENERALIST}" for m in ROLL_OFFSETS_DEG),
-            f"pitch:20:shield:45:{SHIPPED_GENERALIST}"]
+            f"pitch:20:cap:89:shield:45:{SHIPPED_GENERALIST}"]
 
 
 explore_flights = explore.flights
