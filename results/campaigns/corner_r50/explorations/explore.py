@@ -20,6 +20,10 @@ at its p95 peak less 1 deg (``campaigns.flights.polar_cap_deg``):
 - D, the flight outside the polar class (rule "elsewhere"): ``equator:45:shield:CHI:AGENT``;
 - strategy 2 at CHI behind the polar caps, ``pitch:20:cap:C:strategy2:CHI`` (a reference).
 
+After nine designs (every one but round 49's test 02 and 06), A and D flew as strategy 2 at
+CHI does (0.998-1.058 of its time), 4-26 % later than today's flight where it was sooner,
+so the lanes were stopped before test 02 and 06 to free the cores for explore2.py.
+
 From the repository root, single-threaded:
 
     python results/campaigns/corner_r50/explorations/explore.py fly LANE   # 1 or 2
