@@ -34,7 +34,7 @@ import statistics
 import sys
 from pathlib import Path
 
-from campaigns import Case, CampaignSpec, run_campaign
+from campaigns import CampaignSpec, Case, run_campaign
 from campaigns.analysis import best_stable_chi, flight_limit
 from campaigns.designs import design_case
 from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST, polar_cap_deg

@@ -5,8 +5,8 @@ flown), on explore.py's designs and starts: explore2.py found that without the r
 This flies the same without the pitch cap too, ``cap:89:shield:45:AGENT`` (the paper
 system's flight, ``campaigns.flights.PAPER_SYSTEM_FLIGHT``), against today's flight and F.
 F' flew as F does (its design ratio to today's flight within 0.98-1.01 of F's) with a p95
-peak 0.2-6.4 deg higher on the eight designs flown first, and the lanes were stopped before round 49's test 02 and 06.
-From the repository root, single-threaded:
+peak 0.2-6.4 deg higher on the eight designs flown first, and the lanes were stopped
+before round 49's test 02 and 06. From the repository root, single-threaded:
 
     python results/campaigns/corner_r50/explorations/explore3.py fly LANE   # 1 or 2
     python results/campaigns/corner_r50/explorations/explore3.py compare
