@@ -204,8 +204,10 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     (the chi in [low, high], an agent's training range): its fastest stable chi
     (``best_stable_chi``); where no chi arrives in most starts but some never tumble, the
     widest of those; ``fallback`` where it tumbles at every chi. Returns {"case",
-    "chi_deg", "why", "open", "peak_p95_deg"}: ``peak_p95_deg`` the fastest stable chi's p95
-    peak libration (``best_chi_peak``; None without one), ``open`` where the fastest stable
+    "chi_deg", "why", "open", "peak_p95_deg", "switch_binds"}: ``peak_p95_deg`` the fastest
+    stable chi's p95 peak libration (``best_chi_peak``; None without one),
+    ``switch_binds`` whether its current is off more than 5 % of the time (None without
+    one), ``open`` where the fastest stable
     chi is the widest swept and below ``high``, so that a wider chi inside the range may be
     faster still (on held-out 01, chi 25 was so, and chi 40 is 2.5 % faster); the limit is
     then the sweep's widest, and the sweep should go wider."""
@@ -217,19 +219,21 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     best = best_stable_chi(inside, case)
     chi_of = {r["policy"]: float(r["parameter"]) for r in inside}
     if best["best"] is not None:
-        peak = _p95_peak(inside, case, best["best"])  # best_chi_peak without a second sweep
+        found = {"case": case, "chi_deg": best["chi_deg"],
+                 # best_chi_peak without a second sweep
+                 "peak_p95_deg": _p95_peak(inside, case, best["best"]),
+                 "switch_binds": best["switch_binds"]}
         if not best["bracketed"] and best["chi_deg"] < high:
-            return {"case": case, "chi_deg": best["chi_deg"], "open": True,
+            return {**found, "open": True,
                     "why": f"fastest stable but the widest swept; a wider chi up to "
-                           f"{high:g} may be faster, sweep wider", "peak_p95_deg": peak}
-        return {"case": case, "chi_deg": best["chi_deg"], "why": "fastest stable",
-                "open": False, "peak_p95_deg": peak}
+                           f"{high:g} may be faster, sweep wider"}
+        return {**found, "why": "fastest stable", "open": False}
     if best["untumbled"]:
         return {"case": case, "chi_deg": max(chi_of[p] for p in best["untumbled"]),
                 "why": "widest never tumbling (none arrives in most starts)", "open": False,
-                "peak_p95_deg": None}
+                "peak_p95_deg": None, "switch_binds": None}
     return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi",
-            "open": False, "peak_p95_deg": None}
+            "open": False, "peak_p95_deg": None, "switch_binds": None}
 
 
 def seed_groups(rows) -> dict:

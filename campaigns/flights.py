@@ -23,7 +23,13 @@ Each rule was fixed before the held-out flights that followed it:
   49 the pitch's own energy is capped too, at a pure pitch's of ``POLAR_PITCH_CAP_DEG``,
   ``pitch:20:cap:C:shield:45:AGENT`` (``results/campaigns/pitchcap_r49/PROTOCOL.md``): the
   roll cap C, in a pitch's degrees, is above P, and let a pitch that carries the libration
-  ride past strategy 2's peak;
+  ride past strategy 2's peak. From round 50, on the class's low-current corner (C_u I_max
+  below ``POLAR_CORNER_AUTHORITY``) where strategy 2's switch does not bind at its fastest
+  stable chi (its current off at most 5 % of the time, where the aims set no peak bar),
+  without the roll cap: ``pitch:20:cap:89:shield:45:AGENT``
+  (``results/campaigns/corner_r50/PROTOCOL.md``). There the roll cap held the roll at
+  strategy 2's peak, and without it generalist42 flies the roll to 45-50 deg and deorbits
+  in 0.4-0.9 of strategy 2's time;
 - the paper's own system (C_u I_max 0.88): behind chi 45 with the training's caps lifted,
   ``PAPER_SYSTEM_FLIGHT`` (round 42; behind chi 45 and the equator cap from validation
   rounds 14-19 to round 42);
@@ -65,7 +71,7 @@ PEAK_CAP_CEILING_DEG = 58.0
 """[deg] from round 47 the strong-current cap is no higher than this: on round 47's
 exploration the cap at P - 3 = 68.1 tumbled in 8 of 8 starts (P 71.1), at 58 none did, and
 caps from 57 up gave the same days where P was near 70."""
-RULES_ROUND = 49
+RULES_ROUND = 50
 """The round of the latest rules. ``generalist_flight(..., rules_round=R)`` applies the rules
 as they stood in round R (42, when generalist42 shipped, to this): a committed round script
 passes its own round, so that its campaigns keep the flights they flew."""
@@ -80,6 +86,11 @@ pure pitch's of this amplitude: on round 49's explorations the one of 10, 15 and
 no time on eight designs like held-out 07 (0.999-1.003 of the flight's without it), and that
 held a pitch riding to 48.7 deg at 28.5, below the roll, so the p95 peak fell below strategy
 2's there (pitchcap 02)."""
+POLAR_CORNER_AUTHORITY = 0.15
+"""C_u I_max below which a design of the polar class is in its low-current corner: there,
+from round 50, where strategy 2's switch does not bind the roll cap is lifted (fixed before
+round 50's explorations, above the three designs where round 49's flight missed the 1 %
+aim: C_u I_max 0.087, 0.135 and 0.144)."""
 FLIGHT_LIMIT_RANGE_DEG = (8.0, 45.0)
 
 
@@ -128,7 +139,8 @@ def peak_cap_deg(strategy2_peak_deg: float, rules_round: int = RULES_ROUND) -> f
 def generalist_flight(design: dict, limit_deg: float | None = None,
                       agent: str = SHIPPED_GENERALIST,
                       strategy2_peak_deg: float | None = None,
-                      rules_round: int = RULES_ROUND) -> str:
+                      rules_round: int = RULES_ROUND,
+                      strategy2_switch_binds: bool | None = None) -> str:
     """The spec to fly ``agent`` (the shipped generalist) behind on ``design`` (a dict with
     ``SYSTEM_KEYS`` and ``inclination_deg``, as ``campaigns.designs`` draws them).
     ``limit_deg``, strategy 2's fastest stable chi on the design, is needed (and only
@@ -136,7 +148,9 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
     ``strategy2_peak_deg``, the p95 peak libration of strategy 2 at that chi, on the polar
     class and (from round 46) the strong-current designs, where None says that strategy 2
     has no stable chi on the design; ``rules_round``, the round whose rules to apply
-    (``RULES_ROUND_RANGE``)."""
+    (``RULES_ROUND_RANGE``); ``strategy2_switch_binds``, whether strategy 2's current at
+    that chi is off more than 5 % of the time, on the polar class's low-current corner
+    (from round 50)."""
     missing = [k for k in (*SYSTEM_KEYS, "inclination_deg") if k not in design]
     if missing:
         raise ValueError(f"design lacks {', '.join(missing)}; valid: a dict with "
@@ -154,6 +168,15 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
                              f"[{POLAR_PEAK_RANGE_DEG[0]:g}, {POLAR_PEAK_RANGE_DEG[1]:g}) deg "
                              "(edt-gym limits RUNS --range 8 45 prints it)")
         flight = f"cap:{polar_cap_deg(strategy2_peak_deg):g}:shield:45:{agent}"
+        if rules_round >= 50 and authority < POLAR_CORNER_AUTHORITY:
+            if strategy2_switch_binds is None:
+                raise ValueError("strategy2_switch_binds is needed on the polar class's "
+                                 f"low-current corner (C_u I_max {authority:.3g}, below "
+                                 f"{POLAR_CORNER_AUTHORITY:g}): whether strategy 2's current "
+                                 "at its fastest stable chi is off more than 5 % of the time "
+                                 "(edt-gym limits RUNS --range 8 45 prints it)")
+            if not strategy2_switch_binds:
+                return f"pitch:{POLAR_PITCH_CAP_DEG:g}:{PAPER_SYSTEM_FLIGHT}:{agent}"
         return f"pitch:{POLAR_PITCH_CAP_DEG:g}:{flight}" if rules_round >= 49 else flight
     if is_paper_system(design):
         return f"{PAPER_SYSTEM_FLIGHT}:{agent}"
@@ -175,8 +198,9 @@ def generalist_flight(design: dict, limit_deg: float | None = None,
 def sweep_flight(design: dict, rows, agent: str = SHIPPED_GENERALIST,
                  rules_round: int = RULES_ROUND) -> str:
     """``generalist_flight`` on a design (named as its case), with the limit and the peak
-    that ``campaigns.analysis.flight_limit`` reads from strategy 2's sweep rows on it over
-    the training range of limits, as ``edt-gym limits SWEEP --generalist`` reads them."""
+    (and whether the switch binds there) that ``campaigns.analysis.flight_limit`` reads
+    from strategy 2's sweep rows on it over the training range of limits, as ``edt-gym
+    limits SWEEP --generalist`` reads them."""
     limit = flight_limit(rows, design["name"], *FLIGHT_LIMIT_RANGE_DEG)
     return generalist_flight(design, limit["chi_deg"], agent, limit["peak_p95_deg"],
-                             rules_round)
+                             rules_round, limit["switch_binds"])

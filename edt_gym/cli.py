@@ -415,6 +415,8 @@ def _run_limits(args) -> int:
                 peak += f", the polar class's cap {polar_cap_deg(lim['peak_p95_deg']):g}"
             except ValueError:  # a peak the cap is not defined for (polar_cap_deg's range)
                 pass
+            peak += "; its switch " + ("binds (off more than 5 %)" if lim["switch_binds"]
+                                       else "does not bind (off at most 5 %)")
         print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}{peak}): "
               f"shield:{lim['chi_deg']:g}:{agent}")
         if args.generalist:
@@ -434,7 +436,8 @@ def _generalist_flight(case, lim: dict, agent: str) -> str:
         return "none (the case is not in the folders' campaign.json)"
     design = {**asdict(TetherSystem(**case.system)), "inclination_deg": case.inclination_deg}
     try:
-        return generalist_flight(design, lim["chi_deg"], agent, lim["peak_p95_deg"])
+        return generalist_flight(design, lim["chi_deg"], agent, lim["peak_p95_deg"],
+                                 strategy2_switch_binds=lim["switch_binds"])
     except ValueError as exc:
         return f"none ({exc})"
 

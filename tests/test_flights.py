@@ -8,7 +8,7 @@ from dataclasses import asdict
 
 import pytest
 
-from campaigns.analysis import best_chi_peak
+from campaigns.analysis import best_chi_peak, flight_limit
 from campaigns.designs import heldout_designs, select_designs
 from campaigns.engine import read_runs
 from campaigns.flights import SHIPPED_GENERALIST, generalist_flight, polar_cap_deg
@@ -73,7 +73,8 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
             for seed in (0, 1):
                 flown = flown_spec(shipping_campaign(n, seed))
                 assert flown == f"pitch:20:cap:42.9:shield:45:{SHIPPED_GENERALIST}"
-                assert generalist_flight(design, strategy2_peak_deg=peak) == flown
+                assert generalist_flight(design, strategy2_peak_deg=peak,
+                                         strategy2_switch_binds=True) == flown
                 before = flown_spec(RESULTS / "imitation_r42" / "heldout" /
                                     f"heldout_s{seed}_d42_07")
                 assert before == f"cap:42.9:shield:45:{SHIPPED_GENERALIST}"
@@ -81,6 +82,17 @@ def test_the_flight_per_held_out_design_is_what_its_shipping_campaigns_flew():
                                          rules_round=47) == before
             with pytest.raises(ValueError, match=r"strategy2_peak_deg is needed .*\[1, 61\)"):
                 generalist_flight(design)
+            # 07 is in the polar class's low-current corner (C_u I_max 0.123), where round
+            # 50's rule lifts the roll cap unless strategy 2's switch binds; it binds there
+            # (7.1 % off at chi 24 on the fine sweep), so 07 keeps round 49's flight.
+            limit = flight_limit(read_runs(sweep), "design 07", 8.0, 45.0)
+            assert limit["switch_binds"] and limit["chi_deg"] == 24.0
+            assert generalist_flight(design, strategy2_peak_deg=peak,
+                                     strategy2_switch_binds=False) == \
+                f"pitch:20:cap:89:shield:45:{SHIPPED_GENERALIST}"
+            with pytest.raises(ValueError, match=r"strategy2_switch_binds is needed .* corner "
+                                                 r"\(C_u I_max 0.123, below 0.15\)"):
+                generalist_flight(design, strategy2_peak_deg=peak)
             continue
         if n in ("04", "05", "08"):
             assert generalist_flight(design) == flown
@@ -228,9 +240,9 @@ def test_rounds_43_to_45_scripts_keep_the_flights_their_committed_campaigns_flew
     design = r43.fresh_designs()[1]
     assert generalist_flight(design, 8, rules_round=44) == \
         f"equator:45:shield:8:{SHIPPED_GENERALIST}"
-    for bad in (41, 50, 45.0):
+    for bad in (41, 51, 45.0):
         with pytest.raises(ValueError, match=r"rules_round = .* is outside the valid range "
-                                             r"\[42, 49\]"):
+                                             r"\[42, 50\]"):
             generalist_flight(design, 8, rules_round=bad)
 
 
@@ -262,8 +274,8 @@ def test_strong_current_designs_with_a_stable_chi_fly_the_cap_round_46_tested():
     for bad in (7.9, 90.5, float("nan")):
         with pytest.raises(ValueError, match=r"strategy2_peak_deg = .* \[8.0, 90.0\]"):
             peak_cap_deg(bad)
-    with pytest.raises(ValueError, match=r"rules_round = 50 is outside the valid range"):
-        peak_cap_deg(60.0, rules_round=50)
+    with pytest.raises(ValueError, match=r"rules_round = 51 is outside the valid range"):
+        peak_cap_deg(60.0, rules_round=51)
 
 
 def test_the_cap_has_its_ceiling_where_round_46s_tumbled():
@@ -307,7 +319,8 @@ def test_the_polar_class_flies_behind_the_pitch_cap_from_round_49():
     for design in test.test_designs():
         rows = read_runs(test.folder("sweep", design) / "runs.parquet")
         flown = json.loads((test.folder("fly", design) / "campaign.json").read_text())
-        today, before = sweep_flight(design, rows), sweep_flight(design, rows, rules_round=47)
+        today = sweep_flight(design, rows, rules_round=49)
+        before = sweep_flight(design, rows, rules_round=47)
         assert flown["policies"][:2] == [before, today]
         assert today == f"pitch:20:{before}" and before.startswith("cap:")
     explore = load_round_script(RESULTS / "pitchcap_r49" / "explorations" / "explore.py")
@@ -315,7 +328,35 @@ def test_the_polar_class_flies_behind_the_pitch_cap_from_round_49():
     rows = read_runs(explore.folder("sweep", d02) / "runs.parquet")
     flown = read_runs(explore.folder("fly", d02) / "runs.parquet")
     today, before = sweep_flight(d02, rows), sweep_flight(d02, rows, rules_round=47)
+    assert today == sweep_flight(d02, rows, rules_round=49)  # C_u I_max 0.57: no corner
     peaks = {p: policy_summary([r for r in flown if r["policy"] == p])["peak_libration_p95"]
              for p in (today, before)}
     p = best_chi_peak(rows, "pitchcap 02")
     assert p == 45.9 and peaks[before] > p > peaks[today]
+
+
+def test_the_polar_corner_flies_without_the_roll_cap_where_the_switch_does_not_bind():
+    """Round 50's rule: on its test designs (eight of the polar class's low-current corner,
+    C_u I_max below 0.15) the two flights its campaigns flew are generalist_flight's by round
+    49's rules (the roll cap and the pitch cap) and the rule's, read from each design's sweep;
+    by today's rules a design flies the rule's where strategy 2's switch does not bind at its
+    fastest stable chi (five of the eight) and round 49's where it does (three)."""
+    from campaigns.flights import POLAR_CORNER_AUTHORITY, sweep_flight
+    from campaigns.round_scripts import load_round_script
+
+    assert POLAR_CORNER_AUTHORITY == 0.15
+    test = load_round_script(RESULTS / "corner_r50" / "test.py")
+    lifted = kept = 0
+    for design in test.designs():
+        assert design["control_authority"] < POLAR_CORNER_AUTHORITY
+        rows = read_runs(test.folder("sweep", design) / "runs.parquet")
+        flown = json.loads((test.folder("fly", design) / "campaign.json").read_text())
+        before = sweep_flight(design, rows, rules_round=49)
+        assert flown["policies"] == [before, test.RULE]
+        assert test.RULE == f"pitch:20:cap:89:shield:45:{SHIPPED_GENERALIST}"
+        binds = flight_limit(rows, design["name"], 8.0, 45.0)["switch_binds"]
+        assert binds == test.binds(design, rows)
+        assert sweep_flight(design, rows) == (before if binds else test.RULE)
+        lifted += not binds
+        kept += binds
+    assert (lifted, kept) == (5, 3)
