@@ -157,17 +157,23 @@ def test_the_polar_cap_is_the_one_round_38_flew_on_its_validation_and_test_desig
 def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys):
     """`edt-gym limits --generalist` on the committed strategy 2 sweeps of the held-out
     designs (the first sweep, the wide one and 07's fine one) prints, per design, the
-    spec its shipping campaign flew (round 39's, read from their campaign.json). Another
-    --range is refused by name."""
+    spec its shipping campaign flew (round 39's, read from their campaign.json), and says
+    whether strategy 2's switch binds at its fastest stable chi (07: 7.1 % off at chi 24).
+    Another --range is refused by name."""
     from edt_gym.cli import main
 
     sweeps = RESULTS / "designs32" / "sources"
     folders = [str(sweeps / f) for f in ("designs32_baselines", "designs32_s2wide",
                                          "designs32_s2fine07")]
     assert main(["limits", *folders, "--generalist"]) == 0
-    printed = dict(line.split(": generalist flight ") for line in
-                   capsys.readouterr().out.splitlines() if ": generalist flight " in line)
+    out = capsys.readouterr().out.splitlines()
+    printed = dict(line.split(": generalist flight ") for line in out
+                   if ": generalist flight " in line)
     assert len(printed) == 12
+    (d07,) = [line for line in out if line.startswith("design 07: chi")]
+    assert d07.startswith("design 07: chi 24 (fastest stable; strategy 2's p95 peak there "
+                          "37.1 deg, the polar class's cap 42.9; its switch binds (off more "
+                          "than 5 %)): shield:24:")
     for design in heldout_designs():
         n = design["name"][-2:]
         assert printed[design["name"]] == flown_spec(shipping_campaign(n)), n
