@@ -20,9 +20,11 @@ at its p95 peak less 1 deg (``campaigns.flights.polar_cap_deg``):
 - D, the flight outside the polar class (rule "elsewhere"): ``equator:45:shield:CHI:AGENT``;
 - strategy 2 at CHI behind the polar caps, ``pitch:20:cap:C:strategy2:CHI`` (a reference).
 
-After nine designs (every one but round 49's test 02 and 06), A and D flew as strategy 2 at
-CHI does (0.998-1.058 of its time), 4-26 % later than today's flight where it was sooner,
-so the lanes were stopped before test 02 and 06 to free the cores for explore2.py.
+The lanes were stopped after eight designs (every one but round 49's test 02, 04 and 06), to
+free the cores for explore2.py. Behind the shield at CHI, generalist42 flew as strategy 2 at
+CHI behind the same caps does (the same median days on all eight for A). Where today's flight
+was sooner than strategy 2 (six designs), A was 4-27 % later than it and D 4-32 %. On the two
+where today's was later (exploration 13, pitchcap 03), both reach strategy 2's time.
 
 From the repository root, single-threaded:
 

@@ -1,7 +1,8 @@
 """A second exploration after round 49 (chooses nothing; no held-out, test or fresh design
 flown), on explore.py's designs and starts: explore.py found that behind the shield at
-strategy 2's own chi generalist42 flies as strategy 2 there (0.999-1.014 of its time on
-round 36's corner designs) and gives up its gain at chi 45 (4-26 %). Where it still misses
+strategy 2's own chi generalist42 flies as strategy 2 there behind the same caps (the same
+median days on round 36's first four corner designs) and gives up its gain at chi 45 (4-27 %
+of today's time there). Where it still misses
 the 1 % aim (pitchcap 03, round 36's exploration 13, round 49's test 02) it rides the roll at
 the polar cap and its current is on less of the time than strategy 2's (0.88 against 0.95 on
 pitchcap 03). So this asks whether a higher roll cap, or none, makes up the time:
