@@ -15,10 +15,10 @@ import statistics
 import sys
 from pathlib import Path
 
-from campaigns.analysis import best_chi_peak, best_stable_chi
+from campaigns.analysis import best_chi_peak, best_stable_chi, flight_limit
 from campaigns.designs import draw_designs, is_polar_moderate_current
 from campaigns.engine import read_runs
-from campaigns.flights import SHIPPED_GENERALIST, sweep_flight
+from campaigns.flights import FLIGHT_LIMIT_RANGE_DEG, SHIPPED_GENERALIST, sweep_flight
 from campaigns.round_scripts import lane_command, load_round_script
 from campaigns.stats import policy_summary
 
@@ -56,9 +56,9 @@ def sweep_rows(d) -> list[dict]:
 
 
 def binds(d, rows) -> bool:
-    best = best_stable_chi([r for r in rows if r["parameter"] is None or
-                            8.0 <= r["parameter"] <= 45.0], d["name"])
-    return best["best"] is None or best["switch_binds"]
+    """Whether strategy 2's switch binds at its fastest stable chi in the training range of
+    limits (taken as binding where it has none: the rule keeps T)."""
+    return flight_limit(rows, d["name"], *FLIGHT_LIMIT_RANGE_DEG)["switch_binds"] is not False
 
 
 def flights(d) -> list[str]:

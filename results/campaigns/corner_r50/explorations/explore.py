@@ -48,6 +48,7 @@ from edt_gym.params import TetherSystem
 HERE = Path(__file__).parent
 CAMPAIGNS = HERE.parents[1]
 R49 = CAMPAIGNS / "pitchcap_r49"
+r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py")
 CORNER_AUTHORITY = 0.15
 """C_u I_max below which a polar-class design is in the corner (fixed before the flights)."""
 ROUND36 = ("exploration 7", "exploration 9", "exploration 10", "exploration 11",
@@ -92,7 +93,6 @@ def authority(case: Case) -> float:
 
 
 def runs_of(*folders) -> list[dict]:
-    r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py")
     return r30.runs_of(*folders)
 
 
@@ -131,7 +131,6 @@ def fly(lane: int):
 
 
 def compare():
-    r30 = load_round_script(CAMPAIGNS / "imitation_r30" / "compare.py")
     r36c = load_round_script(CAMPAIGNS / "caps_r36" / "compare.py")
     r45 = load_round_script(CAMPAIGNS / "midcurrent_r45" / "test.py")
     out = [TITLE, "", "Each design on its sweep's starts (K and horizon by group, in the "
