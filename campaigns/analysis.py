@@ -14,10 +14,15 @@ import numpy as np
 
 from campaigns.stats import (
     mean_ratio,
+    median_interval,
     paired_bootstrap,
     policy_summary,
     stratified_bootstrap_iqm,
 )
+
+SWITCH_BINDS_OFF_FRACTION = 0.05
+"""The off-time above which strategy 2's switch binds (the issue's 5 %)."""
+_NO_OFF_TIME = {"off_fraction": None, "off_fraction_ci": None, "switch_binds_settled": None}
 
 
 def _ok(rows, policy, case):
@@ -174,7 +179,8 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     flown = [m[0]["parameter"] for m in members.values() if m[0]["parameter"] is not None]
     widest = max(flown, default=chi)
     return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,
-            "off_fraction": off, "switch_binds": off > 0.05, "stable": stable,
+            "off_fraction": off, "switch_binds": off > SWITCH_BINDS_OFF_FRACTION,
+            "stable": stable,
             "widest_chi_deg": widest, "bracketed": chi is not None and chi < widest}
 
 
@@ -204,10 +210,14 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     (the chi in [low, high], an agent's training range): its fastest stable chi
     (``best_stable_chi``); where no chi arrives in most starts but some never tumble, the
     widest of those; ``fallback`` where it tumbles at every chi. Returns {"case",
-    "chi_deg", "why", "open", "peak_p95_deg", "switch_binds"}: ``peak_p95_deg`` the fastest
-    stable chi's p95 peak libration (``best_chi_peak``; None without one),
-    ``switch_binds`` whether its current is off more than 5 % of the time (None without
-    one), ``open`` where the fastest stable
+    "chi_deg", "why", "open", "peak_p95_deg", "switch_binds", "off_fraction",
+    "off_fraction_ci", "switch_binds_settled"}: ``peak_p95_deg`` the fastest stable chi's
+    p95 peak libration (``best_chi_peak``; None without one), ``switch_binds`` whether its
+    current is off more than 5 % of the time (the median over the starts; None without
+    one), ``off_fraction_ci`` that median's 95 % interval over the starts
+    (``campaigns.stats.median_interval``) and ``switch_binds_settled`` whether the
+    interval lies on one side of 5 % (False: another set of starts may well decide the
+    binding the other way, and with it the polar corner's flight), ``open`` where the fastest stable
     chi is the widest swept and below ``high``, so that a wider chi inside the range may be
     faster still (on held-out 01, chi 25 was so, and chi 40 is 2.5 % faster); the limit is
     then the sweep's widest, and the sweep should go wider."""
@@ -222,7 +232,7 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
         found = {"case": case, "chi_deg": best["chi_deg"],
                  # best_chi_peak without a second sweep
                  "peak_p95_deg": _p95_peak(inside, case, best["best"]),
-                 "switch_binds": best["switch_binds"]}
+                 "switch_binds": best["switch_binds"], **_off_time(inside, case, best)}
         if not best["bracketed"] and best["chi_deg"] < high:
             return {**found, "open": True,
                     "why": f"fastest stable but the widest swept; a wider chi up to "
@@ -231,9 +241,23 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     if best["untumbled"]:
         return {"case": case, "chi_deg": max(chi_of[p] for p in best["untumbled"]),
                 "why": "widest never tumbling (none arrives in most starts)", "open": False,
-                "peak_p95_deg": None, "switch_binds": None}
+                "peak_p95_deg": None, "switch_binds": None, **_NO_OFF_TIME}
     return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi",
-            "open": False, "peak_p95_deg": None, "switch_binds": None}
+            "open": False, "peak_p95_deg": None, "switch_binds": None, **_NO_OFF_TIME}
+
+
+
+def _off_time(rows, case: str, best: dict) -> dict:
+    """The best chi's median off-time, its interval over the starts, and whether that
+    interval is clear of the binding threshold."""
+    on = [r["on_fraction"] for r in rows if r["case"] == case and r["policy"] == best["best"]
+          and r["status"] == "ok"]
+    low, high = median_interval([1.0 - x for x in on])
+    settled = None if math.isnan(low) else bool(
+        low > SWITCH_BINDS_OFF_FRACTION or high <= SWITCH_BINDS_OFF_FRACTION)
+    return {"off_fraction": best["off_fraction"],
+            "off_fraction_ci": None if math.isnan(low) else [low, high],
+            "switch_binds_settled": settled}
 
 
 def seed_groups(rows) -> dict:

@@ -3,6 +3,9 @@
 - ``wilson_interval``: the Wilson score interval of a proportion (tumble probability);
 - ``paired_bootstrap``: a statistic of paired samples with its bootstrap confidence
   interval (``scipy.stats.bootstrap(..., paired=True)``, BCa);
+- ``median_interval``: the distribution-free interval of a median from order statistics
+  (``scipy.stats.quantile_test``), for quantities whose starts are not paired with
+  another policy's (strategy 2's off-time at its best chi);
 - ``interquartile_mean`` and ``stratified_bootstrap_iqm``: rliable's aggregate across
   training seeds (Agarwal et al., NeurIPS 2021);
 - ``summarize``: per case and policy, the distribution of deorbit days, peak libration,
@@ -58,6 +61,20 @@ def mean_ratio(a, b, axis=-1):
 def mean_difference(a, b, axis=-1):
     """The mean of the paired differences a - b."""
     return np.mean(a - b, axis=axis)
+
+
+def median_interval(x, confidence: float = CONFIDENCE):
+    """(low, high): the exact distribution-free interval of the median of x, two order
+    statistics whose binomial coverage is at least ``confidence`` (scipy's
+    ``quantile_test``); NaN where there are too few samples for that coverage (fewer than 6
+    at 95 %). Raises on a non-finite sample, which has no place in such an interval."""
+    x = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(x)):
+        raise ValueError("median_interval: x has a non-finite entry")
+    if x.size == 0:
+        return (math.nan, math.nan)
+    ci = stats.quantile_test(x, q=float(np.median(x)), p=0.5).confidence_interval(confidence)
+    return (float(ci.low), float(ci.high))
 
 
 def interquartile_mean(x, axis=-1):

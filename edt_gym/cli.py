@@ -415,14 +415,28 @@ def _run_limits(args) -> int:
                 peak += f", the polar class's cap {polar_cap_deg(lim['peak_p95_deg']):g}"
             except ValueError:  # a peak the cap is not defined for (polar_cap_deg's range)
                 pass
-            peak += "; its switch " + ("binds (off more than 5 %)" if lim["switch_binds"]
-                                       else "does not bind (off at most 5 %)")
+            peak += "; its switch " + _binding(lim)
         print(f"{lim['case']}: chi {lim['chi_deg']:g} ({lim['why']}{peak}): "
               f"shield:{lim['chi_deg']:g}:{agent}")
         if args.generalist:
             print(f"{lim['case']}: generalist flight "
                   f"{_generalist_flight(cases.get(lim['case']), lim, agent)}")
     return 0
+
+
+def _binding(lim: dict) -> str:
+    """Whether strategy 2's switch binds at the limit, with its off-time's interval over
+    the starts, and a warning where 5 % is inside it."""
+    off = f"off {100 * lim['off_fraction']:.1f} %"
+    if lim["off_fraction_ci"] is not None:
+        low, high = lim["off_fraction_ci"]
+        off += f" [{100 * low:.1f}, {100 * high:.1f}]"
+    text = (f"binds ({off}, more than 5 %)" if lim["switch_binds"]
+            else f"does not bind ({off}, at most 5 %)")
+    if lim["switch_binds_settled"] is False:
+        text += ("; 5 % is inside the off-time's interval, so another set of starts may "
+                 "decide it the other way")
+    return text
 
 
 def _generalist_flight(case, lim: dict, agent: str) -> str:

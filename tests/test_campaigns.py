@@ -20,7 +20,13 @@ import pytest
 
 from campaigns import CampaignSpec, Case, run_campaign
 from campaigns.engine import read_runs
-from campaigns.stats import mean_ratio, paired_bootstrap, stratified_bootstrap_iqm, wilson_interval
+from campaigns.stats import (
+    mean_ratio,
+    median_interval,
+    paired_bootstrap,
+    stratified_bootstrap_iqm,
+    wilson_interval,
+)
 
 pytestmark = pytest.mark.campaign
 
@@ -210,6 +216,27 @@ def test_paired_bootstrap_against_a_hand_computed_case():
     assert value == pytest.approx(0.95) and 0.8 <= lo < 0.95 < hi <= 1.1
     value, lo, hi = paired_bootstrap(b[:2], b[:2], mean_ratio)
     assert value == 1.0 and math.isnan(lo) and math.isnan(hi)
+
+
+def test_median_interval_against_the_binomial_order_statistics():
+    """The interval [x_(r), x_(s)] holds the median with probability sum_{k=r}^{s-1}
+    C(n, k) / 2^n: for n = 16, ranks 4 and 13 give 0.9787 and ranks 5 and 12 only 0.9232,
+    so the 95 % interval of 16 shuffled values is their 4th and 13th smallest (computed here
+    with math.comb, not scipy). Below 6 values no order statistics reach 95 %, and a
+    non-finite value is refused."""
+    n = 16
+
+    def coverage(r, s):
+        return sum(math.comb(n, k) for k in range(r, s)) / 2 ** n
+
+    assert coverage(4, 13) == pytest.approx(0.97873, abs=1e-5) and coverage(5, 12) < 0.95
+    values = np.random.default_rng(3).permutation(np.linspace(0.01, 0.16, n))
+    ordered = np.sort(values)
+    assert median_interval(values) == (pytest.approx(ordered[3], abs=1e-15),
+                                       pytest.approx(ordered[12], abs=1e-15))
+    assert all(math.isnan(x) for x in median_interval([0.1, 0.2, 0.3, 0.4, 0.5]))
+    with pytest.raises(ValueError, match="non-finite"):
+        median_interval([0.1, math.nan, 0.3, 0.4, 0.5, 0.6])
 
 
 def test_interquartile_mean_and_its_stratified_bootstrap():
@@ -491,6 +518,35 @@ def test_the_flight_limit_follows_strategy_2s_sweep():
     assert flight_limit(rows, "design 03", fallback=18.0)["chi_deg"] == 18.0
     with pytest.raises(ValueError, match=r"chi in \[30, 40\]"):
         flight_limit(rows, "design 01", 30.0, 40.0)
+
+
+def test_the_flight_limit_says_whether_the_switch_binding_is_settled_over_the_starts():
+    """The fastest stable chi's off-time (1 - on-time) over 16 starts: its median says
+    whether the switch binds (> 5 %), and the median's 95 % interval (the 4th and 13th
+    smallest off-times) whether that is settled. Off-times 6.0-7.5 % bind, settled; 2-9.5 %
+    (median 5.75 %) bind, but 5 % is inside [3.5, 8] %; 3-4.5 % do not bind, settled. With
+    4 starts there is no interval, so nothing is claimed settled."""
+    from campaigns.analysis import flight_limit
+
+    spreads = {"design 01": np.linspace(0.060, 0.075, 16),
+               "design 02": np.linspace(0.02, 0.095, 16),
+               "design 03": np.linspace(0.030, 0.045, 16), "design 04": np.full(4, 0.07)}
+    rows = [_row("s2:20", "strategy 2", case, k, 90.0 + k, 30.0, on=1.0 - off, parameter=20.0)
+            for case, offs in spreads.items() for k, off in enumerate(offs)]
+    expected = {"design 01": (True, True), "design 02": (True, False),
+                "design 03": (False, True), "design 04": (True, None)}
+    for case, (binds, settled) in expected.items():
+        limit = flight_limit(rows, case)
+        offs = np.sort(spreads[case])
+        assert limit["off_fraction"] == pytest.approx(np.median(offs), abs=1e-12), case
+        assert limit["switch_binds"] is binds and limit["switch_binds_settled"] is settled, case
+        if settled is None:
+            assert limit["off_fraction_ci"] is None
+        else:
+            assert limit["off_fraction_ci"] == [pytest.approx(offs[3], abs=1e-12),
+                                                pytest.approx(offs[12], abs=1e-12)], case
+    assert flight_limit(rows, "design 02")["off_fraction_ci"] == [
+        pytest.approx(0.035, abs=1e-12), pytest.approx(0.08, abs=1e-12)]
 
 
 def test_a_killed_campaign_resumes(tmp_path):

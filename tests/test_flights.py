@@ -158,7 +158,8 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     """`edt-gym limits --generalist` on the committed strategy 2 sweeps of the held-out
     designs (the first sweep, the wide one and 07's fine one) prints, per design, the
     spec its shipping campaign flew (round 39's, read from their campaign.json), and says
-    whether strategy 2's switch binds at its fastest stable chi (07: 7.1 % off at chi 24).
+    whether strategy 2's switch binds at its fastest stable chi (07: 7.1 % off at chi 24,
+    the median's 95 % interval over the 32 starts 7.0-7.2 %, clear of 5 %).
     Another --range is refused by name."""
     from edt_gym.cli import main
 
@@ -172,8 +173,8 @@ def test_limits_generalist_prints_the_flight_each_held_out_campaign_flew(capsys)
     assert len(printed) == 12
     (d07,) = [line for line in out if line.startswith("design 07: chi")]
     assert d07.startswith("design 07: chi 24 (fastest stable; strategy 2's p95 peak there "
-                          "37.1 deg, the polar class's cap 42.9; its switch binds (off more "
-                          "than 5 %)): shield:24:")
+                          "37.1 deg, the polar class's cap 42.9; its switch binds (off 7.1 % "
+                          "[7.0, 7.2], more than 5 %)): shield:24:")
     for design in heldout_designs():
         n = design["name"][-2:]
         assert printed[design["name"]] == flown_spec(shipping_campaign(n)), n
