@@ -2,10 +2,10 @@
 without the repeat (round 29's ``planner:35:30``, 0.903 of strategy 2's time at chi 24 and a
 p95 peak of 38.2 deg against 37.1) flown behind the polar class's roll cap at strategy 2's
 p95 peak less 1 deg (``cap:42.9:``, the cap generalist42's flight there has had since round
-38). Does the strongest current law in the project, with a perfect model of the libration
-and the same cap, reach "10 % sooner at a lower p95 peak" where generalist42's flight is
-5.8 % sooner? Round 29 flew 07 the same way as a reference, on the same starts (seed 0's
-32, 365 d).
+38). Does the strongest current law in the project, a plan of the most work over two orbits
+on a frozen-orbit model with a dipole field, reach "10 % sooner at a lower p95 peak" behind
+the same cap, where generalist42's flight is 5.8 % sooner? Round 29 flew 07 the same way as
+a reference, on the same starts (seed 0's 32, 365 d).
 
 From the repository root, single-threaded workers (an embedded Ray instance on 127.0.0.1
 with the machine's cores, stopped at the end):
