@@ -232,7 +232,7 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
         found = {"case": case, "chi_deg": best["chi_deg"],
                  # best_chi_peak without a second sweep
                  "peak_p95_deg": _p95_peak(inside, case, best["best"]),
-                 "switch_binds": best["switch_binds"], **_off_time(inside, case, best)}
+                 "switch_binds": best["switch_binds"], **off_time(inside, case, best)}
         if not best["bracketed"] and best["chi_deg"] < high:
             return {**found, "open": True,
                     "why": f"fastest stable but the widest swept; a wider chi up to "
@@ -247,9 +247,13 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
 
 
 
-def _off_time(rows, case: str, best: dict) -> dict:
-    """The best chi's median off-time, its interval over the starts, and whether that
-    interval is clear of the binding threshold."""
+def off_time(rows, case: str, best: dict) -> dict:
+    """{"off_fraction", "off_fraction_ci", "switch_binds_settled"} of ``best_stable_chi``'s
+    result ``best`` on the case's rows: its median off-time, that median's 95 % interval
+    over the starts (``campaigns.stats.median_interval``; None with too few starts), and
+    whether the interval lies on one side of the binding threshold (None without one)."""
+    if best.get("best") is None:
+        return dict(_NO_OFF_TIME)
     on = [r["on_fraction"] for r in rows if r["case"] == case and r["policy"] == best["best"]
           and r["status"] == "ok"]
     low, high = median_interval([1.0 - x for x in on])

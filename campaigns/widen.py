@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from campaigns.analysis import best_stable_chi
+from campaigns.analysis import best_stable_chi, off_time
 from campaigns.engine import CampaignSpec, run_campaign
 from campaigns.policies import DIRECT
 from campaigns.report import load_campaign
@@ -119,7 +119,7 @@ def widen_sweep(folders, out_dir, step: float = 5.0, high: float = 70.0,
         report["cases"].append({
             "case": case, "chi_flown": flown, "best": best["best"],
             "chi_deg": best.get("chi_deg"), "median_days": best.get("median_days"),
-            "off_fraction": best.get("off_fraction"),
+            **off_time(rows, case, best),
             "bracketed": best.get("bracketed", False), "added": added[case],
             "at_top": best["best"] is not None and best["widest_chi_deg"] >= high})
     write_json(Path(out_dir) / "widen.json", json_safe(report))

@@ -492,8 +492,11 @@ def _run_widen(args) -> int:
         if c["best"] is None:
             verdict = "no stable chi (not widened)"
         else:
+            interval = "" if c["off_fraction_ci"] is None else \
+                " [{:.1f}, {:.1f}]".format(*(100 * x for x in c["off_fraction_ci"]))
             verdict = (f"fastest stable chi {c['chi_deg']:g} "
-                       f"({c['median_days']:.1f} d, off {100 * c['off_fraction']:.1f} %), "
+                       f"({c['median_days']:.1f} d, off {100 * c['off_fraction']:.1f} %"
+                       f"{interval}), "
                        + ("bracketed" if c["bracketed"] else f"at the top ({args.high:g})"))
         added = f"; added {len(c['added'])}" if c["added"] else ""
         print(f"{c['case']}: chi {flown}: {verdict}{added}")

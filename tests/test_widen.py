@@ -76,6 +76,11 @@ def test_widening_flies_wider_chi_until_the_fastest_stable_is_bracketed(tmp_path
                                              "design_01_chi35"]
     assert by_case["design 02"]["chi_deg"] == 10.0 and by_case["design 02"]["added"] == []
     assert by_case["design 03"]["best"] is None and by_case["design 03"]["added"] == []
+    # Off 10 % in every start; K = 4 is too few for a 95 % interval of the median.
+    assert by_case["design 01"]["off_fraction"] == pytest.approx(0.1)
+    assert by_case["design 01"]["off_fraction_ci"] is None
+    assert by_case["design 01"]["switch_binds_settled"] is None
+    assert by_case["design 03"]["off_fraction"] is None
     written = json.loads((tmp_path / "w" / "widen.json").read_text())
     assert written["cases"] == json.loads(json.dumps(report["cases"]))
 
@@ -153,7 +158,8 @@ def test_widening_finds_the_papers_boundary_for_strategy_1(tmp_path):
 def test_edt_gym_widen_on_the_committed_held_out_sweeps(tmp_path, capsys):
     """The held-out baseline sweep (8-25) with its correction (30-70 on 01 and 07) is
     bracketed everywhere strategy 2 has a stable chi, so nothing flies: 01's fastest
-    stable is 40 (48.6 d osculating median, as committed), 07's 25, 10's 8."""
+    stable is 40 (48.6 d osculating median, as committed), 07's 25 (off 6.0 % [5.9, 6.1]),
+    10's 8."""
     from pathlib import Path
 
     from edt_gym.cli import main
@@ -166,7 +172,8 @@ def test_edt_gym_widen_on_the_committed_held_out_sweeps(tmp_path, capsys):
     lines = {ln.split(":")[0]: ln for ln in out.splitlines()}
     assert "fastest stable chi 40 (48.6 d" in lines["design 01"]
     assert "bracketed" in lines["design 01"]
-    assert "fastest stable chi 25 " in lines["design 07"]
+    # The off-time's 95 % interval over the 32 starts: 07's 6.0 % is clear of 5 %.
+    assert "fastest stable chi 25 (32.8 d, off 6.0 % [5.9, 6.1])" in lines["design 07"]
     assert "fastest stable chi 8 " in lines["design 10"]
     assert "no stable chi" in lines["design 05"]
     assert json.loads((tmp_path / "widen.json").read_text())["starts"] == 32
