@@ -180,8 +180,8 @@ def best_stable_chi(rows, case: str, family: str = "strategy 2") -> dict:
     widest = max(flown, default=chi)
     return {"case": case, "best": spec, "chi_deg": chi, "median_days": days,
             "off_fraction": off, "switch_binds": off > SWITCH_BINDS_OFF_FRACTION,
-            "stable": stable,
-            "widest_chi_deg": widest, "bracketed": chi is not None and chi < widest}
+            "stable": stable, "widest_chi_deg": widest,
+            "bracketed": chi is not None and chi < widest}
 
 
 def best_chi_peak(rows, case: str, family: str = "strategy 2") -> float | None:
@@ -217,10 +217,10 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
     one), ``off_fraction_ci`` that median's 95 % interval over the starts
     (``campaigns.stats.median_interval``) and ``switch_binds_settled`` whether the
     interval lies on one side of 5 % (False: another set of starts may well decide the
-    binding the other way, and with it the polar corner's flight), ``open`` where the fastest stable
-    chi is the widest swept and below ``high``, so that a wider chi inside the range may be
-    faster still (on held-out 01, chi 25 was so, and chi 40 is 2.5 % faster); the limit is
-    then the sweep's widest, and the sweep should go wider."""
+    binding the other way, and with it the polar corner's flight; ``off_time``), ``open``
+    where the fastest stable chi is the widest swept and below ``high``, so that a wider
+    chi inside the range may be faster still (on held-out 01, chi 25 was so, and chi 40 is
+    2.5 % faster); the limit is then the sweep's widest, and the sweep should go wider."""
     inside = [r for r in rows if r["case"] == case and r["family"] == "strategy 2"
               and r["parameter"] is not None and low <= r["parameter"] <= high]
     if not inside:
@@ -244,7 +244,6 @@ def flight_limit(rows, case: str, low: float = 0.0, high: float = 90.0,
                 "peak_p95_deg": None, "switch_binds": None, **_NO_OFF_TIME}
     return {"case": case, "chi_deg": float(fallback), "why": "tumbles at every chi",
             "open": False, "peak_p95_deg": None, "switch_binds": None, **_NO_OFF_TIME}
-
 
 
 def off_time(rows, case: str, best: dict) -> dict:
