@@ -90,6 +90,47 @@ def test_an_energy_terminal_plan_reintegrates_and_ends_within_its_cap(constant_f
         PlanNLP(SEGMENTS, terminal="free")
 
 
+@pytest.mark.parametrize("terminal", ["repeat", "energy"])
+def test_a_three_orbit_plan_reintegrates_and_ends_as_asked(constant_field_plan, terminal):
+    """The longer horizon (round 51's ``orbits``): a plan over three orbits, re-integrated by
+    DOP853 through its currents on the closed-form field along the normal, passes through
+    its own segment ends and does its own work (the two-orbit plan's tolerances). With the
+    repeat terminal its third orbit repeats its second; with the energy terminal it ends
+    within the cap. The lead orbit keeps the lead bound, the two after it the bound, and
+    ``shifted`` continues the cycle from the last orbit."""
+    from edt_gym.core.libration import libration_energy
+
+    two_orbits, bound, lead = constant_field_plan
+    three = PlanNLP(SEGMENTS, terminal=terminal, orbits=3)
+    m = SEGMENTS
+    system = system_with_authority(AUTHORITY)
+    ctx = orbit_context(system, UNTILTED, 0.0, ALTITUDE, 0.0)
+    model = model_constants(0.0, control_coefficient(system, UNTILTED.moment),
+                            system.max_current)
+    x0 = two_orbits.states[0]
+    cap = 0.5 * libration_energy(*x0, 1.0) if terminal == "energy" else None
+    plan = three.solve(x0, ctx, model, bound, lead, energy_cap=cap)
+    assert plan.success, plan.status
+    assert plan.states.shape == (3 * m + 1, 4) and plan.fractions.shape == (3 * m,)
+    ends, work = reintegrate(plan, AUTHORITY, orbits=3, states=True)
+    np.testing.assert_allclose(ends, plan.states[1:], atol=2e-4)
+    assert work == pytest.approx(plan.work, abs=2e-4)
+    if terminal == "repeat":
+        np.testing.assert_allclose(plan.states[2 * m], plan.states[3 * m], atol=1e-6)
+    else:
+        assert libration_energy(*ends[-1], 1.0) <= cap + 1e-3
+    assert np.all(np.abs(plan.states[1:m + 1, :2]) <= lead + 1e-6)
+    assert np.all(np.abs(plan.states[m + 1:, :2]) <= bound + 1e-6)
+    assert 0.0 < plan.work <= 1.0 + 1e-9
+    k = 4
+    shifted = three.shifted(plan.primal, k).reshape(-1)
+    xs = plan.primal[:4 * 3 * m].reshape(3 * m, 4)
+    np.testing.assert_array_equal(shifted[:4 * 3 * m].reshape(3 * m, 4),
+                                  np.vstack((xs[k:], xs[2 * m:2 * m + k])))
+    with pytest.raises(ValueError, match="orbits"):
+        PlanNLP(SEGMENTS, orbits=1)
+
+
 def test_from_the_steady_tilt_the_plan_does_at_least_its_work(nlp):
     """The steady tilt at the bound (theta = -bound held by the drag current f =
     3 sin(bound) cos(bound) / T, from theta'' = -3 sin cos - T f) is a feasible
@@ -215,6 +256,7 @@ def test_predict_needs_attach_and_gives_emf_frame_fractions():
     ({"fallback": "strategy2"}, "fallback"), ({"dipole": "paper"}, "dipole"),
     ({"energy_target_deg": 0.0}, "energy_target_deg"),
     ({"energy_target_deg": 85.0}, "energy_target_deg"),
+    ({"orbits": 1}, "orbits"), ({"orbits": 2.5}, "orbits"), ({"orbits": True}, "orbits"),
 ])
 def test_bad_arguments_are_refused_by_name(kwargs, name):
     with pytest.raises(ValueError, match=name):
@@ -264,6 +306,7 @@ def test_planner_pickles_as_its_settings():
     assert planner.summary()["n_solves"] >= 1
     copy = pickle.loads(pickle.dumps(planner))
     assert (copy.bound_deg, copy.resolve_segments, copy.gains) == (30.0, 8, planner.gains)
+    assert pickle.loads(pickle.dumps(PeriodicPlanner(30.0, orbits=3))).orbits == 3
     # A copy starts afresh: no solver, no plans, no counts.
     assert copy.summary()["n_solves"] == 0 and copy.summary()["compiled"] is None
 

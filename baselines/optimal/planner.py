@@ -1,10 +1,11 @@
 """A receding-horizon planner of the periodic libration of most Lorentz work: round 23's
 estimate (:mod:`baselines.optimal.periodic`) turned into a controller.
 
-Every ``resolve_fraction`` of an orbit, from the measured state, IPOPT plans two orbits on
-strategy 3's frozen-orbit model: a lead orbit, then an orbit that must repeat
-(x(4 pi) = x(2 pi)), with the most Lorentz work over both, |theta| and |phi| within
-``bound_deg`` at the segment ends of the repeating orbit and within :func:`lead_bound` (the
+Every ``resolve_fraction`` of an orbit, from the measured state, IPOPT plans two orbits
+(``orbits``, from round 51) on strategy 3's frozen-orbit model: a lead orbit, then an
+orbit that must repeat (x(4 pi) = x(2 pi)), with the most Lorentz work over both,
+|theta| and |phi| within ``bound_deg`` at the segment ends of the repeating orbit and
+within :func:`lead_bound` (the
 bound, or the reach of a free libration from the start, if more) on the lead one. Asking
 for a repeating orbit at the end is what keeps the plan from spending the libration: a
 plan of the most work over a fixed horizon would pump the libration up to the bound by the
@@ -58,8 +59,10 @@ log = logging.getLogger(__name__)
 
 DEFAULT_BOUND_DEG = 40.0
 TERMINALS = ("repeat", "energy")
-"""How a plan ends: the libration repeating over the second orbit (round 24), or with its
+"""How a plan ends: the libration repeating over the last orbit (round 24), or with its
 energy at most a cap (round 29)."""
+DEFAULT_ORBITS = 2
+"""The plan's orbits: a lead orbit and one more (rounds 24 and 29)."""
 DEFAULT_SEGMENTS = 32
 DEFAULT_RESOLVE_FRACTION = 0.125
 LEAD_ROOM = 0.02
@@ -77,9 +80,9 @@ WARM_OPTIONS = {"warm_start_init_point": "yes", "warm_start_bound_push": 1e-3,
 
 @dataclass
 class Plan:
-    """One solve. states (2 m + 1, 4): the start, then the state at each segment's end;
-    fractions (2 m,): the current over I_max on each segment; work: the mean Lorentz work
-    per radian over the two orbits, (I / I_max)(E_m / E_0) with drag positive."""
+    """One solve. states (k m + 1, 4) over k orbits: the start, then the state at each
+    segment's end; fractions (k m,): the current over I_max on each segment; work: the mean
+    Lorentz work per radian over the k orbits, (I / I_max)(E_m / E_0) with drag positive."""
 
     states: np.ndarray
     fractions: np.ndarray
@@ -112,23 +115,28 @@ _SHARED: dict = {}
 
 
 class PlanNLP:
-    """The two-orbit planning problem for ``segments_per_orbit`` segments an orbit, its
-    parameters the start, the frozen orbit and the model constants; built (and compiled,
-    unless ``compiled`` is False or no C compiler is found) once per process and shape."""
+    """The planning problem over ``orbits`` orbits (a lead orbit, then the rest; two by
+    default) for ``segments_per_orbit`` segments an orbit, its parameters the start, the
+    frozen orbit and the model constants; built (and compiled, unless ``compiled`` is False
+    or no C compiler is found) once per process and shape. With the repeat terminal the
+    last orbit repeats the one before it."""
 
     def __init__(self, segments_per_orbit: int = DEFAULT_SEGMENTS, time_limit: float = 1.0,
-                 max_iter: int = 500, compiled: bool = True, terminal: str = "repeat"):
+                 max_iter: int = 500, compiled: bool = True, terminal: str = "repeat",
+                 orbits: int = DEFAULT_ORBITS):
         import casadi as ca
 
         if terminal not in TERMINALS:
             raise ValueError(f"terminal = {terminal!r}; valid: {', '.join(TERMINALS)}")
+        _check_integer("orbits", orbits, 2)
         self.terminal = terminal
+        self.orbits = int(orbits)
         self.m = int(segments_per_orbit)
-        self.n = 2 * self.m
+        self.n = self.orbits * self.m
         self.h = TWO_PI / self.m
         self.time_limit = float(time_limit)
         limit_blas_threads(1)
-        key = (self.m, self.time_limit, int(max_iter), bool(compiled), terminal)
+        key = (self.m, self.time_limit, int(max_iter), bool(compiled), terminal, self.orbits)
         if key not in _SHARED:
             _SHARED[key] = self._build(ca, int(max_iter), bool(compiled))
         self._solver, self._warm_solver, self.compiled = _SHARED[key]
@@ -156,10 +164,10 @@ class PlanNLP:
                 0.5 * c2 * (1.0 + 3.0 * ca.cos(end[0]) ** 2) + 2.0
             terminal = h_end - p[4 + N_CTX + N_MODEL]
         else:
-            terminal = xs[:, m - 1] - xs[:, n - 1]
+            terminal = xs[:, n - m - 1] - xs[:, n - 1]
         g = ca.vertcat(ca.vec(xs - ends), terminal)
         nlp = {"x": ca.vertcat(ca.vec(xs), ca.vec(fs)), "p": p,
-               "f": -ca.sum2(work) / (2.0 * TWO_PI), "g": g}
+               "f": -ca.sum2(work) / (self.orbits * TWO_PI), "g": g}
         ipopt = {**IPOPT_OPTIONS, "max_iter": max_iter, "max_cpu_time": self.time_limit}
         opts = {"ipopt": ipopt, "print_time": False}
         warm = {"ipopt": {**ipopt, **WARM_OPTIONS}, "print_time": False}
@@ -178,7 +186,7 @@ class PlanNLP:
 
     def bounds(self, bound: float, lead_bound: float):
         """(lbx, ubx): the angles within lead_bound on the lead orbit's segment ends and
-        within bound on the repeating orbit's; the fractions within [-1, 1]."""
+        within bound on the later orbits'; the fractions within [-1, 1]."""
         m, n = self.m, self.n
         hi = np.full(5 * n, np.inf)
         for row in (0, 1):
@@ -232,15 +240,16 @@ class PlanNLP:
 
     def shifted(self, vector: np.ndarray, k: int, with_fractions: bool = True) -> np.ndarray:
         """A primal-shaped vector (or, without fractions, the dynamics' multipliers) k
-        segments later: from segment k on, the repeating orbit's first k segments
-        appended (the cycle goes on)."""
+        segments later: from segment k on, the last orbit's first k segments appended (the
+        cycle goes on)."""
         m, n = self.m, self.n
         k = min(max(int(k), 0), m)
+        last = n - m
         xs = np.asarray(vector[:4 * n]).reshape(n, 4)
-        parts = [np.concatenate((xs[k:], xs[m:m + k])).ravel()]
+        parts = [np.concatenate((xs[k:], xs[last:last + k])).ravel()]
         if with_fractions:
             fs = np.asarray(vector[4 * n:5 * n])
-            parts.append(np.concatenate((fs[k:], fs[m:m + k])))
+            parts.append(np.concatenate((fs[k:], fs[last:last + k])))
         return np.concatenate(parts)
 
 
@@ -262,7 +271,9 @@ class PeriodicPlanner:
     model's degree-1 dipole at the epoch) or a :class:`Dipole`. energy_target_deg: None
     (the second orbit repeats, round 24's plan) or a roll [deg] in (0, 80]: instead of the
     repeat, the libration's energy at the horizon's end is at most the start's or that of
-    a pure roll of this amplitude (2 sin^2), whichever is higher (round 29).
+    a pure roll of this amplitude (2 sin^2), whichever is higher (round 29). orbits: the
+    plan's horizon, an integer >= 2 (a lead orbit, then the rest; the bound holds on the
+    rest, and with the repeat terminal the last orbit repeats the one before).
     """
 
     action_frame = "emf"
@@ -273,12 +284,14 @@ class PeriodicPlanner:
                  resolve_fraction: float = DEFAULT_RESOLVE_FRACTION, gains=DEFAULT_GAINS,
                  time_limit: float = 1.0, fallback: DirectStrategy | None = None,
                  dipole: Dipole | None = None, compiled: bool = True,
-                 energy_target_deg: float | None = None):
+                 energy_target_deg: float | None = None, orbits: int = DEFAULT_ORBITS):
         self.bound_deg = check_range("bound_deg", bound_deg, 0.0, 80.0, low_open=True)
         self.energy_target_deg = None if energy_target_deg is None else check_range(
             "energy_target_deg", energy_target_deg, 0.0, 80.0, low_open=True)
         _check_integer("segments_per_orbit", segments_per_orbit, 8)
         self.segments_per_orbit = int(segments_per_orbit)
+        _check_integer("orbits", orbits, 2)
+        self.orbits = int(orbits)
         self.resolve_fraction = check_range("resolve_fraction", resolve_fraction, 0.0, 1.0,
                                             low_open=True)
         k = self.resolve_fraction * self.segments_per_orbit
@@ -302,10 +315,11 @@ class PeriodicPlanner:
 
     @property
     def name(self) -> str:
+        horizon = "" if self.orbits == DEFAULT_ORBITS else f", {self.orbits} orbits"
         if self.energy_target_deg is None:
-            return f"periodic planner (bound {self.bound_deg:g} deg)"
+            return f"periodic planner (bound {self.bound_deg:g} deg{horizon})"
         return (f"planner (bound {self.bound_deg:g} deg, end energy at a "
-                f"{self.energy_target_deg:g} deg roll)")
+                f"{self.energy_target_deg:g} deg roll{horizon})")
 
     def __getstate__(self):
         # Settings travel (e.g. to a Ray worker); the solver and the plans do not.
@@ -314,6 +328,7 @@ class PeriodicPlanner:
     def __setstate__(self, state):
         self.__dict__.update(state)
         self.__dict__.setdefault("energy_target_deg", None)  # pickled before round 29
+        self.__dict__.setdefault("orbits", DEFAULT_ORBITS)  # pickled before round 51
         self._nlp = None
         self._unbind()
 
@@ -339,7 +354,7 @@ class PeriodicPlanner:
             self._nlp = PlanNLP(self.segments_per_orbit, self.time_limit,
                                 compiled=self.compiled,
                                 terminal="repeat" if self.energy_target_deg is None
-                                else "energy")
+                                else "energy", orbits=self.orbits)
         dipoles: dict = {}
         self._dipoles = []
         for env in sim.environments:
@@ -468,8 +483,9 @@ class PeriodicPlanner:
                 "solve_iterations_median": float(np.median(iters)) if iters else None}
 
 
-_SETTINGS = ("bound_deg", "energy_target_deg", "segments_per_orbit", "resolve_fraction",
-             "resolve_segments", "gains", "time_limit", "fallback", "dipole", "compiled")
+_SETTINGS = ("bound_deg", "energy_target_deg", "segments_per_orbit", "orbits",
+             "resolve_fraction", "resolve_segments", "gains", "time_limit", "fallback",
+             "dipole", "compiled")
 
 
 __all__ = ["DEFAULT_BOUND_DEG", "LEAD_ROOM", "PeriodicPlanner", "Plan", "PlanNLP",
