@@ -14,7 +14,8 @@ in any worker, and the families they belong to (for fronts and sweeps).
   repeating orbit within DEG (default 40) behind the energy switch at chi 45 with its cap
   at 45, as the tilt hold (``baselines.optimal.planner``); ``planner:DEG:TARGET``: the same
   planner whose plan ends, instead of repeating, with the libration's energy at most the
-  start's or a TARGET-deg roll's (family 'planner (end energy)');
+  start's or a TARGET-deg roll's (family 'planner (end energy)'); ``planner:DEG:TARGET:N``
+  plans N orbits instead of two (round 51; family 'planner (end energy, N orbits)');
 - ``oracle``, ``oracle:PEAK`` or ``oracle:PEAK:TARGET``: strategy 2 with its chi chosen every
   12 minutes by a perfect-model look-ahead one orbit ahead, within PEAK and holding the
   libration's energy at a roll of TARGET (defaults 36 and 30; ``baselines.lookahead``);
@@ -230,11 +231,15 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
     if head == "planner":
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
-        bound, target = _planner_angles(rest, spec)
+        bound, target, orbits = _planner_angles(rest, spec)
         switch = f"(chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})"
         if target is None:
             return PolicySpec(s, "periodic planner", bound,
                               f"periodic planner, bound {bound:g} {switch}")
+        if orbits != 2:
+            return PolicySpec(s, f"planner (end energy, {orbits} orbits)", bound,
+                              f"planner over {orbits} orbits, bound {bound:g}, end energy at "
+                              f"a {target:g} deg roll {switch}")
         return PolicySpec(s, "planner (end energy)", bound,
                           f"planner, bound {bound:g}, end energy at a {target:g} deg roll "
                           f"{switch}")
@@ -250,16 +255,24 @@ def _optional_parts(rest: str, spec: str, forms: str, most: int = 2) -> list[str
     return parts
 
 
-def _planner_angles(rest: str, spec: str) -> tuple[float, float | None]:
-    """(bound, energy target or None) [deg] of a ``planner[:DEG[:TARGET]]`` spec."""
-    from baselines.optimal.planner import DEFAULT_BOUND_DEG
+def _planner_angles(rest: str, spec: str) -> tuple[float, float | None, int]:
+    """(bound, energy target or None [deg], orbits) of a
+    ``planner[:DEG[:TARGET[:ORBITS]]]`` spec."""
+    from baselines.optimal.planner import DEFAULT_BOUND_DEG, DEFAULT_ORBITS
 
-    parts = _optional_parts(rest, spec, "planner, planner:DEG or planner:DEG:TARGET")
+    parts = _optional_parts(rest, spec, "planner, planner:DEG, planner:DEG:TARGET or "
+                            "planner:DEG:TARGET:ORBITS", most=3)
     bound = check_range("planner bound", _number(parts[0], spec), 0.0, 80.0,
                         low_open=True) if parts else DEFAULT_BOUND_DEG
     target = check_range("planner energy target", _number(parts[1], spec), 0.0, 80.0,
                          low_open=True) if len(parts) > 1 else None
-    return bound, target
+    orbits = DEFAULT_ORBITS
+    if len(parts) > 2:
+        if not parts[2].isdigit() or int(parts[2]) < 2:
+            raise ValueError(f"policy {spec!r}: planner orbits = {parts[2]!r}; valid: an "
+                             "integer >= 2")
+        orbits = int(parts[2])
+    return bound, target, orbits
 
 
 def _oracle_angles(rest: str, spec: str) -> tuple[float, float]:
@@ -446,9 +459,9 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.optimal.planner import PeriodicPlanner
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
-        bound, target = _planner_angles(rest, s)
-        return SwitchShield(PeriodicPlanner(bound, energy_target_deg=target), SWITCH_CHI_DEG,
-                            desc.label, SWITCH_ENERGY_CAP_DEG)
+        bound, target, orbits = _planner_angles(rest, s)
+        return SwitchShield(PeriodicPlanner(bound, energy_target_deg=target, orbits=orbits),
+                            SWITCH_CHI_DEG, desc.label, SWITCH_ENERGY_CAP_DEG)
     if head in ("cap", "pitch", "equator", "roll"):
         return _build_wrapped(head, s, desc, max_current)
     if head == "shield":

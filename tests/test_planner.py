@@ -318,7 +318,14 @@ def test_the_end_energy_spec_builds_that_planner_behind_the_switch():
     assert describe("planner:35").family == "periodic planner"
     shield = build("planner:35:30")
     assert (shield.agent.bound_deg, shield.agent.energy_target_deg) == (35.0, 30.0)
+    assert shield.agent.orbits == 2
     assert build("planner").agent.energy_target_deg is None
-    for bad in ("planner:35:0", "planner:35:30:1"):
+    # Round 51's longer horizon: planner:DEG:TARGET:N plans N orbits, in a family of its own,
+    # and behind a cap as any switched law.
+    assert describe("planner:35:30:3").family == "planner (end energy, 3 orbits)"
+    capped = build("cap:41.6:planner:35:30:3")
+    assert (capped.agent.orbits, capped.agent.energy_target_deg, capped.energy_cap_deg) == \
+        (3, 30.0, 41.6)
+    for bad in ("planner:35:0", "planner:35:30:1", "planner:35:30:2.5", "planner:35:30:3:4"):
         with pytest.raises(ValueError, match="planner"):
             describe(bad)
