@@ -19,7 +19,9 @@ peak less 1 deg (``campaigns.flights.polar_cap_deg``), all in the campaign engin
 - the periodic planner without the repeat behind the same roll cap, at round 29's bound 35
   with its end energy at a 30 deg roll (``cap:C:planner:35:30``) and at 33 / 29, and on
   test 04 as round 29 flew it on held-out 07, behind the switch's cap at 45
-  (``planner:35:30``).
+  (``planner:35:30``), and over three orbits instead of two behind the roll cap
+  (``cap:C:planner:35:30:3``, round 51's longer horizon; flown on two Ray workers, ``fly 1
+  ray``, in tasks of 4 starts).
 And two of T's own currents changed before the switch (``Transformed``, flown directly):
 every drag current the agent asks for at full current, and each at 1.25 times (to full at
 most).
@@ -30,7 +32,9 @@ and 3-5 % later than T on exploration 11; uncapped, it is 0.907 on test 04 at 38
 above strategy 2's 36.4. S is 10 % later than strategy 2 on test 04 and 25 % later than T on
 exploration 11, and T with every drag current at full is within 1 % of S: T's own partial
 currents carry its lead. Scaled up 1.25 times they are 14 % later on test 04 and 3 % sooner
-on exploration 11. The two planner flights behind the roll cap on test 04 were first flown
+on exploration 11. Over three orbits instead of two, the planner behind the roll cap is
+0.973 on test 04 (at 35.3 deg): the longer horizon does not move it. The two planner
+flights behind the roll cap on test 04 were first flown
 by a scratch script as the same campaign (case, seed, starts, horizon); their rows were
 copied here and ``fly 1`` resumed from them.
 
@@ -93,6 +97,8 @@ class Design:
         if self.uncapped_planner:
             flights["planner 35 / 30 behind the switch's cap at 45 (round 29's)"] = \
                 "planner:35:30"
+            flights["planner 35 / 30 over three orbits behind the roll cap"] = \
+                f"cap:{c}:planner:35:30:3"
         return flights
 
     def folder(self) -> Path:
@@ -148,16 +154,16 @@ def fly_transformed(design: Design, transform) -> list[dict]:
     return out
 
 
-def fly(lane: int):
+def fly(lane: int, executor: str = "inline"):
     _single_threaded()
     for design in designs():
         if design.lane != lane:
             continue
         specs = list(design.flights().values())
         spec = CampaignSpec(specs, [design.case], starts=STARTS, seed=design.seed,
-                            max_days=design.max_days, chunk_size=8, name=design.folder().name)
+                            max_days=design.max_days, chunk_size=4, name=design.folder().name)
         print(design.folder().name, specs, flush=True)
-        run_campaign(spec, design.folder(), executor="inline", progress=False, figures=False,
+        run_campaign(spec, design.folder(), executor=executor, progress=False, figures=False,
                      resume=True)
         path = design.folder() / "transformed.json"
         done = json.loads(path.read_text()) if path.exists() else {}
@@ -272,5 +278,5 @@ class StrategyAsPredict:
 
 
 if __name__ == "__main__":
-    {"fly": lambda: fly(int(sys.argv[2])), "compare": compare,
+    {"fly": lambda: fly(int(sys.argv[2]), *sys.argv[3:]), "compare": compare,
      "currents": currents}[sys.argv[1]]()
