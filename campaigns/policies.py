@@ -229,6 +229,7 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
         return PolicySpec(s, "tilt hold", law.tilt_deg,
                           f"{law.name} (chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})")
     if head == "planner":
+        from baselines.optimal.planner import DEFAULT_ORBITS
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
         bound, target, orbits = _planner_angles(rest, spec)
@@ -236,7 +237,7 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
         if target is None:
             return PolicySpec(s, "periodic planner", bound,
                               f"periodic planner, bound {bound:g} {switch}")
-        if orbits != 2:
+        if orbits != DEFAULT_ORBITS:
             return PolicySpec(s, f"planner (end energy, {orbits} orbits)", bound,
                               f"planner over {orbits} orbits, bound {bound:g}, end energy at "
                               f"a {target:g} deg roll {switch}")

@@ -424,13 +424,20 @@ def _run_limits(args) -> int:
     return 0
 
 
+def _off_time_text(entry: dict) -> str:
+    """'off X %', with its 95 % interval over the starts where there is one, of a
+    ``flight_limit`` or ``widen.json`` entry."""
+    off = f"off {100 * entry['off_fraction']:.1f} %"
+    if entry["off_fraction_ci"] is not None:
+        low, high = entry["off_fraction_ci"]
+        off += f" [{100 * low:.1f}, {100 * high:.1f}]"
+    return off
+
+
 def _binding(lim: dict) -> str:
     """Whether strategy 2's switch binds at the limit, with its off-time's interval over
     the starts, and a warning where 5 % is inside it."""
-    off = f"off {100 * lim['off_fraction']:.1f} %"
-    if lim["off_fraction_ci"] is not None:
-        low, high = lim["off_fraction_ci"]
-        off += f" [{100 * low:.1f}, {100 * high:.1f}]"
+    off = _off_time_text(lim)
     text = (f"binds ({off}, more than 5 %)" if lim["switch_binds"]
             else f"does not bind ({off}, at most 5 %)")
     if lim["switch_binds_settled"] is False:
@@ -492,11 +499,8 @@ def _run_widen(args) -> int:
         if c["best"] is None:
             verdict = "no stable chi (not widened)"
         else:
-            interval = "" if c["off_fraction_ci"] is None else \
-                " [{:.1f}, {:.1f}]".format(*(100 * x for x in c["off_fraction_ci"]))
             verdict = (f"fastest stable chi {c['chi_deg']:g} "
-                       f"({c['median_days']:.1f} d, off {100 * c['off_fraction']:.1f} %"
-                       f"{interval}), "
+                       f"({c['median_days']:.1f} d, {_off_time_text(c)}), "
                        + ("bracketed" if c["bracketed"] else f"at the top ({args.high:g})"))
         added = f"; added {len(c['added'])}" if c["added"] else ""
         print(f"{c['case']}: chi {flown}: {verdict}{added}")

@@ -5,8 +5,8 @@ Every ``resolve_fraction`` of an orbit, from the measured state, IPOPT plans two
 (``orbits``, from round 51) on strategy 3's frozen-orbit model: a lead orbit, then an
 orbit that must repeat (x(4 pi) = x(2 pi)), with the most Lorentz work over both,
 |theta| and |phi| within ``bound_deg`` at the segment ends of the repeating orbit and
-within :func:`lead_bound` (the
-bound, or the reach of a free libration from the start, if more) on the lead one. Asking
+within :func:`lead_bound` (the bound, or the reach of a free libration from the start, if
+more) on the lead one. Asking
 for a repeating orbit at the end is what keeps the plan from spending the libration: a
 plan of the most work over a fixed horizon would pump the libration up to the bound by the
 horizon's end. Strategy 3's tracking law
@@ -269,7 +269,7 @@ class PeriodicPlanner:
     CPU-time limit per solve [s]. fallback: the direct strategy flown by a system with no
     plan left (default strategy 2 at chi 18). dipole: None (the simulation's field
     model's degree-1 dipole at the epoch) or a :class:`Dipole`. energy_target_deg: None
-    (the second orbit repeats, round 24's plan) or a roll [deg] in (0, 80]: instead of the
+    (the last orbit repeats, round 24's plan) or a roll [deg] in (0, 80]: instead of the
     repeat, the libration's energy at the horizon's end is at most the start's or that of
     a pure roll of this amplitude (2 sin^2), whichever is higher (round 29). orbits: the
     plan's horizon, an integer >= 2 (a lead orbit, then the rest; the bound holds on the

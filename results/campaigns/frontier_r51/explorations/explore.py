@@ -22,7 +22,7 @@ peak less 1 deg (``campaigns.flights.polar_cap_deg``), all in the campaign engin
   (``planner:35:30``), and over three orbits instead of two behind the roll cap
   (``cap:C:planner:35:30:3``, round 51's longer horizon; flown on two Ray workers, ``fly 1
   ray``, in tasks of 4 starts).
-And two of T's own currents changed before the switch (``Transformed``, flown directly):
+And two of T's own currents changed before the switch (``transformed``, flown directly):
 every drag current the agent asks for at full current, and each at 1.25 times (to full at
 most).
 
@@ -116,32 +116,28 @@ def designs() -> list[Design]:
             Design(e11, r36_rows, 5, 200.0, 2, False)]
 
 
-class Transformed:
-    """A shielded agent whose drag fractions are changed before its switch decides."""
+def transformed(shield, transform):
+    """The shielded agent with its drag fractions changed before its switch decides (the
+    shield itself, its agent replaced)."""
+    inner, frame = shield.agent, shield.agent_frame
 
-    def __init__(self, shield, transform):
-        inner, frame = shield.agent, shield.agent_frame
+    class Agent:
+        def predict(self, obs, state=None, episode_start=None, deterministic=True):
+            a, state = inner.predict(obs, state, episode_start, deterministic)
+            batch = np.atleast_2d(np.asarray(obs, dtype=np.float32))
+            a = np.array(a, dtype=np.float32).reshape(batch.shape[0], -1)
+            a[:, 0] = transform(drag_fractions(a[:, 0], batch, frame))
+            return a, state
 
-        class Agent:
-            def predict(self, obs, state=None, episode_start=None, deterministic=True):
-                a, state = inner.predict(obs, state, episode_start, deterministic)
-                batch = np.atleast_2d(np.asarray(obs, dtype=np.float32))
-                a = np.array(a, dtype=np.float32).reshape(batch.shape[0], -1)
-                a[:, 0] = transform(drag_fractions(a[:, 0], batch, frame))
-                return a, state
-
-        shield.agent, shield.agent_frame = Agent(), "emf"
-        self.shield = shield
-
-    def __getattr__(self, name):
-        return getattr(self.shield, name)
+    shield.agent, shield.agent_frame = Agent(), "emf"
+    return shield
 
 
 def fly_transformed(design: Design, transform) -> list[dict]:
     starts = draw_starts("random", design.seed, list(range(STARTS)), design.case)
     sim = simulator_of(starts)
     shield = build(design.flights()["T (today's flight)"], design.case.max_current)
-    policy = Transformed(shield, transform).shield
+    policy = transformed(shield, transform)
     control = PredictPolicy(policy, sim.n, sim, [s.drop for s in starts])
     result = sim.run_deorbit(control, max_days=design.max_days, progress=False,
                              until_field_end=True)
