@@ -16,6 +16,9 @@ in any worker, and the families they belong to (for fronts and sweeps).
   planner whose plan ends, instead of repeating, with the libration's energy at most the
   start's or a TARGET-deg roll's (family 'planner (end energy)'); ``planner:DEG:TARGET:N``
   plans N orbits instead of two (round 51; family 'planner (end energy, N orbits)');
+  ``planner:DEG:TARGET:N:igrf`` plans on the simulator's own (IGRF) field along its frozen
+  orbit instead of eq. (20)'s dipole (round 52; family 'planner (end energy[, N orbits],
+  igrf field)'; ``:dipole`` is the default);
 - ``oracle``, ``oracle:PEAK`` or ``oracle:PEAK:TARGET``: strategy 2 with its chi chosen every
   12 minutes by a perfect-model look-ahead one orbit ahead, within PEAK and holding the
   libration's energy at a roll of TARGET (defaults 36 and 30; ``baselines.lookahead``);
@@ -232,17 +235,21 @@ def _describe_switched_law(head: str, rest: str, s: str, spec: str) -> PolicySpe
         from baselines.optimal.planner import DEFAULT_ORBITS
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
-        bound, target, orbits = _planner_angles(rest, spec)
+        bound, target, orbits, field = _planner_angles(rest, spec)
         switch = f"(chi {SWITCH_CHI_DEG:g}, cap {SWITCH_ENERGY_CAP_DEG:g})"
         if target is None:
             return PolicySpec(s, "periodic planner", bound,
                               f"periodic planner, bound {bound:g} {switch}")
+        family = ["end energy"]
+        label = "planner"
         if orbits != DEFAULT_ORBITS:
-            return PolicySpec(s, f"planner (end energy, {orbits} orbits)", bound,
-                              f"planner over {orbits} orbits, bound {bound:g}, end energy at "
-                              f"a {target:g} deg roll {switch}")
-        return PolicySpec(s, "planner (end energy)", bound,
-                          f"planner, bound {bound:g}, end energy at a {target:g} deg roll "
+            family.append(f"{orbits} orbits")
+            label += f" over {orbits} orbits"
+        if field != "dipole":
+            family.append(f"{field} field")
+            label += f" on the {field} field"
+        return PolicySpec(s, f"planner ({', '.join(family)})", bound,
+                          f"{label}, bound {bound:g}, end energy at a {target:g} deg roll "
                           f"{switch}")
     raise ValueError(f"policy {spec!r}: not a switched law")
 
@@ -256,13 +263,14 @@ def _optional_parts(rest: str, spec: str, forms: str, most: int = 2) -> list[str
     return parts
 
 
-def _planner_angles(rest: str, spec: str) -> tuple[float, float | None, int]:
-    """(bound, energy target or None [deg], orbits) of a
-    ``planner[:DEG[:TARGET[:ORBITS]]]`` spec."""
-    from baselines.optimal.planner import DEFAULT_BOUND_DEG, DEFAULT_ORBITS
+def _planner_angles(rest: str, spec: str) -> tuple[float, float | None, int, str]:
+    """(bound, energy target or None [deg], orbits, field) of a
+    ``planner[:DEG[:TARGET[:ORBITS[:FIELD]]]]`` spec."""
+    from baselines.optimal.planner import DEFAULT_BOUND_DEG, DEFAULT_ORBITS, PLAN_FIELDS
 
-    parts = _optional_parts(rest, spec, "planner, planner:DEG, planner:DEG:TARGET or "
-                            "planner:DEG:TARGET:ORBITS", most=3)
+    parts = _optional_parts(rest, spec, "planner, planner:DEG, planner:DEG:TARGET, "
+                            "planner:DEG:TARGET:ORBITS or planner:DEG:TARGET:ORBITS:FIELD",
+                            most=4)
     bound = check_range("planner bound", _number(parts[0], spec), 0.0, 80.0,
                         low_open=True) if parts else DEFAULT_BOUND_DEG
     target = check_range("planner energy target", _number(parts[1], spec), 0.0, 80.0,
@@ -273,7 +281,13 @@ def _planner_angles(rest: str, spec: str) -> tuple[float, float | None, int]:
             raise ValueError(f"policy {spec!r}: planner orbits = {parts[2]!r}; valid: an "
                              "integer >= 2")
         orbits = int(parts[2])
-    return bound, target, orbits
+    field = "dipole"
+    if len(parts) > 3:
+        if parts[3] not in PLAN_FIELDS:
+            raise ValueError(f"policy {spec!r}: planner field = {parts[3]!r}; valid: "
+                             f"{', '.join(PLAN_FIELDS)}")
+        field = parts[3]
+    return bound, target, orbits, field
 
 
 def _oracle_angles(rest: str, spec: str) -> tuple[float, float]:
@@ -460,8 +474,9 @@ def build(spec: str, max_current: float = 0.1):
         from baselines.optimal.planner import PeriodicPlanner
         from baselines.tilt import SWITCH_CHI_DEG, SWITCH_ENERGY_CAP_DEG
 
-        bound, target, orbits = _planner_angles(rest, s)
-        return SwitchShield(PeriodicPlanner(bound, energy_target_deg=target, orbits=orbits),
+        bound, target, orbits, field = _planner_angles(rest, s)
+        return SwitchShield(PeriodicPlanner(bound, energy_target_deg=target, orbits=orbits,
+                                            field=field),
                             SWITCH_CHI_DEG, desc.label, SWITCH_ENERGY_CAP_DEG)
     if head in ("cap", "pitch", "equator", "roll"):
         return _build_wrapped(head, s, desc, max_current)

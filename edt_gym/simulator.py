@@ -21,7 +21,12 @@ import numpy as np
 from edt_gym.constants import MU_EARTH, SECONDS_PER_DAY
 from edt_gym.core import layout as L
 from edt_gym.core.propagate import Batch, advance_parallel, advance_serial, init_run
-from edt_gym.core.readout import densities, readout_parallel, readout_serial
+from edt_gym.core.readout import (
+    densities,
+    field_eci_points,
+    readout_parallel,
+    readout_serial,
+)
 from edt_gym.packing import field_end_seconds, field_model, initial_state, parameter_row
 from edt_gym.params import (
     Environment,
@@ -501,6 +506,28 @@ class Simulator:
         """(N,) NRLMSISE-00 density at the centre of mass [kg/m^3]."""
         out = np.empty(self.n)
         densities(self._batch, out)
+        return out
+
+    def field_eci_at(self, index: int, times, positions) -> np.ndarray:
+        """(K, 3) system ``index``'s field model [T] in ECI at ECI positions (K, 3) [m] and
+        simulation times (K,) [s] (its own epoch, secular variation and Earth rotation), as
+        the propagation computes it: for a controller that predicts the field along an
+        orbit. Not available with a fixed orbital-frame field."""
+        if self._fixed_field is not None:
+            raise ValueError("field_eci_at: this simulator has a fixed_field_orbital, which "
+                             "has no field at other positions")
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or \
+                not 0 <= index < self.n:
+            raise ValueError(f"index = {index!r}; valid: an integer in [0, {self.n - 1}]")
+        times = np.ascontiguousarray(times, dtype=float).reshape(-1)
+        positions = np.ascontiguousarray(positions, dtype=float)
+        if positions.shape != (times.size, 3):
+            raise ValueError(f"positions has shape {positions.shape}; valid: "
+                             f"({times.size}, 3), one ECI position [m] per time")
+        if not (np.all(np.isfinite(times)) and np.all(np.isfinite(positions))):
+            raise ValueError("field_eci_at: times and positions must be finite")
+        out = np.empty((times.size, 3))
+        field_eci_points(times, positions, self.params[index], self.field, out)
         return out
 
     @property

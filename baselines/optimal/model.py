@@ -121,10 +121,18 @@ def model_terms(x, current, s, ctx, tilt, c_u, max_current, m=np):
 def model_terms_sc(x, current, s, ctx, sin_tilt, cos_tilt, c_u, max_current, m=np):
     """:func:`model_terms` with the tilt given by its sine and cosine; the model constants
     may be symbols (the parameters of a compiled problem)."""
+    inc, u0, lam0, lam_rate = ctx[0], ctx[1], ctx[2], ctx[3]
+    bhat = dipole_field_hat_sc(u0 + s, inc, lam0 + lam_rate * s, sin_tilt, cos_tilt, m)
+    return field_model_terms(x, current, s, ctx, bhat, c_u, max_current, m)
+
+
+def field_model_terms(x, current, s, ctx, bhat, c_u, max_current, m=np):
+    """:func:`model_terms` with the field Bhat = B a^3 / mu_m in the orbital frame given
+    (3 components) instead of the dipole's: the tabulated field of
+    :mod:`baselines.optimal.field_table`, or the dipole's (:func:`model_terms_sc`)."""
     theta, phi, dtheta, dphi = x[0], x[1], x[2], x[3]
-    inc, u0, lam0, lam_rate, corot, e0, w_e = (ctx[k] for k in range(N_CTX))
+    inc, u0, corot, e0, w_e = ctx[0], ctx[1], ctx[4], ctx[5], ctx[6]
     u = u0 + s
-    bhat = dipole_field_hat_sc(u, inc, lam0 + lam_rate * s, sin_tilt, cos_tilt, m)
     b_th, b_ph = torque_terms(theta, phi, bhat, m)
     cp = m.cos(phi)
     sp = m.sin(phi)

@@ -41,6 +41,7 @@ from baselines.optimal.model import (
     N_CTX,
     _context,
     control_coefficient,
+    field_model_terms,
     model_terms,
     model_terms_sc,
 )
@@ -117,21 +118,40 @@ def model_constants(tilt: float, c_u: float, max_current: float) -> np.ndarray:
     return np.array([math.sin(tilt), math.cos(tilt), c_u, max_current])
 
 
-def parametric_work_step(h: float):
+FIELDS = ("dipole", "table")
+"""The plan model's field: the dipole of eq. (20), or tabulated at the RK4 nodes
+(:mod:`baselines.optimal.field_table`, round 52)."""
+FIELD_NODES = 2 * RK4_SUBSTEPS + 1
+"""A tabulated field's nodes in one segment: each RK4 substep's start, middle and end."""
+
+
+def parametric_work_step(h: float, field: str = "dipole"):
     """A CasADi Function (x, f, s, ctx, model) -> (x after h, the Lorentz work over it):
     RK4 with RK4_SUBSTEPS substeps of the libration model under the current f I_max, held
     over the segment, and the work (I / I_max)(E_m / E_0) (drag positive) integrated
     alongside, on the frozen orbit ctx (:func:`orbit_context`, or a horizon's context),
     with the model constants as an input (:func:`model_constants`), so that one compiled
-    function serves every system and dipole."""
+    function serves every system and dipole.
+
+    field "table": the Function takes a sixth input, Bhat = B a^3 / mu_m at the segment's
+    FIELD_NODES nodes h / (2 RK4_SUBSTEPS) apart (3 FIELD_NODES values, node-major), in
+    place of the dipole (whose tilt in ``model`` is then unused)."""
     import casadi as ca
 
+    if field not in FIELDS:
+        raise ValueError(f"field = {field!r}; valid: {', '.join(FIELDS)}")
     context, model = ca.SX.sym("c", N_CTX), ca.SX.sym("m", N_MODEL)
     sin_b, cos_b, c_u, max_current = (model[k] for k in range(N_MODEL))
+    table = ca.SX.sym("b", 3 * FIELD_NODES) if field == "table" else None
 
-    def rhs(x, frac, s):
-        d, f_f = model_terms_sc(x, frac * max_current, s, context, sin_b, cos_b, c_u,
-                                max_current, m=ca)
+    def rhs(x, frac, s, node):
+        if table is None:
+            d, f_f = model_terms_sc(x, frac * max_current, s, context, sin_b, cos_b, c_u,
+                                    max_current, m=ca)
+        else:
+            bhat = (table[3 * node], table[3 * node + 1], table[3 * node + 2])
+            d, f_f = field_model_terms(x, frac * max_current, s, context, bhat, c_u,
+                                       max_current, m=ca)
         # f_F at w_E = 1 less its libration part is (I / I_max)(-E_m / E_0), negative
         # while the current drags; the work is its opposite.
         return ca.vertcat(*d), -(f_f - x[0] ** 2 - x[1] ** 2)
@@ -140,13 +160,14 @@ def parametric_work_step(h: float):
     x, w, hh = xs, 0.0, h / RK4_SUBSTEPS
     for q in range(RK4_SUBSTEPS):
         s0 = ss + q * hh
-        k1, w1 = rhs(x, fs, s0)
-        k2, w2 = rhs(x + hh / 2 * k1, fs, s0 + hh / 2)
-        k3, w3 = rhs(x + hh / 2 * k2, fs, s0 + hh / 2)
-        k4, w4 = rhs(x + hh * k3, fs, s0 + hh)
+        k1, w1 = rhs(x, fs, s0, 2 * q)
+        k2, w2 = rhs(x + hh / 2 * k1, fs, s0 + hh / 2, 2 * q + 1)
+        k3, w3 = rhs(x + hh / 2 * k2, fs, s0 + hh / 2, 2 * q + 1)
+        k4, w4 = rhs(x + hh * k3, fs, s0 + hh, 2 * q + 2)
         x = x + hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         w = w + hh / 6 * (w1 + 2 * w2 + 2 * w3 + w4)
-    return ca.Function("work_step", [xs, fs, ss, context, model], [x, w])
+    inputs = [xs, fs, ss, context, model] + ([table] if table is not None else [])
+    return ca.Function("work_step", inputs, [x, w])
 
 
 def work_step(h: float, tilt: float, c_u: float, max_current: float):

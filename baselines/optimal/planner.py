@@ -40,9 +40,10 @@ import numpy as np
 from baselines.direct import DirectStrategy, strategy_2
 from baselines.optimal import codegen
 from baselines.optimal.dipole import Dipole
+from baselines.optimal.field_table import TABLE_WIDTH, horizon_field_hat, node_clock, segment_table
 from baselines.optimal.model import N_CTX, control_coefficient, horizon_context
 from baselines.optimal.ocp import SUCCESS_STATUSES, TWO_PI, limit_blas_threads
-from baselines.optimal.periodic import N_MODEL, model_constants, parametric_work_step
+from baselines.optimal.periodic import FIELDS, N_MODEL, model_constants, parametric_work_step
 from baselines.optimal.strategy import (
     DEFAULT_GAINS,
     _check_integer,
@@ -63,6 +64,9 @@ TERMINALS = ("repeat", "energy")
 energy at most a cap (round 29)."""
 DEFAULT_ORBITS = 2
 """The plan's orbits: a lead orbit and one more (rounds 24 and 29)."""
+PLAN_FIELDS = ("dipole", "igrf")
+"""PeriodicPlanner's model field: eq. (20)'s dipole, or the simulator's own field model
+along the frozen orbit (round 52)."""
 DEFAULT_SEGMENTS = 32
 DEFAULT_RESOLVE_FRACTION = 0.125
 LEAD_ROOM = 0.02
@@ -123,35 +127,46 @@ class PlanNLP:
 
     def __init__(self, segments_per_orbit: int = DEFAULT_SEGMENTS, time_limit: float = 1.0,
                  max_iter: int = 500, compiled: bool = True, terminal: str = "repeat",
-                 orbits: int = DEFAULT_ORBITS):
+                 orbits: int = DEFAULT_ORBITS, field: str = "dipole"):
         import casadi as ca
 
         if terminal not in TERMINALS:
             raise ValueError(f"terminal = {terminal!r}; valid: {', '.join(TERMINALS)}")
+        if field not in FIELDS:
+            raise ValueError(f"field = {field!r}; valid: {', '.join(FIELDS)}")
         _check_integer("orbits", orbits, 2)
         self.terminal = terminal
+        self.field = field
         self.orbits = int(orbits)
         self.m = int(segments_per_orbit)
         self.n = self.orbits * self.m
         self.h = TWO_PI / self.m
         self.time_limit = float(time_limit)
         limit_blas_threads(1)
-        key = (self.m, self.time_limit, int(max_iter), bool(compiled), terminal, self.orbits)
+        key = (self.m, self.time_limit, int(max_iter), bool(compiled), terminal, self.orbits,
+               field)
         if key not in _SHARED:
             _SHARED[key] = self._build(ca, int(max_iter), bool(compiled))
         self._solver, self._warm_solver, self.compiled = _SHARED[key]
 
     def _build(self, ca, max_iter, compiled):
         m, n = self.m, self.n
-        steps = parametric_work_step(self.h).map(n, "serial")
+        steps = parametric_work_step(self.h, self.field).map(n, "serial")
         energy = self.terminal == "energy"
-        p = ca.MX.sym("p", 4 + N_CTX + N_MODEL + (1 if energy else 0))
+        # p: the start, the frozen orbit, the model constants, the energy cap (energy
+        # terminal), the field at each segment's nodes (tabulated field), in that order.
+        head = 4 + N_CTX + N_MODEL + (1 if energy else 0)
+        table = self.field == "table"
+        p = ca.MX.sym("p", head + (TABLE_WIDTH * n if table else 0))
         xs = ca.MX.sym("x", 4, n)   # the state at each segment's end
         fs = ca.MX.sym("f", 1, n)   # the current over I_max on each segment
         starts = ca.horzcat(p[:4], xs[:, :n - 1])
         clock = ca.DM(np.arange(n) * self.h).T
-        ends, work = steps(starts, fs, clock, ca.repmat(p[4:4 + N_CTX], 1, n),
-                           ca.repmat(p[4 + N_CTX:4 + N_CTX + N_MODEL], 1, n))
+        inputs = [starts, fs, clock, ca.repmat(p[4:4 + N_CTX], 1, n),
+                  ca.repmat(p[4 + N_CTX:4 + N_CTX + N_MODEL], 1, n)]
+        if table:
+            inputs.append(ca.reshape(p[head:], TABLE_WIDTH, n))
+        ends, work = steps(*inputs)
         if energy:
             # The libration's energy at the horizon's end at most the cap (the last entry
             # of p): under a near-polar orbit the field changes from orbit to orbit as the
@@ -173,8 +188,8 @@ class PlanNLP:
         warm = {"ipopt": {**ipopt, **WARM_OPTIONS}, "print_time": False}
         if compiled:
             try:
-                source = ca.nlpsol("plan_source" if not energy else "eplan_source", "ipopt",
-                                   nlp, opts)
+                name = ("eplan" if energy else "plan") + ("_table" if table else "")
+                source = ca.nlpsol(f"{name}_source", "ipopt", nlp, opts)
                 library = str(codegen.compiled_library(source))
                 return (ca.nlpsol("plan", "ipopt", library, opts),
                         ca.nlpsol("plan_warm", "ipopt", library, warm), True)
@@ -197,14 +212,17 @@ class PlanNLP:
 
     def solve(self, x0, context, model, bound: float, lead_bound: float,
               warm: Plan | None = None, shift: int = 0,
-              guess: np.ndarray | None = None, energy_cap: float | None = None) -> Plan:
+              guess: np.ndarray | None = None, energy_cap: float | None = None,
+              field_table: np.ndarray | None = None) -> Plan:
         """Plan from the non-dimensional state x0 on the frozen orbit ``context``
         (:func:`baselines.optimal.model.horizon_context` at w_E = 1) with the model
         constants ``model`` (:func:`baselines.optimal.periodic.model_constants`); from
         ``warm``'s primal and multipliers ``shift`` segments on (:meth:`shifted`), else from
         the primal vector ``guess``, else from x0 held with half the drag current. The
         problem is not convex: a cold start can end in a worse local optimum than a good
-        guess does (test_planner), which is why every re-plan starts from the last plan."""
+        guess does (test_planner), which is why every re-plan starts from the last plan.
+        A tabulated field needs ``field_table`` (segments, TABLE_WIDTH), Bhat at each
+        segment's nodes (:func:`baselines.optimal.field_table.segment_table`)."""
         x0 = np.asarray(x0, dtype=float)
         n = self.n
         lbx, ubx = self.bounds(bound, lead_bound)
@@ -216,6 +234,14 @@ class PlanNLP:
             args["p"] = np.append(p, float(energy_cap))
             args["lbg"] = np.append(np.zeros(4 * n), -np.inf)
             args["ubg"] = np.zeros(4 * n + 1)
+        if self.field == "table":
+            table = None if field_table is None else np.asarray(field_table, dtype=float)
+            if table is None or table.shape != (n, TABLE_WIDTH) or \
+                    not np.all(np.isfinite(table)):
+                raise ValueError(f"a tabulated-field plan needs a finite field_table of shape "
+                                 f"({n}, {TABLE_WIDTH}), got "
+                                 f"{None if table is None else table.shape}")
+            args["p"] = np.concatenate((args["p"], table.ravel()))
         solver = self._solver
         if warm is not None and warm.lam_x is not None:
             solver = self._warm_solver
@@ -273,7 +299,10 @@ class PeriodicPlanner:
     repeat, the libration's energy at the horizon's end is at most the start's or that of
     a pure roll of this amplitude (2 sin^2), whichever is higher (round 29). orbits: the
     plan's horizon, an integer >= 2 (a lead orbit, then the rest; the bound holds on the
-    rest, and with the repeat terminal the last orbit repeats the one before).
+    rest, and with the repeat terminal the last orbit repeats the one before). field: the
+    plan model's field, "dipole" (eq. (20)'s, as before round 52) or "igrf" (the simulator's
+    own field model, IGRF in every campaign, evaluated along the horizon's frozen orbit at
+    each RK4 node: :mod:`baselines.optimal.field_table`).
     """
 
     action_frame = "emf"
@@ -284,7 +313,8 @@ class PeriodicPlanner:
                  resolve_fraction: float = DEFAULT_RESOLVE_FRACTION, gains=DEFAULT_GAINS,
                  time_limit: float = 1.0, fallback: DirectStrategy | None = None,
                  dipole: Dipole | None = None, compiled: bool = True,
-                 energy_target_deg: float | None = None, orbits: int = DEFAULT_ORBITS):
+                 energy_target_deg: float | None = None, orbits: int = DEFAULT_ORBITS,
+                 field: str = "dipole"):
         self.bound_deg = check_range("bound_deg", bound_deg, 0.0, 80.0, low_open=True)
         self.energy_target_deg = None if energy_target_deg is None else check_range(
             "energy_target_deg", energy_target_deg, 0.0, 80.0, low_open=True)
@@ -292,6 +322,9 @@ class PeriodicPlanner:
         self.segments_per_orbit = int(segments_per_orbit)
         _check_integer("orbits", orbits, 2)
         self.orbits = int(orbits)
+        if field not in PLAN_FIELDS:
+            raise ValueError(f"field = {field!r}; valid: {', '.join(PLAN_FIELDS)}")
+        self.field = field
         self.resolve_fraction = check_range("resolve_fraction", resolve_fraction, 0.0, 1.0,
                                             low_open=True)
         k = self.resolve_fraction * self.segments_per_orbit
@@ -316,6 +349,8 @@ class PeriodicPlanner:
     @property
     def name(self) -> str:
         horizon = "" if self.orbits == DEFAULT_ORBITS else f", {self.orbits} orbits"
+        if self.field != "dipole":
+            horizon += f", {self.field} field"
         if self.energy_target_deg is None:
             return f"periodic planner (bound {self.bound_deg:g} deg{horizon})"
         return (f"planner (bound {self.bound_deg:g} deg, end energy at a "
@@ -329,6 +364,7 @@ class PeriodicPlanner:
         self.__dict__.update(state)
         self.__dict__.setdefault("energy_target_deg", None)  # pickled before round 29
         self.__dict__.setdefault("orbits", DEFAULT_ORBITS)  # pickled before round 51
+        self.__dict__.setdefault("field", "dipole")  # pickled before round 52
         self._nlp = None
         self._unbind()
 
@@ -354,7 +390,8 @@ class PeriodicPlanner:
             self._nlp = PlanNLP(self.segments_per_orbit, self.time_limit,
                                 compiled=self.compiled,
                                 terminal="repeat" if self.energy_target_deg is None
-                                else "energy", orbits=self.orbits)
+                                else "energy", orbits=self.orbits,
+                                field="dipole" if self.field == "dipole" else "table")
         dipoles: dict = {}
         self._dipoles = []
         for env in sim.environments:
@@ -394,9 +431,13 @@ class PeriodicPlanner:
                                        float(x0[3]), 1.0),
                       roll_amplitude_energy(self.energy_target_deg))
         try:
+            table = None
+            if self.field == "igrf":
+                table = segment_table(horizon_field_hat(sim, i, self._dipoles[i].moment,
+                                                        node_clock(nlp.n, nlp.h)))
             plan = nlp.solve(x0, context, self._model[i], bound, lead,
                              old if old is not None and steps < nlp.m else None, steps,
-                             energy_cap=cap)
+                             energy_cap=cap, field_table=table)
             ok = plan.success
         except Exception as exc:  # noqa: BLE001 - any solver error keeps the old plan
             plan, ok = None, False
@@ -472,8 +513,9 @@ class PeriodicPlanner:
         """Solver counters over the run (a campaign row's policy_summary)."""
         walls, iters = self._walls, self._iterations
         return {"bound_deg": self.bound_deg, "energy_target_deg": self.energy_target_deg,
-                "segments_per_orbit": self.segments_per_orbit,
-                "resolve_fraction": self.resolve_fraction, "gains": list(self.gains),
+                "segments_per_orbit": self.segments_per_orbit, "orbits": self.orbits,
+                "field": self.field, "resolve_fraction": self.resolve_fraction,
+                "gains": list(self.gains),
                 "compiled": None if self._nlp is None else self._nlp.compiled,
                 "n_solves": int(self._solves.sum()),
                 "n_failures": int(self._failures.sum()),
@@ -483,10 +525,10 @@ class PeriodicPlanner:
                 "solve_iterations_median": float(np.median(iters)) if iters else None}
 
 
-_SETTINGS = ("bound_deg", "energy_target_deg", "segments_per_orbit", "orbits",
+_SETTINGS = ("bound_deg", "energy_target_deg", "segments_per_orbit", "orbits", "field",
              "resolve_fraction", "resolve_segments", "gains", "time_limit", "fallback",
              "dipole", "compiled")
 
 
-__all__ = ["DEFAULT_BOUND_DEG", "LEAD_ROOM", "PeriodicPlanner", "Plan", "PlanNLP",
+__all__ = ["DEFAULT_BOUND_DEG", "LEAD_ROOM", "PLAN_FIELDS", "PeriodicPlanner", "Plan", "PlanNLP",
            "lead_bound"]

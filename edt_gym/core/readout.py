@@ -157,6 +157,22 @@ def readout_parallel(batch, field, out):
 
 
 @nb.njit(cache=True)
+def field_eci_points(times, positions, prm, field, out):
+    """The field model of one system (its parameter row prm) [T] in ECI at K ECI positions
+    (K, 3) [m] and simulation times (K,) [s] into out (K, 3): the propagation's own
+    synthesis, for consumers that predict the field along an orbit of their own."""
+    gc = np.zeros((14, 14))
+    hc = np.zeros((14, 14))
+    for k in range(times.shape[0]):
+        coefficients_at(times[k], prm, field, gc, hc)
+        bx, by, bz = field_eci(times[k], positions[k, 0], positions[k, 1], positions[k, 2],
+                               gc, hc, field.nmax, prm)
+        out[k, 0] = bx
+        out[k, 1] = by
+        out[k, 2] = bz
+
+
+@nb.njit(cache=True)
 def densities(batch, out):
     """NRLMSISE-00 density at each system's centre of mass [kg/m^3] into out (N,)."""
     for i in range(batch.states.shape[0]):
