@@ -2,7 +2,8 @@
 problem (generate and compile C into an empty cache, and loading it from the cache), a
 one-orbit LG solve (N = 50) cold and warm, and a full strategy-3 deorbit at 44 deg (w_E
 default) with its time split into the IPOPT solves and the per-period loop; the periodic
-planner's re-plan and its wall time per simulated day. Each figure
+planner's re-plan and its wall time per simulated day (round 29's plan without the repeat too,
+on the dipole and on the IGRF field). Each figure
 records the load average around it; the deorbit records its CPU time beside its wall time
 (on a shared machine the difference is other processes' work)."""
 
@@ -139,11 +140,12 @@ def bench_optimal_deorbit(max_days, repeats, fast):
                   load_average=loads, cpu_seconds=cpu, **extra)
 
 
-def bench_planner(days, repeats):
-    """The periodic planner (``baselines.optimal.planner``, its defaults) behind the switch
-    at chi 45 cap 45, flying one strong-current system (600 kg / 1 kg, 0.3 A, 20 deg) for
-    ``days``: its re-plans' median wall time (the samples: the median of each repeat) and
-    the wall time per simulated day, the compile excluded (a short warm-up flight first)."""
+def bench_planner(days, repeats, spec="planner", title="periodic planner"):
+    """The periodic planner (``baselines.optimal.planner``, its defaults, or the policy
+    ``spec``) behind the switch at chi 45 cap 45, flying one strong-current system (600 kg /
+    1 kg, 0.3 A, 20 deg) for ``days``: its re-plans' median wall time (the samples: the
+    median of each repeat) and the wall time per simulated day, the compile excluded (a
+    short warm-up flight first)."""
     from campaigns.execute import PredictPolicy
     from campaigns.policies import build
     from edt_gym import InitialOrbit, TetherSystem
@@ -151,7 +153,7 @@ def bench_planner(days, repeats):
     def flight(max_days):
         sim = Simulator(system=TetherSystem(sub_mass=1.0, max_current=0.3),
                         orbit=InitialOrbit(inclination_deg=20.0))
-        policy = build("planner", 0.3)
+        policy = build(spec, 0.3)
         policy.attach(sim)
         t, c = time.perf_counter(), time.process_time()
         sim.run_deorbit(PredictPolicy(policy, 1, sim, [50.0e3]), max_days=max_days,
@@ -171,9 +173,9 @@ def bench_planner(days, repeats):
         extra = {"n_solves": summary["n_solves"], "n_failures": summary["n_failures"],
                  "solve_iterations_median": summary["solve_iterations_median"],
                  "days_simulated": simulated}
-    return (figure("periodic planner: one re-plan (32 segments an orbit, two orbits)", solves,
+    return (figure(f"{title}: one re-plan (32 segments an orbit, two orbits)", solves,
                    "s", repeats, load_average=loads, **extra),
-            figure("periodic planner: one simulated day behind the switch", days_wall, "s",
+            figure(f"{title}: one simulated day behind the switch", days_wall, "s",
                    repeats, load_average=loads, cpu_seconds_per_day=cpu))
 
 
@@ -196,6 +198,13 @@ def run_optimal(quick: bool, log, solver: str = "fast") -> dict:
     log("periodic planner: one day behind the switch ...")
     figures["planner_solve_s"], figures["planner_day_s"] = bench_planner(
         0.1 if quick else 1.0, 1 if quick else 3)
+    # Round 52: the same plan on the dipole and on the simulator's IGRF field (its table
+    # of the field at every node, built at each re-plan, is the difference).
+    log("periodic planner without the repeat, on the dipole and on the IGRF field ...")
+    for key, spec in (("planner_end_energy", "planner:35:30"),
+                      ("planner_end_energy_igrf", "planner:35:30:2:igrf")):
+        figures[f"{key}_solve_s"], figures[f"{key}_day_s"] = bench_planner(
+            0.1 if quick else 1.0, 1 if quick else 3, spec, f"planner {spec}")
     d = figures["optimal_deorbit_s"]
     log(f"strategy 3 deorbit: CPU {statistics.median(d['cpu_seconds']):.1f} s, "
         f"{d['days_goal_osculating']:.2f} days, {d['n_solves']} solves "
