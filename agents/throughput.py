@@ -42,6 +42,7 @@ def ppo_throughput(seconds: float = 30.0, n_envs: int | None = None, threads: in
     "steps", "seconds", "n_envs"}. The first call compiles nothing new (the simulator's
     kernels are cached) but builds the model; that set-up is outside the timing."""
     import torch
+    from stable_baselines3.common.logger import Logger
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.callbacks import StopAfter
@@ -56,6 +57,9 @@ def ppo_throughput(seconds: float = 30.0, n_envs: int | None = None, threads: in
                                 observation_indices(hp)))
     env = VecNormalize(timed, **normalize_kwargs(hp))
     model = make_model(config, env)
+    # A logger with no outputs: without one, SB3 makes a folder in the temp directory at
+    # every learn() (a benchmark run would leave one behind each time).
+    model.set_logger(Logger(None, []))
     timed.seconds = 0.0
     start = time.perf_counter()
     model.learn(total_timesteps=10**12, callback=StopAfter(seconds))
