@@ -342,8 +342,11 @@ def test_rl_zoo3_trains_and_enjoys_with_the_project_files(tmp_path):
                  str(ROOT / "agents" / "hyperparams" / "ppo.yml"), "-n", "256",
                  "--eval-freq", "-1", "--hyperparams", "n_envs:2", "n_steps:128",
                  "batch_size:128", "--seed", "0", "--device", "cpu"]
+    # SB3_LOGDIR: zoo trains without TensorBoard here, and SB3 would otherwise make its
+    # logger's folder in the system's temp directory and leave it there.
     res = subprocess.run(train_cmd, capture_output=True, text=True, timeout=300,
-                         env=dict(os.environ, OMP_NUM_THREADS="1"))
+                         env=dict(os.environ, OMP_NUM_THREADS="1",
+                                  SB3_LOGDIR=str(tmp_path / "sb3")))
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
     assert list(logs.rglob("EDTDeorbit-v0.zip")) and list(logs.rglob("vecnormalize.pkl"))
     enjoy = [sys.executable, "-m", "rl_zoo3.enjoy", *common, "-n", "50", "--no-render",

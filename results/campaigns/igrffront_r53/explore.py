@@ -20,9 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from campaigns import CampaignSpec, run_campaign
 from campaigns.engine import read_runs
-from campaigns.execute import _single_threaded
 from campaigns.round_scripts import load_round_script
 
 HERE = Path(__file__).parent
@@ -39,17 +37,7 @@ def folder(design) -> Path:
 
 
 def fly(lane: int, executor: str = "inline"):
-    _single_threaded()
-    for design in EXPLORE51.designs():
-        if design.lane != lane:
-            continue
-        campaign = CampaignSpec(list(FLIGHTS.values()), [design.case],
-                                starts=EXPLORE51.STARTS, seed=design.seed,
-                                max_days=design.max_days, chunk_size=4,
-                                name=folder(design).name)
-        print(folder(design).name, campaign.policies, flush=True)
-        run_campaign(campaign, folder(design), executor=executor, progress=False,
-                     figures=False, resume=True)
+    ROUND52.fly(lane, executor, lambda design: list(FLIGHTS.values()), folder)
 
 
 def compare():

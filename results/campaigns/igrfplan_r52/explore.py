@@ -38,16 +38,20 @@ def folder(design) -> Path:
     return HERE / f"fly52_{design.case.name.replace(' ', '')}"
 
 
-def fly(lane: int, executor: str = "inline"):
+def fly(lane: int, executor: str = "inline", specs_of=None, folder_of=None):
+    """Fly the lane's design: this round's spec, or ``specs_of(design)`` into
+    ``folder_of(design)`` (round 53's flights)."""
+    specs_of = specs_of or (lambda design: [spec(design)])
+    folder_of = folder_of or folder
     _single_threaded()
     for design in EXPLORE51.designs():
         if design.lane != lane:
             continue
-        campaign = CampaignSpec([spec(design)], [design.case], starts=EXPLORE51.STARTS,
+        campaign = CampaignSpec(specs_of(design), [design.case], starts=EXPLORE51.STARTS,
                                 seed=design.seed, max_days=design.max_days, chunk_size=4,
-                                name=folder(design).name)
-        print(folder(design).name, campaign.policies, flush=True)
-        run_campaign(campaign, folder(design), executor=executor, progress=False,
+                                name=folder_of(design).name)
+        print(folder_of(design).name, campaign.policies, flush=True)
+        run_campaign(campaign, folder_of(design), executor=executor, progress=False,
                      figures=False, resume=True)
 
 
