@@ -61,12 +61,7 @@ def compare():
                         if r["policy"] == ROUND52.spec(design)]
         by[FLIGHT] = [r for r in read_runs(folder(design) / "runs.parquet")
                       if r["policy"] == spec(design)]
-        out.append(f"| **{design.case.name}** (CHI {design.chi:g}, C {design.cap:g}, cap at "
-                   f"P {cap_at_peak(design):g}) "
-                   "| | | | | | |")
-        for name, runs in by.items():
-            out.append(EXPLORE51.line(name, runs, by["strategy 2 at CHI"],
-                                      by["T (today's flight)"]))
+        out += ROUND52.design_rows(design, by, f", cap at P {cap_at_peak(design):g}")
     (HERE / "results.md").write_text("\n".join(out) + "\n")
     print("\n".join(out))
 

@@ -54,11 +54,7 @@ def compare():
         every = flights_of(design)
         by = {name: every[name] for name in ("strategy 2 at CHI", "T (today's flight)",
                                              CAPPED52, *FLIGHTS)}
-        out.append(f"| **{design.case.name}** (CHI {design.chi:g}, C {design.cap:g}) "
-                   "| | | | | | |")
-        for name, runs in by.items():
-            out.append(EXPLORE51.line(name, runs, by["strategy 2 at CHI"],
-                                      by["T (today's flight)"]))
+        out += ROUND52.design_rows(design, by)
         for name in FLIGHTS:
             verdicts.append(verdict(design, name, by[name], by["strategy 2 at CHI"]))
     out += ["", f"The protocol's test (a mean paired ratio to strategy 2 of at most "

@@ -72,6 +72,15 @@ def wall_text(runs) -> str:
         "two lanes side by side)"
 
 
+def design_rows(design, by: dict, label: str = "") -> list[str]:
+    """The results table's rows of one design: its header, then round 51's ``line`` for
+    each flight of ``by`` (name -> rows; strategy 2 and T among them)."""
+    rows = [f"| **{design.case.name}** (CHI {design.chi:g}, C {design.cap:g}{label}) "
+            "| | | | | | |"]
+    return rows + [EXPLORE51.line(name, runs, by["strategy 2 at CHI"],
+                                  by["T (today's flight)"]) for name, runs in by.items()]
+
+
 def compare():
     out = ["# Round 52: the planner on the IGRF field behind the roll cap (chooses nothing)",
            "", f"Round 51's two exploration designs, the first {EXPLORE51.STARTS} starts of "
@@ -87,11 +96,7 @@ def compare():
         by = {name: [r for r in old if r["policy"] == specs[name]] for name in COMPARED}
         by[FLIGHT] = [r for r in read_runs(folder(design) / "runs.parquet")
                       if r["policy"] == spec(design)]
-        out.append(f"| **{design.case.name}** (CHI {design.chi:g}, C {design.cap:g}) "
-                   "| | | | | | |")
-        for name, runs in by.items():
-            out.append(EXPLORE51.line(name, runs, by["strategy 2 at CHI"],
-                                      by["T (today's flight)"]))
+        out += design_rows(design, by)
         notes.append(f"- {design.case.name}: the IGRF field's plan against the dipole's, "
                      f"{field_gain(by[FLIGHT], by[COMPARED[2]])}; its task walls "
                      f"{wall_text(by[FLIGHT])}.")
