@@ -20,16 +20,17 @@ import numpy as np
 import pytest
 from test_periodic import ALTITUDE, UNTILTED, system_with_authority
 
-from baselines.optimal.dipole import Dipole, dipole_field_hat
+from baselines.optimal.dipole import Dipole
 from baselines.optimal.field_table import (
     NODES_PER_SEGMENT,
     TABLE_WIDTH,
     frozen_orbit_frames,
     horizon_field_hat,
     node_clock,
+    orbital_components,
     segment_table,
 )
-from baselines.optimal.model import control_coefficient
+from baselines.optimal.model import context_dipole_hat, control_coefficient
 from baselines.optimal.periodic import model_constants, orbit_context
 from baselines.optimal.planner import PeriodicPlanner, PlanNLP
 from edt_gym.params import InitialLibration, InitialOrbit, TetherSystem
@@ -43,11 +44,6 @@ def circular_simulator(n=1):
                            true_anomaly_deg=25.0) for k in range(n)]
     return Simulator(system=[TetherSystem()] * n, orbit=orbits,
                      libration=[InitialLibration(pitch_deg=5.0, roll_deg=3.0)] * n)
-
-
-def orbital_components(b_eci, radial, along, normal):
-    return np.stack((np.sum(b_eci * radial, axis=-1), np.sum(b_eci * along, axis=-1),
-                     np.sum(b_eci * normal, axis=-1)), axis=-1)
 
 
 @pytest.mark.parametrize("time", [0.0, 5.0e4])
@@ -108,7 +104,7 @@ def test_segment_table_orders_each_segments_nodes():
 def dipole_table(ctx, tilt, segments, h):
     """Eq. (20)'s dipole at every node of the frozen orbit ctx, as a table."""
     s = node_clock(segments, h)
-    nodes = np.column_stack(dipole_field_hat(ctx[1] + s, ctx[0], ctx[2] + ctx[3] * s, tilt))
+    nodes = np.column_stack(context_dipole_hat(ctx, s, math.sin(tilt), math.cos(tilt)))
     return segment_table(nodes)
 
 

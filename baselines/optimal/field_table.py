@@ -53,9 +53,13 @@ def horizon_field_hat(sim, i: int, moment: float, s) -> np.ndarray:
     s = np.asarray(s, dtype=float)
     positions, radial, along, normal = frozen_orbit_frames(a, inc, raan, u0 + s)
     b = sim.field_eci_at(i, t0 + s * math.sqrt(a**3 / MU_EARTH), positions)
-    scale = a**3 / moment
-    return scale * np.stack((np.sum(b * radial, axis=1), np.sum(b * along, axis=1),
-                             np.sum(b * normal, axis=1)), axis=1)
+    return (a**3 / moment) * orbital_components(b, radial, along, normal)
+
+
+def orbital_components(vectors, radial, along, normal) -> np.ndarray:
+    """(K, 3) ECI vectors (K, 3) in the frames of :func:`frozen_orbit_frames`."""
+    return np.stack((np.sum(vectors * radial, axis=-1), np.sum(vectors * along, axis=-1),
+                     np.sum(vectors * normal, axis=-1)), axis=-1)
 
 
 def node_clock(segments: int, h: float) -> np.ndarray:
@@ -79,4 +83,4 @@ def segment_table(nodes: np.ndarray) -> np.ndarray:
 
 
 __all__ = ["NODES_PER_SEGMENT", "TABLE_WIDTH", "frozen_orbit_frames", "horizon_field_hat",
-           "node_clock", "segment_table"]
+           "node_clock", "orbital_components", "segment_table"]

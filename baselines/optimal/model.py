@@ -121,9 +121,15 @@ def model_terms(x, current, s, ctx, tilt, c_u, max_current, m=np):
 def model_terms_sc(x, current, s, ctx, sin_tilt, cos_tilt, c_u, max_current, m=np):
     """:func:`model_terms` with the tilt given by its sine and cosine; the model constants
     may be symbols (the parameters of a compiled problem)."""
-    inc, u0, lam0, lam_rate = ctx[0], ctx[1], ctx[2], ctx[3]
-    bhat = dipole_field_hat_sc(u0 + s, inc, lam0 + lam_rate * s, sin_tilt, cos_tilt, m)
+    bhat = context_dipole_hat(ctx, s, sin_tilt, cos_tilt, m)
     return field_model_terms(x, current, s, ctx, bhat, c_u, max_current, m)
+
+
+def context_dipole_hat(ctx, s, sin_tilt, cos_tilt, m=np):
+    """The model's dipole Bhat (eq. (20), orbital frame) at s radians along the frozen
+    orbit ``ctx`` (:func:`horizon_context`): u = u0 + s, lambda_m = lam0 + lam_rate s."""
+    inc, u0, lam0, lam_rate = ctx[0], ctx[1], ctx[2], ctx[3]
+    return dipole_field_hat_sc(u0 + s, inc, lam0 + lam_rate * s, sin_tilt, cos_tilt, m)
 
 
 def field_model_terms(x, current, s, ctx, bhat, c_u, max_current, m=np):

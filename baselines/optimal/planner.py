@@ -401,6 +401,8 @@ class PeriodicPlanner:
                 if env not in dipoles:
                     dipoles[env] = Dipole.from_environment(env)
                 self._dipoles.append(dipoles[env])
+        # The plan's field nodes along its horizon, the same at every re-plan.
+        self._nodes = node_clock(self._nlp.n, self._nlp.h) if self.field == "igrf" else None
         self._model = [model_constants(math.radians(d.tilt_deg),
                                        control_coefficient(s, d.moment), s.max_current)
                        for s, d in zip(sim.systems, self._dipoles, strict=True)]
@@ -432,9 +434,9 @@ class PeriodicPlanner:
                       roll_amplitude_energy(self.energy_target_deg))
         try:
             table = None
-            if self.field == "igrf":
+            if self._nodes is not None:
                 table = segment_table(horizon_field_hat(sim, i, self._dipoles[i].moment,
-                                                        node_clock(nlp.n, nlp.h)))
+                                                        self._nodes))
             plan = nlp.solve(x0, context, self._model[i], bound, lead,
                              old if old is not None and steps < nlp.m else None, steps,
                              energy_cap=cap, field_table=table)

@@ -195,16 +195,17 @@ def run_optimal(quick: bool, log, solver: str = "fast") -> dict:
     log("strategy 3: deorbit ...")
     figures["optimal_deorbit_s"] = bench_optimal_deorbit(1.0 if quick else 365.0,
                                                          1 if quick else 3, fast)
+    planner_days, planner_repeats = (0.1, 1) if quick else (1.0, 3)
     log("periodic planner: one day behind the switch ...")
     figures["planner_solve_s"], figures["planner_day_s"] = bench_planner(
-        0.1 if quick else 1.0, 1 if quick else 3)
+        planner_days, planner_repeats)
     # Round 52: the same plan on the dipole and on the simulator's IGRF field (its table
     # of the field at every node, built at each re-plan, is the difference).
     log("periodic planner without the repeat, on the dipole and on the IGRF field ...")
     for key, spec in (("planner_end_energy", "planner:35:30"),
                       ("planner_end_energy_igrf", "planner:35:30:2:igrf")):
         figures[f"{key}_solve_s"], figures[f"{key}_day_s"] = bench_planner(
-            0.1 if quick else 1.0, 1 if quick else 3, spec, f"planner {spec}")
+            planner_days, planner_repeats, spec, f"planner {spec}")
     d = figures["optimal_deorbit_s"]
     log(f"strategy 3 deorbit: CPU {statistics.median(d['cpu_seconds']):.1f} s, "
         f"{d['days_goal_osculating']:.2f} days, {d['n_solves']} solves "

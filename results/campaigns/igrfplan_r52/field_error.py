@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from baselines.optimal.dipole import Dipole, dipole_field_hat
-from baselines.optimal.model import horizon_context
+from baselines.optimal.dipole import Dipole
+from baselines.optimal.model import context_dipole_hat, horizon_context
 from campaigns.round_scripts import load_round_script
 from campaigns.starts import draw_starts, simulator_of
 
@@ -53,7 +53,8 @@ def main():
     print("|---|---|---|---|")
     for design in explore.designs():
         dipole, rows = flight(design)
-        tilt = math.radians(dipole.tilt_deg)
+        beta = math.radians(dipole.tilt_deg)
+        tilt = (math.sin(beta), math.cos(beta))
         for lag in (0, 1, 2):
             errors, ratios = [], []
             for u, _, b, a in rows:
@@ -63,8 +64,7 @@ def main():
                     continue
                 u_h, ctx = starts[-1][0], starts[-1][1]
                 s = u - u_h
-                model = np.array(dipole_field_hat(ctx[1] + s, ctx[0], ctx[2] + ctx[3] * s,
-                                                  tilt)) * dipole.moment / a**3
+                model = np.array(context_dipole_hat(ctx, s, *tilt)) * dipole.moment / a**3
                 errors.append(angle_deg(model, b))
                 ratios.append(float(np.linalg.norm(model) / np.linalg.norm(b)))
             print(f"| {design.case.name} | {lag} | {np.median(errors):.1f} / "
